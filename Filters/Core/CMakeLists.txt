@@ -1,0 +1,20 @@
+# The VTK-free geodesic core: C++17, no dependency but the standard library.
+add_library(geodesic_core STATIC
+  src/closest_point.cpp
+  src/edge_path.cpp
+  src/fan_minimizer.cpp
+  src/geodesic_solver.cpp
+  src/path_relaxer.cpp
+  src/sleeve_straightener.cpp
+  src/surface_point.cpp
+  src/triangle_mesh.cpp
+)
+add_library(SurfaceGeodesics::Core ALIAS geodesic_core)
+target_include_directories(geodesic_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_compile_features(geodesic_core PUBLIC cxx_std_17)
+# Linked into the shared VTK module library.
+set_target_properties(geodesic_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(geodesic_core PRIVATE -Wall -Wextra -Wpedantic)
+endif ()

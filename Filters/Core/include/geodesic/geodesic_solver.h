@@ -1,0 +1,92 @@
+// Locally shortest geodesic paths between surface points of a triangle mesh.
+//
+// Citation: David Eberly, "Geodesics on Triangle Meshes", Geometric Tools,
+// 2008 (Section 5, "The General Case"). The end points are inserted into the
+// mesh (virtually: a face point connects to its 3 corners, an edge point to
+// the 4 vertices of its two faces; the caller's mesh is never copied), the
+// shortest edge path is found (A* with the Euclidean heuristic), and the path
+// is relaxed until no vertex on it can be bypassed:
+//  - at a path vertex, the fan of triangles on each side is minimized
+//    (fan_minimizer.h, Sections 3-4) and the shorter side replaces the vertex;
+//  - runs of edge-interior points between two vertices are straightened
+//    jointly: the length of such a run is the convex function of Section 2
+//    and 4 summed over a strip of triangles, whose exact minimizer is the
+//    shortest path in the unfolded strip (sleeve_straightener.h).
+// Passes repeat until no vertex moves (then every interior vertex has an
+// angle >= pi on both sides: the path is locally shortest) or a cap is hit.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geodesic/fan_minimizer.h"
+#include "geodesic/status.h"
+#include "geodesic/surface_point.h"
+#include "geodesic/triangle_mesh.h"
+
+namespace geodesic {
+
+struct GeodesicOptions {
+  // Relaxation passes at most (each pass visits every path point).
+  int maxIterations = 10000;
+  // Stop early when a pass shortens the path by less than this fraction of
+  // its length (0: run until no vertex can be bypassed).
+  double lengthTolerance = 0;
+  // Close the path: after the last waypoint, return to the first.
+  bool closedLoop = false;
+  // false: return the initial shortest edge path without relaxation.
+  bool relax = true;
+  FanOptions fan;
+  // Called with a fraction in [0, 1] during long work; return false to cancel.
+  std::function<bool(double)> progress;
+};
+
+struct PathPoint {
+  SurfacePoint where;  // vertex, edge + t, or face + barycentric
+  Vec3 position;
+};
+
+struct GeodesicResult {
+  Status status;                  // not ok: points is empty
+  std::vector<PathPoint> points;  // the polyline; consecutive points share a face
+  std::vector<int> legStarts;     // index in points of the first point of each leg
+  double length = 0;              // total length of the polyline
+  double initialLength = 0;       // length of the initial edge path
+  int iterations = 0;             // relaxation passes used (summed over legs)
+  // True when every interior path vertex passed the locally-shortest test
+  // (no fan on either side shortens the path). Waypoints are not tested.
+  bool locallyShortest = false;
+  std::string notShortestReason;  // why locallyShortest is false, if it is
+};
+
+class GeodesicSolver {
+ public:
+  // The mesh must outlive the solver. The solver keeps scratch memory so that
+  // repeated queries do not allocate per vertex.
+  explicit GeodesicSolver(const TriangleMesh& mesh);
+  ~GeodesicSolver();
+  GeodesicSolver(const GeodesicSolver&) = delete;
+  GeodesicSolver& operator=(const GeodesicSolver&) = delete;
+
+  const TriangleMesh& mesh() const { return mesh_; }
+
+  // Path through the waypoints in order (at least two; with closedLoop, at
+  // least two distinct points and the path returns to the first).
+  GeodesicResult computePath(const std::vector<SurfacePoint>& waypoints,
+                             const GeodesicOptions& options = {});
+
+  // Closest surface point to x (simplified to vertex/edge/face kind).
+  Status projectToSurface(const Vec3& x, SurfacePoint& point, double* distance = nullptr);
+
+  // Validates a surface point supplied by a caller (ids in range, weights finite).
+  Status validate(const SurfacePoint& point) const;
+
+ private:
+  struct Workspace;
+  const TriangleMesh& mesh_;
+  std::unique_ptr<Workspace> work_;
+};
+
+}  // namespace geodesic

@@ -1,0 +1,97 @@
+// Topology of a triangle mesh built once from flat arrays and shared by every
+// query: edges, face adjacency across edges, vertex adjacency for the edge
+// graph, connected components.
+//
+// Non-manifold edges (three or more faces) are treated as cuts: every face
+// keeps the edge as a boundary edge, so a path may run along the edge but not
+// cross it. Vertices whose faces form several fans ("wedges", as at a
+// non-manifold hourglass vertex or where cuts meet) are handled fan by fan.
+// Orientation does not matter: fans are walked through shared edges.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "geodesic/status.h"
+#include "geodesic/vec3.h"
+
+namespace geodesic {
+
+class TriangleMesh {
+ public:
+  static constexpr int kNone = -1;
+
+  // Builds the topology. `points` holds 3 doubles per vertex, `triangles`
+  // 3 vertex indices per face. Unreferenced points are allowed (they are
+  // isolated vertices). Degenerate faces (zero area or repeated vertices) are
+  // dropped and counted in droppedFaces(); the call fails with a message
+  // naming the element on out-of-range indices or non-finite coordinates of a
+  // referenced point.
+  static Status build(const std::vector<double>& points, const std::vector<std::int64_t>& triangles,
+                      TriangleMesh& mesh);
+
+  int numVertices() const { return static_cast<int>(positions_.size()); }
+  int numFaces() const { return static_cast<int>(faces_.size()); }
+  int numEdges() const { return static_cast<int>(edgeVertices_.size()); }
+  // Input triangle index of face f (faces can be dropped, so ids may differ).
+  std::int64_t inputTriangle(int f) const { return inputTriangle_[f]; }
+  int droppedFaces() const { return droppedFaces_; }
+  int nonManifoldEdges() const { return nonManifoldEdges_; }
+  int boundaryEdges() const { return boundaryEdges_; }
+
+  const Vec3& position(int v) const { return positions_[v]; }
+  const std::array<int, 3>& faceVertices(int f) const { return faces_[f]; }
+  // Edge k of face f joins faceVertices(f)[k] and faceVertices(f)[(k+1)%3].
+  int faceEdge(int f, int k) const { return faceEdges_[3 * f + k]; }
+  // Face across edge k of face f, or kNone at a boundary or non-manifold edge.
+  int faceAcross(int f, int k) const { return faceAcross_[3 * f + k]; }
+  const std::array<int, 2>& edgeVertices(int e) const { return edgeVertices_[e]; }
+  // The (up to) two faces of a manifold edge; for a non-manifold edge the
+  // first two faces found, and isCutEdge(e) is true.
+  const std::array<int, 2>& edgeFaces(int e) const { return edgeFaces_[e]; }
+  bool isCutEdge(int e) const { return edgeFaces_[e][1] == kNone || edgeCut_[e]; }
+
+  // Neighbours of v in the edge graph: [begin, end) into neighbor()/neighborEdge().
+  int neighborBegin(int v) const { return adjacencyOffsets_[v]; }
+  int neighborEnd(int v) const { return adjacencyOffsets_[v + 1]; }
+  int neighbor(int i) const { return adjacency_[i]; }
+  int neighborEdge(int i) const { return adjacencyEdges_[i]; }
+  // One face incident to v, or kNone for an isolated vertex.
+  int vertexFace(int v) const { return vertexFace_[v]; }
+
+  // Edge joining u and v, or kNone.
+  int findEdge(int u, int v) const;
+  // Corner index (0..2) of vertex v in face f, or -1.
+  int cornerOf(int f, int v) const;
+  // Connected component of vertex v (isolated vertices get their own).
+  int component(int v) const { return component_[v]; }
+  int numComponents() const { return numComponents_; }
+  // Length of the longest edge (scale for tolerances).
+  double longestEdge() const { return longestEdge_; }
+  // Approximate heap memory held by the topology, in bytes.
+  std::size_t memoryBytes() const;
+
+ private:
+  std::vector<Vec3> positions_;
+  std::vector<std::array<int, 3>> faces_;
+  std::vector<std::int64_t> inputTriangle_;
+  std::vector<int> faceEdges_;
+  std::vector<int> faceAcross_;
+  std::vector<std::array<int, 2>> edgeVertices_;
+  std::vector<std::array<int, 2>> edgeFaces_;
+  std::vector<std::uint8_t> edgeCut_;
+  std::vector<int> adjacencyOffsets_;
+  std::vector<int> adjacency_;
+  std::vector<int> adjacencyEdges_;
+  std::vector<int> vertexFace_;
+  std::vector<int> component_;
+  int numComponents_ = 0;
+  int droppedFaces_ = 0;
+  int nonManifoldEdges_ = 0;
+  int boundaryEdges_ = 0;
+  double longestEdge_ = 0;
+};
+
+}  // namespace geodesic

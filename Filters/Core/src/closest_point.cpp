@@ -1,0 +1,267 @@
+// Closest surface point: an AABB tree (median split on the longest axis of
+// the face centres) searched branch-and-bound, and the point-triangle test of
+// C. Ericson, "Real-Time Collision Detection", Section 5.1.5.
+#include "geodesic/closest_point.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace geodesic {
+
+namespace {
+
+// Faces per leaf: a few triangle tests are cheaper than another box level.
+constexpr int kLeafSize = 4;
+// Deep enough for any tree over fewer than 2^31 faces (median splits halve).
+constexpr int kMaxStack = 96;
+
+double clamp01(double t) { return t < 0 ? 0 : (t > 1 ? 1 : t); }
+
+// Weights of the point of segment [a, b] closest to p: (1 - t, t).
+double segmentParameter(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double len2 = norm2(ab);
+  // A zero-length (or overflowing) segment is its end point.
+  if (!(len2 > 0) || !std::isfinite(len2)) return 0;
+  return clamp01(dot(p - a, ab) / len2);
+}
+
+double squaredDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
+                       const std::array<double, 3>& w) {
+  return norm2(p - (a * w[0] + b * w[1] + c * w[2]));
+}
+
+// Ericson's region tests. Only called for a triangle of non-zero area, so the
+// edge denominators (squared edge lengths) are positive; returns false if the
+// face-region denominator (squared doubled area, recomputed from the dot
+// products) is not, so that the caller falls back to the edges.
+bool ericson(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
+             std::array<double, 3>& out) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  const Vec3 bp = p - b;
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  const Vec3 cp = p - c;
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  const double vc = d1 * d4 - d3 * d2;
+  const double vb = d5 * d2 - d1 * d6;
+  const double va = d3 * d6 - d5 * d4;
+  if (d1 <= 0 && d2 <= 0) {  // vertex region a
+    out = {{1, 0, 0}};
+  } else if (d3 >= 0 && d4 <= d3) {  // vertex region b
+    out = {{0, 1, 0}};
+  } else if (vc <= 0 && d1 >= 0 && d3 <= 0) {  // edge region ab
+    const double v = clamp01(d1 / (d1 - d3));
+    out = {{1 - v, v, 0}};
+  } else if (d6 >= 0 && d5 <= d6) {  // vertex region c
+    out = {{0, 0, 1}};
+  } else if (vb <= 0 && d2 >= 0 && d6 <= 0) {  // edge region ac
+    const double w = clamp01(d2 / (d2 - d6));
+    out = {{1 - w, 0, w}};
+  } else if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {  // edge region bc
+    const double w = clamp01((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+    out = {{0, 1 - w, w}};
+  } else {  // face region; rounding can push a weight slightly outside [0, 1]
+    const double sum = va + vb + vc;
+    if (!(sum > 0) || !std::isfinite(sum)) return false;
+    double v = std::max(0.0, vb / sum), w = std::max(0.0, vc / sum);
+    if (v + w > 1) {
+      const double s = v + w;
+      v /= s;
+      w /= s;
+    }
+    out = {{std::max(0.0, 1 - v - w), v, w}};
+  }
+  return true;
+}
+
+}  // namespace
+
+std::array<double, 3> closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b,
+                                             const Vec3& c) {
+  const double area2 = norm2(cross(b - a, c - a));
+  const double longest2 = std::max({norm2(b - a), norm2(c - a), norm2(c - b)});
+  // A sliver (height below 1e-4 times its longest edge) makes the region
+  // tests ill conditioned, and a zero-area triangle has no face region at
+  // all: its closest point is then the best of the region answer (if any) and
+  // the three edges, which cover the whole triangle when it is degenerate.
+  const bool wellShaped = area2 > 1e-8 * longest2 * longest2 && std::isfinite(area2);
+  std::array<double, 3> w;
+  if (wellShaped && ericson(p, a, b, c, w)) return w;
+
+  std::array<double, 3> best{{1, 0, 0}};
+  double bestD2 = squaredDistance(p, a, b, c, best);
+  auto consider = [&](const std::array<double, 3>& candidate) {
+    const double d2 = squaredDistance(p, a, b, c, candidate);
+    if (d2 < bestD2) {
+      bestD2 = d2;
+      best = candidate;
+    }
+  };
+  if (area2 > 0 && std::isfinite(area2) && ericson(p, a, b, c, w)) consider(w);
+  const double tab = segmentParameter(p, a, b);
+  consider({{1 - tab, tab, 0}});
+  const double tac = segmentParameter(p, a, c);
+  consider({{1 - tac, 0, tac}});
+  const double tbc = segmentParameter(p, b, c);
+  consider({{0, 1 - tbc, tbc}});
+  return best;
+}
+
+struct ClosestPointLocator::Node {
+  double lo[3];
+  double hi[3];
+  // Leaf (count > 0): faces faceOrder_[start, start + count). Inner node
+  // (count == 0): children are this node + 1 and node `start`.
+  int start;
+  int count;
+};
+
+struct ClosestPointLocator::BuildItem {
+  double lo[3];
+  double hi[3];
+  int face;
+};
+
+ClosestPointLocator::ClosestPointLocator(const TriangleMesh& mesh) : mesh_(mesh) {
+  const int n = mesh.numFaces();
+  if (n <= 0) return;
+  std::vector<BuildItem> items(static_cast<std::size_t>(n));
+  for (int f = 0; f < n; ++f) {
+    const auto& fv = mesh.faceVertices(f);
+    const Vec3 p[3] = {mesh.position(fv[0]), mesh.position(fv[1]), mesh.position(fv[2])};
+    BuildItem& item = items[f];
+    item.face = f;
+    for (int k = 0; k < 3; ++k) {
+      item.lo[k] = std::min({p[0][k], p[1][k], p[2][k]});
+      item.hi[k] = std::max({p[0][k], p[1][k], p[2][k]});
+    }
+  }
+  // Median splits give leaves of at least two faces, so fewer than n nodes;
+  // reserving up front keeps every node in one allocation.
+  nodes_.reserve(static_cast<std::size_t>(n));
+  faceOrder_.reserve(static_cast<std::size_t>(n));
+  buildNode(items, 0, n);
+}
+
+ClosestPointLocator::~ClosestPointLocator() = default;
+
+int ClosestPointLocator::buildNode(std::vector<BuildItem>& items, int begin, int end) {
+  const int index = static_cast<int>(nodes_.size());
+  nodes_.emplace_back();
+  Node node;
+  double clo[3], chi[3];  // bounds of the box centres (times two)
+  for (int k = 0; k < 3; ++k) {
+    node.lo[k] = clo[k] = std::numeric_limits<double>::infinity();
+    node.hi[k] = chi[k] = -std::numeric_limits<double>::infinity();
+  }
+  for (int i = begin; i < end; ++i) {
+    const BuildItem& item = items[i];
+    for (int k = 0; k < 3; ++k) {
+      node.lo[k] = std::min(node.lo[k], item.lo[k]);
+      node.hi[k] = std::max(node.hi[k], item.hi[k]);
+      const double centre = item.lo[k] + item.hi[k];
+      clo[k] = std::min(clo[k], centre);
+      chi[k] = std::max(chi[k], centre);
+    }
+  }
+  if (end - begin <= kLeafSize) {
+    node.start = static_cast<int>(faceOrder_.size());
+    node.count = end - begin;
+    for (int i = begin; i < end; ++i) faceOrder_.push_back(items[i].face);
+    nodes_[index] = node;
+    return index;
+  }
+  // Splitting the centres (not the boxes) on their longest axis keeps large
+  // faces from forcing a poor axis; the median keeps the tree balanced.
+  int axis = 0;
+  for (int k = 1; k < 3; ++k)
+    if (chi[k] - clo[k] > chi[axis] - clo[axis]) axis = k;
+  const int mid = begin + (end - begin) / 2;
+  std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
+                   [axis](const BuildItem& u, const BuildItem& v) {
+                     return u.lo[axis] + u.hi[axis] < v.lo[axis] + v.hi[axis];
+                   });
+  buildNode(items, begin, mid);  // becomes node index + 1
+  node.start = buildNode(items, mid, end);
+  node.count = 0;
+  nodes_[index] = node;
+  return index;
+}
+
+namespace {
+
+template <class NodeT>
+double boxDistance2(const NodeT& node, const Vec3& x) {
+  double d2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double v = x[k];
+    const double d = v < node.lo[k] ? node.lo[k] - v : (v > node.hi[k] ? v - node.hi[k] : 0.0);
+    d2 += d * d;
+  }
+  return d2;
+}
+
+}  // namespace
+
+bool ClosestPointLocator::closestPoint(const Vec3& x, SurfacePoint& point,
+                                       double* distance) const {
+  if (nodes_.empty() || !isFinite(x)) return false;
+  double best = std::numeric_limits<double>::infinity();
+  int bestFace = TriangleMesh::kNone;
+  std::array<double, 3> bestWeights{{1, 0, 0}};
+
+  // Depth-first, nearer child first, pruning boxes farther than the best
+  // face found so far. Equal distances are not pruned so that ties resolve
+  // to the lowest face id, independently of the tree layout.
+  int stackNode[kMaxStack];
+  double stackDist[kMaxStack];
+  int top = 0;
+  stackNode[top] = 0;
+  stackDist[top++] = boxDistance2(nodes_[0], x);
+  while (top > 0) {
+    --top;
+    if (stackDist[top] > best) continue;
+    const Node& node = nodes_[stackNode[top]];
+    if (node.count > 0) {
+      for (int i = node.start; i < node.start + node.count; ++i) {
+        const int f = faceOrder_[i];
+        const auto& fv = mesh_.faceVertices(f);
+        const Vec3& a = mesh_.position(fv[0]);
+        const Vec3& b = mesh_.position(fv[1]);
+        const Vec3& c = mesh_.position(fv[2]);
+        const std::array<double, 3> w = closestPointOnTriangle(x, a, b, c);
+        const double d2 = squaredDistance(x, a, b, c, w);
+        // The first face is taken even at an overflowing distance.
+        if (bestFace == TriangleMesh::kNone || d2 < best || (d2 == best && f < bestFace)) {
+          best = d2;
+          bestFace = f;
+          bestWeights = w;
+        }
+      }
+      continue;
+    }
+    const int near0 = stackNode[top] + 1, far0 = node.start;
+    double dNear = boxDistance2(nodes_[near0], x), dFar = boxDistance2(nodes_[far0], x);
+    int nearChild = near0, farChild = far0;
+    if (dFar < dNear) {
+      std::swap(dNear, dFar);
+      std::swap(nearChild, farChild);
+    }
+    // Pushed last, the nearer child is searched first.
+    if (dFar <= best) {
+      stackNode[top] = farChild;
+      stackDist[top++] = dFar;
+    }
+    if (dNear <= best) {
+      stackNode[top] = nearChild;
+      stackDist[top++] = dNear;
+    }
+  }
+  if (bestFace == TriangleMesh::kNone) return false;
+  point = SurfacePoint::inFace(bestFace, bestWeights[0], bestWeights[1], bestWeights[2]);
+  if (distance) *distance = std::sqrt(best);
+  return true;
+}
+
+}  // namespace geodesic

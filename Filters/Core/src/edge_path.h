@@ -1,0 +1,61 @@
+// Initial path: the shortest path through mesh edges between two surface
+// points (Eberly, Section 5), with the end points inserted virtually: a face
+// point is joined to the 3 corners of its face (the 1->3 split), an edge point
+// to the 2 ends of its edge and the 2 opposite corners (the 2->4 split).
+// A* search with the Euclidean distance to the target as heuristic (it never
+// overestimates an edge path, so the result is the Dijkstra path).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "geodesic/status.h"
+#include "geodesic/surface_point.h"
+#include "geodesic/triangle_mesh.h"
+
+namespace geodesic {
+
+class EdgePathSearch {
+ public:
+  explicit EdgePathSearch(const TriangleMesh& mesh);
+
+  // On success `path` is [source, v_1, ..., v_m, target] (the source or target
+  // appears once when it is itself a vertex) and `length` its length. Points
+  // sharing a face give the direct segment [source, target].
+  Status shortestPath(const SurfacePoint& source, const SurfacePoint& target,
+                      std::vector<SurfacePoint>& path, double& length);
+
+  // Number of vertices settled by the last search (for benchmarks).
+  int settledVertices() const { return settled_; }
+
+ private:
+  struct Link {
+    int vertex;
+    double cost;
+  };
+  // Mesh vertices a surface point is virtually joined to, with segment lengths.
+  void links(const SurfacePoint& p, std::vector<Link>& out) const;
+  bool seen(int v) const { return stamp_[v] == generation_; }
+
+  const TriangleMesh& mesh_;
+  std::vector<double> dist_;
+  std::vector<int> parent_;
+  std::vector<std::uint32_t> stamp_;
+  std::vector<std::uint32_t> closedStamp_;
+  std::vector<double> targetCost_;
+  std::uint32_t generation_ = 0;
+  int settled_ = 0;
+  struct HeapEntry {
+    double key;
+    int vertex;
+    bool operator<(const HeapEntry& o) const { return key > o.key; }
+  };
+  std::vector<HeapEntry> heap_;
+  std::vector<Link> sourceLinks_, targetLinks_;
+};
+
+// Mesh vertex nearest to a surface point among those it touches (for
+// component checks).
+int anyVertexOf(const TriangleMesh& mesh, const SurfacePoint& p);
+
+}  // namespace geodesic

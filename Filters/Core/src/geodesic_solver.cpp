@@ -1,0 +1,157 @@
+#include "geodesic/geodesic_solver.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "edge_path.h"
+#include "geodesic/closest_point.h"
+#include "path_relaxer.h"
+
+namespace geodesic {
+
+struct GeodesicSolver::Workspace {
+  explicit Workspace(const TriangleMesh& mesh) : search(mesh), relaxer(mesh) {}
+  EdgePathSearch search;
+  PathRelaxer relaxer;
+  std::unique_ptr<ClosestPointLocator> locator;  // built on the first projection
+  std::vector<SurfacePoint> leg;
+};
+
+GeodesicSolver::GeodesicSolver(const TriangleMesh& mesh)
+    : mesh_(mesh), work_(std::make_unique<Workspace>(mesh)) {}
+
+GeodesicSolver::~GeodesicSolver() = default;
+
+Status GeodesicSolver::validate(const SurfacePoint& p) const {
+  std::ostringstream msg;
+  switch (p.kind) {
+    case SurfacePoint::Kind::Vertex:
+      if (p.id < 0 || p.id >= mesh_.numVertices()) {
+        msg << "vertex id " << p.id << " is out of range: the mesh has " << mesh_.numVertices()
+            << " points (valid ids are 0.." << mesh_.numVertices() - 1 << ")";
+      } else if (mesh_.vertexFace(p.id) == TriangleMesh::kNone) {
+        msg << "vertex " << p.id
+            << " is not used by any (non-degenerate) triangle, so it is not on the surface";
+      }
+      break;
+    case SurfacePoint::Kind::Edge:
+      if (p.id < 0 || p.id >= mesh_.numEdges()) {
+        msg << "edge id " << p.id << " is out of range (the mesh has " << mesh_.numEdges()
+            << " edges)";
+      } else if (!(p.edgeT() >= 0 && p.edgeT() <= 1)) {
+        msg << "edge parameter " << p.edgeT() << " must lie in [0, 1]";
+      }
+      break;
+    case SurfacePoint::Kind::Face: {
+      const double sum = p.coords[0] + p.coords[1] + p.coords[2];
+      if (p.id < 0 || p.id >= mesh_.numFaces()) {
+        msg << "face id " << p.id << " is out of range (the mesh has " << mesh_.numFaces()
+            << " faces)";
+      } else if (!(std::fabs(sum - 1) < 1e-9) || !(p.coords[0] >= -1e-12) ||
+                 !(p.coords[1] >= -1e-12) || !(p.coords[2] >= -1e-12)) {
+        msg << "barycentric weights (" << p.coords[0] << ", " << p.coords[1] << ", "
+            << p.coords[2] << ") must be non-negative and sum to 1";
+      }
+      break;
+    }
+  }
+  const std::string text = msg.str();
+  return text.empty() ? Status::success() : Status::error(StatusCode::InvalidEndpoint, text);
+}
+
+Status GeodesicSolver::projectToSurface(const Vec3& x, SurfacePoint& point, double* dist) {
+  if (!isFinite(x)) {
+    return Status::error(StatusCode::InvalidEndpoint,
+                         "the point to project has a NaN or infinite coordinate");
+  }
+  if (!work_->locator) work_->locator = std::make_unique<ClosestPointLocator>(mesh_);
+  SurfacePoint closest;
+  if (!work_->locator->closestPoint(x, closest, dist)) {
+    return Status::error(StatusCode::InvalidMesh, "the mesh has no faces to project onto");
+  }
+  point = simplify(mesh_, closest);
+  return Status::success();
+}
+
+GeodesicResult GeodesicSolver::computePath(const std::vector<SurfacePoint>& waypoints,
+                                           const GeodesicOptions& options) {
+  GeodesicResult result;
+  auto fail = [&](Status status) {
+    result = GeodesicResult();
+    result.status = std::move(status);
+    return result;
+  };
+  if (waypoints.size() < 2) {
+    return fail(Status::error(StatusCode::InvalidEndpoint,
+                              "a path needs at least two points (a start and an end)"));
+  }
+  std::vector<SurfacePoint> stops;
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    Status s = validate(waypoints[i]);
+    if (!s.ok()) {
+      s.message = "point " + std::to_string(i) + ": " + s.message;
+      return fail(s);
+    }
+    stops.push_back(simplify(mesh_, waypoints[i]));
+  }
+  if (options.closedLoop) stops.push_back(stops.front());
+  const int numLegs = static_cast<int>(stops.size()) - 1;
+  bool converged = true;
+  for (int legIndex = 0; legIndex < numLegs; ++legIndex) {
+    const SurfacePoint& from = stops[legIndex];
+    const SurfacePoint& to = stops[legIndex + 1];
+    if (distance(positionOf(mesh_, from), positionOf(mesh_, to)) <= 0) {
+      std::ostringstream msg;
+      msg << "points " << legIndex << " and " << (legIndex + 1) % (numLegs + 1)
+          << " are the same surface point: the path between them is empty; pick distinct points";
+      return fail(Status::error(StatusCode::InvalidEndpoint, msg.str()));
+    }
+    std::vector<SurfacePoint>& leg = work_->leg;
+    double initial = 0;
+    Status s = work_->search.shortestPath(from, to, leg, initial);
+    if (!s.ok()) {
+      s.message = "leg " + std::to_string(legIndex) + ": " + s.message;
+      return fail(s);
+    }
+    result.initialLength += initial;
+    if (options.relax) {
+      std::function<bool(int)> onPass;
+      if (options.progress) {
+        onPass = [&](int pass) {
+          const double within = 1.0 - 1.0 / (1.0 + 0.1 * pass);  // unknown total: approach 1
+          return options.progress((legIndex + within) / numLegs);
+        };
+      }
+      const RelaxationReport report =
+          work_->relaxer.relax(leg, options.maxIterations, options.lengthTolerance, options.fan,
+                               onPass);
+      result.iterations += report.passes;
+      if (report.cancelled) {
+        return fail(Status::error(StatusCode::NotConverged, "cancelled by the caller"));
+      }
+      if (!report.converged) {
+        converged = false;
+        result.notShortestReason =
+            options.lengthTolerance > 0
+                ? "stopped by the length tolerance before every vertex passed the test"
+                : "the iteration cap was reached; raise the maximum number of iterations";
+      }
+    }
+    result.legStarts.push_back(static_cast<int>(result.points.size()));
+    for (std::size_t i = (legIndex == 0 ? 0 : 1); i < leg.size(); ++i) {
+      result.points.push_back({leg[i], positionOf(mesh_, leg[i])});
+    }
+    if (legIndex > 0) --result.legStarts.back();  // the leg starts at the shared waypoint
+    if (options.progress && !options.progress(double(legIndex + 1) / numLegs)) {
+      return fail(Status::error(StatusCode::NotConverged, "cancelled by the caller"));
+    }
+  }
+  for (std::size_t i = 1; i < result.points.size(); ++i) {
+    result.length += distance(result.points[i - 1].position, result.points[i].position);
+  }
+  result.locallyShortest = options.relax && converged;
+  if (!options.relax) result.notShortestReason = "relaxation disabled: this is the edge path";
+  return result;
+}
+
+}  // namespace geodesic

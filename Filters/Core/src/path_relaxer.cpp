@@ -1,0 +1,260 @@
+#include "path_relaxer.h"
+
+namespace geodesic {
+namespace {
+
+bool samePoint(const SurfacePoint& a, const SurfacePoint& b) {
+  if (a.kind != b.kind || a.id != b.id) return false;
+  return a.kind == SurfacePoint::Kind::Vertex || a.coords == b.coords;
+}
+
+// Index k (0..2) of edge e in face f, or -1.
+int edgeIndexIn(const TriangleMesh& mesh, int f, int e) {
+  for (int k = 0; k < 3; ++k) {
+    if (mesh.faceEdge(f, k) == e) return k;
+  }
+  return -1;
+}
+
+// The edge of face f at vertex `apex` that is not `spoke`.
+int otherSpoke(const TriangleMesh& mesh, int f, int apex, int spoke) {
+  const int c = mesh.cornerOf(f, apex);
+  const int e1 = mesh.faceEdge(f, c), e2 = mesh.faceEdge(f, (c + 2) % 3);
+  return e1 == spoke ? e2 : e1;
+}
+
+// Drops repeated points and runs along one edge (two consecutive points on
+// the same edge: the one between is bypassed within the edge's faces).
+void removeDegenerate(std::vector<SurfacePoint>& path) {
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const SurfacePoint& p = path[i];
+    if (out > 0 && samePoint(path[out - 1], p)) {
+      if (i + 1 == path.size()) path[out - 1] = p;  // keep the fixed last point
+      continue;
+    }
+    if (out > 1 && p.kind == SurfacePoint::Kind::Edge &&
+        path[out - 1].kind == SurfacePoint::Kind::Edge && path[out - 1].id == p.id) {
+      path[out - 1] = p;  // the earlier point is interior (out - 1 >= 1)
+      continue;
+    }
+    path[out++] = p;
+  }
+  path.resize(out);
+}
+
+}  // namespace
+
+PathRelaxer::PathRelaxer(const TriangleMesh& mesh) : mesh_(mesh), sleeve_(mesh) {}
+
+double PathRelaxer::length(const TriangleMesh& mesh, const std::vector<SurfacePoint>& path) {
+  double total = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    total += distance(positionOf(mesh, path[i - 1]), positionOf(mesh, path[i]));
+  }
+  return total;
+}
+
+bool PathRelaxer::locate(int apex, const SurfacePoint& p, Location& where) const {
+  where = Location();
+  switch (p.kind) {
+    case SurfacePoint::Kind::Vertex:
+      where.onSpoke = true;
+      where.spoke = mesh_.findEdge(apex, p.id);
+      return where.spoke != TriangleMesh::kNone;
+    case SurfacePoint::Kind::Edge: {
+      const auto& ev = mesh_.edgeVertices(p.id);
+      if (ev[0] == apex || ev[1] == apex) {
+        where.onSpoke = true;
+        where.spoke = p.id;
+        return true;
+      }
+      for (int f : mesh_.edgeFaces(p.id)) {
+        if (f != TriangleMesh::kNone && mesh_.cornerOf(f, apex) >= 0) {
+          where.face = f;
+          return true;
+        }
+      }
+      return false;
+    }
+    case SurfacePoint::Kind::Face:
+      where.face = p.id;
+      return mesh_.cornerOf(p.id, apex) >= 0;
+  }
+  return false;
+}
+
+bool PathRelaxer::sweep(int apex, int start, int exit, const Location& next,
+                        std::vector<int>& spokes) const {
+  spokes.clear();
+  int face = start, spoke = exit;
+  for (int guard = 0; guard <= mesh_.numFaces(); ++guard) {
+    if (next.onSpoke && next.spoke == spoke) return true;
+    spokes.push_back(spoke);
+    const int k = edgeIndexIn(mesh_, face, spoke);
+    const int across = k < 0 ? TriangleMesh::kNone : mesh_.faceAcross(face, k);
+    if (across == TriangleMesh::kNone || across == start) return false;
+    if (!next.onSpoke && next.face == across) return true;
+    spoke = otherSpoke(mesh_, across, apex, spoke);
+    face = across;
+  }
+  return false;
+}
+
+bool PathRelaxer::bypassVertex(const SurfacePoint& prev, int apex, const SurfacePoint& next,
+                               std::vector<SurfacePoint>& replacement) {
+  replacement.clear();
+  Location from, to;
+  if (!locate(apex, prev, from) || !locate(apex, next, to)) return false;
+  const Vec3 p0 = positionOf(mesh_, prev), p1 = positionOf(mesh_, next), a = mesh_.position(apex);
+  const double current = distance(p0, a) + distance(a, p1);
+  // Gains below this are rounding noise, not a shorter path.
+  const double minGain = 1e-12 * current;
+  if (shareFace(mesh_, prev, next)) {  // the one-triangle case
+    return distance(p0, p1) < current - minGain;
+  }
+  // The two sides: leave the neighbour's face (or either face of its spoke)
+  // through the spoke that does not hold it.
+  int starts[2][2], numStarts = 0;
+  if (from.onSpoke) {
+    for (int f : mesh_.edgeFaces(from.spoke)) {
+      if (f == TriangleMesh::kNone) continue;
+      starts[numStarts][0] = f;
+      starts[numStarts++][1] = otherSpoke(mesh_, f, apex, from.spoke);
+    }
+  } else {
+    const int c = mesh_.cornerOf(from.face, apex);
+    starts[0][0] = starts[1][0] = from.face;
+    starts[0][1] = mesh_.faceEdge(from.face, c);
+    starts[1][1] = mesh_.faceEdge(from.face, (c + 2) % 3);
+    numStarts = 2;
+  }
+  double best = current - minGain;
+  int bestSide = -1;
+  FanSolution solutions[2];
+  for (int side = 0; side < numStarts; ++side) {
+    if (!sweep(apex, starts[side][0], starts[side][1], to, spokes_[side])) continue;
+    fan_.apex = a;
+    fan_.p0 = p0;
+    fan_.p1 = p1;
+    fan_.spokes.clear();
+    for (int e : spokes_[side]) {
+      const auto& ev = mesh_.edgeVertices(e);
+      fan_.spokes.push_back(mesh_.position(ev[0] == apex ? ev[1] : ev[0]));
+    }
+    solutions[side] = minimizeFan(fan_, fanOptions_);
+    if (solutions[side].shortened && solutions[side].length < best) {
+      best = solutions[side].length;
+      bestSide = side;
+    }
+  }
+  if (bestSide < 0) return false;
+  const FanSolution& sol = solutions[bestSide];
+  for (std::size_t i = 0; i < spokes_[bestSide].size(); ++i) {
+    const int e = spokes_[bestSide][i];
+    const auto& ev = mesh_.edgeVertices(e);
+    const double t = sol.t[i];
+    SurfacePoint q;
+    if (t <= 0) {
+      q = SurfacePoint::atVertex(apex);
+    } else if (t >= 1) {
+      q = SurfacePoint::atVertex(ev[0] == apex ? ev[1] : ev[0]);
+    } else {
+      q = SurfacePoint::onEdge(e, ev[0] == apex ? t : 1 - t);
+    }
+    if (replacement.empty() || !samePoint(replacement.back(), q)) replacement.push_back(q);
+  }
+  return true;
+}
+
+bool PathRelaxer::straightenRuns(std::vector<SurfacePoint>& path) {
+  scratch_.clear();
+  scratch_.push_back(path[0]);
+  const std::size_t n = path.size();
+  bool changed = false;
+  for (std::size_t i = 0; i + 1 < n;) {
+    std::size_t j = i + 1;
+    while (j + 1 < n && path[j].kind == SurfacePoint::Kind::Edge) ++j;
+    if (j > i + 1) {
+      runEdges_.clear();
+      for (std::size_t r = i + 1; r < j; ++r) runEdges_.push_back(path[r].id);
+      bool accepted = false;
+      if (sleeve_.straighten(path[i], runEdges_, path[j], runOut_)) {
+        double before = 0, after = 0;
+        Vec3 last = positionOf(mesh_, path[i]);
+        for (std::size_t r = i + 1; r <= j; ++r) {
+          const Vec3 x = positionOf(mesh_, path[r]);
+          before += distance(last, x);
+          last = x;
+        }
+        last = positionOf(mesh_, path[i]);
+        for (const SurfacePoint& q : runOut_) {
+          const Vec3 x = positionOf(mesh_, q);
+          after += distance(last, x);
+          last = x;
+        }
+        after += distance(last, positionOf(mesh_, path[j]));
+        accepted = after <= before;  // never lengthen, even by rounding
+      }
+      if (accepted) {
+        scratch_.insert(scratch_.end(), runOut_.begin(), runOut_.end());
+        changed = true;
+      } else {
+        scratch_.insert(scratch_.end(), path.begin() + i + 1, path.begin() + j);
+      }
+    }
+    scratch_.push_back(path[j]);
+    i = j;
+  }
+  path.swap(scratch_);
+  return changed;
+}
+
+RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& path, int maxPasses,
+                                    double lengthTolerance, const FanOptions& fanOptions,
+                                    const std::function<bool(int)>& progress) {
+  fanOptions_ = fanOptions;
+  RelaxationReport report;
+  removeDegenerate(path);
+  double previous = length(mesh_, path);
+  std::vector<SurfacePoint> next, replacement;
+  for (int pass = 1; pass <= maxPasses; ++pass) {
+    report.passes = pass;
+    straightenRuns(path);
+    removeDegenerate(path);
+    bool bypassed = false;
+    next.clear();
+    next.push_back(path[0]);
+    for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+      const SurfacePoint& p = path[i];
+      if (p.kind == SurfacePoint::Kind::Vertex &&
+          bypassVertex(next.back(), p.id, path[i + 1], replacement)) {
+        next.insert(next.end(), replacement.begin(), replacement.end());
+        bypassed = true;
+      } else {
+        next.push_back(p);
+      }
+    }
+    next.push_back(path.back());
+    path.swap(next);
+    removeDegenerate(path);
+    if (!bypassed) {
+      report.converged = true;
+      break;
+    }
+    const double current = length(mesh_, path);
+    if (lengthTolerance > 0 && previous - current < lengthTolerance * current) break;
+    previous = current;
+    if (progress && !progress(pass)) {
+      report.cancelled = true;
+      break;
+    }
+  }
+  if (!report.converged) {  // the last pass bypassed vertices: straighten once more
+    straightenRuns(path);
+    removeDegenerate(path);
+  }
+  return report;
+}
+
+}  // namespace geodesic

@@ -1,0 +1,65 @@
+// The relaxation passes of Eberly's Section 5 on one leg of a path.
+//
+// Each pass first straightens every run of edge-interior points between two
+// fixed points (sleeve_straightener.h), then visits every interior path
+// vertex and tries to bypass it: through a common face directly (the
+// one-triangle case), or through the fan of triangles on either side
+// (fan_minimizer.h), keeping the shorter side. A pass that bypasses no vertex
+// ends the relaxation: the path is then locally shortest.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "geodesic/fan_minimizer.h"
+#include "geodesic/surface_point.h"
+#include "geodesic/triangle_mesh.h"
+#include "sleeve_straightener.h"
+
+namespace geodesic {
+
+struct RelaxationReport {
+  int passes = 0;
+  bool converged = false;  // a pass bypassed no vertex
+  bool cancelled = false;
+};
+
+class PathRelaxer {
+ public:
+  explicit PathRelaxer(const TriangleMesh& mesh);
+
+  // Relaxes `path` in place; its first and last points stay fixed.
+  // `progress` (may be empty) receives the pass count and may cancel.
+  RelaxationReport relax(std::vector<SurfacePoint>& path, int maxPasses, double lengthTolerance,
+                         const FanOptions& fanOptions, const std::function<bool(int)>& progress);
+
+  static double length(const TriangleMesh& mesh, const std::vector<SurfacePoint>& path);
+
+ private:
+  // Where a path neighbour lies as seen from vertex `apex`: inside one of its
+  // faces, or on one of its edges (a spoke).
+  struct Location {
+    bool onSpoke = false;
+    int face = TriangleMesh::kNone;   // when inside a face
+    int spoke = TriangleMesh::kNone;  // when on a spoke
+  };
+  bool locate(int apex, const SurfacePoint& p, Location& where) const;
+  // Spokes swept from `prev` to `next` leaving face `start` through its
+  // spoke `exit`; false when a boundary or cut edge blocks this side.
+  bool sweep(int apex, int start, int exit, const Location& next, std::vector<int>& spokes) const;
+  // Replacement points for the vertex between prev and next; false if the
+  // vertex stays.
+  bool bypassVertex(const SurfacePoint& prev, int apex, const SurfacePoint& next,
+                    std::vector<SurfacePoint>& replacement);
+  bool straightenRuns(std::vector<SurfacePoint>& path);
+
+  const TriangleMesh& mesh_;
+  SleeveStraightener sleeve_;
+  FanOptions fanOptions_;
+  std::vector<SurfacePoint> scratch_, runOut_;
+  std::vector<int> runEdges_, spokes_[2];
+  FanProblem fan_;
+};
+
+}  // namespace geodesic

@@ -1,0 +1,210 @@
+#include "sleeve_straightener.h"
+
+#include <cmath>
+
+namespace geodesic {
+namespace {
+
+constexpr int kStart = -2;  // instance ids of the run's end points
+constexpr int kEnd = -3;
+
+// Face of edge e (other than `exclude`) whose closure holds p, or kNone.
+int faceOfEdgeHolding(const TriangleMesh& mesh, int e, const SurfacePoint& p, int exclude) {
+  int found = TriangleMesh::kNone;
+  for (int f : mesh.edgeFaces(e)) {
+    if (f == TriangleMesh::kNone || !faceContains(mesh, f, p)) continue;
+    if (f != exclude) return f;
+    found = f;
+  }
+  return found;
+}
+
+int otherFace(const TriangleMesh& mesh, int e, int f) {
+  const auto& ef = mesh.edgeFaces(e);
+  return ef[0] == f ? ef[1] : (ef[1] == f ? ef[0] : TriangleMesh::kNone);
+}
+
+}  // namespace
+
+bool SleeveStraightener::unfold(const SurfacePoint& s, const std::vector<int>& edges,
+                                const SurfacePoint& t) {
+  const int k = static_cast<int>(edges.size());
+  faces_.assign(k + 1, TriangleMesh::kNone);
+  for (int i = 1; i < k; ++i) {
+    faces_[i] = faceOfEdgeHolding(mesh_, edges[i - 1], SurfacePoint::onEdge(edges[i], 0.5),
+                                  TriangleMesh::kNone);
+    if (faces_[i] == TriangleMesh::kNone) return false;
+  }
+  faces_[k] = faceOfEdgeHolding(mesh_, edges[k - 1], t, k > 1 ? faces_[k - 1] : TriangleMesh::kNone);
+  if (faces_[k] == TriangleMesh::kNone) return false;
+  faces_[0] = otherFace(mesh_, edges[0], faces_[1]);
+  if (faces_[0] == TriangleMesh::kNone || !faceContains(mesh_, faces_[0], s)) return false;
+  for (int i = 1; i <= k; ++i) {
+    if (faces_[i] == faces_[i - 1] || mesh_.isCutEdge(edges[i - 1])) return false;
+  }
+
+  // Lay F_0 flat: corner 0 at the origin, corner 1 on the x axis.
+  int vid[3], inst[3];
+  Point2 pos[3];
+  const auto& f0 = mesh_.faceVertices(faces_[0]);
+  const Vec3 a = mesh_.position(f0[0]), b = mesh_.position(f0[1]), c = mesh_.position(f0[2]);
+  const double ab = distance(a, b);
+  const double cx = dot(c - a, b - a) / ab;
+  pos[0] = {0, 0};
+  pos[1] = {ab, 0};
+  pos[2] = {cx, std::sqrt(std::max(0.0, norm2(c - a) - cx * cx))};
+  int nextInstance = 0;
+  for (int j = 0; j < 3; ++j) {
+    vid[j] = f0[j];
+    inst[j] = nextInstance++;
+  }
+  {
+    const auto bs = barycentricIn(mesh_, s, faces_[0]);
+    start_ = {bs[0] * pos[0].x + bs[1] * pos[1].x + bs[2] * pos[2].x,
+              bs[0] * pos[0].y + bs[1] * pos[1].y + bs[2] * pos[2].y};
+  }
+  portals_.resize(k);
+  for (int i = 0; i < k; ++i) {
+    const auto& ev = mesh_.edgeVertices(edges[i]);
+    int ju = -1, jv = -1;
+    for (int j = 0; j < 3; ++j) {
+      if (vid[j] == ev[0]) ju = j;
+      if (vid[j] == ev[1]) jv = j;
+    }
+    if (ju < 0 || jv < 0) return false;
+    const int jw = 3 - ju - jv;  // corner behind the portal
+    const auto& fn = mesh_.faceVertices(faces_[i + 1]);
+    int ahead = -1;
+    for (int v : fn) {
+      if (v != ev[0] && v != ev[1]) ahead = v;
+    }
+    if (ahead < 0) return false;
+    // Place the corner ahead on the far side of the portal, from 3D lengths.
+    const Point2 pu = pos[ju], pv = pos[jv];
+    const Vec3 U = mesh_.position(ev[0]), V = mesh_.position(ev[1]), W = mesh_.position(ahead);
+    const double d = distance(U, V);
+    const double ux = (pv.x - pu.x) / d, uy = (pv.y - pu.y) / d;
+    const double along = dot(W - U, V - U) / d;
+    const double across = std::sqrt(std::max(0.0, norm2(W - U) - along * along));
+    const double behind = (pu.x - pos[jw].x) * uy - (pu.y - pos[jw].y) * ux;  // side of jw
+    const double side = behind >= 0 ? 1.0 : -1.0;
+    // Normal (uy, -ux) points to the side where `behind` is positive; go opposite.
+    const Point2 pw = {pu.x + along * ux - side * across * uy, pu.y + along * uy + side * across * ux};
+    const double turn = (pv.x - pu.x) * (pw.y - pu.y) - (pv.y - pu.y) * (pw.x - pu.x);
+    Portal& portal = portals_[i];
+    if (turn > 0) {
+      portal = {pu, pv, ev[0], ev[1], inst[ju], inst[jv]};
+    } else {
+      portal = {pv, pu, ev[1], ev[0], inst[jv], inst[ju]};
+    }
+    vid[jw] = ahead;
+    inst[jw] = nextInstance++;
+    pos[jw] = pw;
+  }
+  const auto bt = barycentricIn(mesh_, t, faces_[k]);
+  const auto& fk = mesh_.faceVertices(faces_[k]);
+  end_ = {0, 0};
+  for (int corner = 0; corner < 3; ++corner) {
+    for (int j = 0; j < 3; ++j) {
+      if (vid[j] == fk[corner]) {
+        end_.x += bt[corner] * pos[j].x;
+        end_.y += bt[corner] * pos[j].y;
+      }
+    }
+  }
+  return true;
+}
+
+bool SleeveStraightener::straighten(const SurfacePoint& s, const std::vector<int>& edges,
+                                    const SurfacePoint& t, std::vector<SurfacePoint>& out) {
+  out.clear();
+  const int k = static_cast<int>(edges.size());
+  if (k == 0) return true;
+  if (!unfold(s, edges, t)) return false;
+
+  // Funnel over portals 0 = (S,S), 1..k = edges, k+1 = (T,T).
+  auto portalAt = [&](int i) -> Portal {
+    if (i == 0) return {start_, start_, TriangleMesh::kNone, TriangleMesh::kNone, kStart, kStart};
+    if (i == k + 1) return {end_, end_, TriangleMesh::kNone, TriangleMesh::kNone, kEnd, kEnd};
+    return portals_[i - 1];
+  };
+  auto cross = [](Point2 o, Point2 a, Point2 b) {
+    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+  };
+  corners_.clear();
+  Corner apex{start_, kStart, 0}, left = apex, right = apex;
+  corners_.push_back(apex);
+  long guard = 4L * (k + 2) * (k + 2) + 16;
+  for (int i = 1; i <= k + 1; ++i) {
+    if (--guard < 0) return false;
+    const Portal p = portalAt(i);
+    // Tighten the right side.
+    if (cross(apex.p, right.p, p.right) >= 0) {
+      if (right.instance == apex.instance || left.instance == apex.instance ||
+          cross(apex.p, left.p, p.right) < 0) {
+        right = {p.right, p.rightInstance, i};
+      } else {
+        apex = left;
+        corners_.push_back(apex);
+        left = right = apex;
+        i = apex.portal;
+        continue;
+      }
+    }
+    // Tighten the left side.
+    if (cross(apex.p, left.p, p.left) <= 0) {
+      if (left.instance == apex.instance || right.instance == apex.instance ||
+          cross(apex.p, right.p, p.left) > 0) {
+        left = {p.left, p.leftInstance, i};
+      } else {
+        apex = right;
+        corners_.push_back(apex);
+        left = right = apex;
+        i = apex.portal;
+        continue;
+      }
+    }
+  }
+  corners_.push_back({end_, kEnd, k + 1});
+
+  // Where the straight pieces between corners cross each portal.
+  std::size_t j = 0;
+  for (int i = 1; i <= k; ++i) {
+    while (j + 2 < corners_.size() && corners_[j + 1].portal <= i) ++j;
+    const Portal& p = portals_[i - 1];
+    const Corner& c0 = corners_[j];
+    const Corner& c1 = corners_[j + 1];
+    int vertex = TriangleMesh::kNone;
+    double sParam = 0;
+    if (p.leftInstance == c0.instance || p.leftInstance == c1.instance) {
+      vertex = p.leftVertex;
+    } else if (p.rightInstance == c0.instance || p.rightInstance == c1.instance) {
+      vertex = p.rightVertex;
+    } else {
+      const Point2 d{c1.p.x - c0.p.x, c1.p.y - c0.p.y};
+      const Point2 w{p.right.x - p.left.x, p.right.y - p.left.y};
+      const double denom = w.x * d.y - w.y * d.x;
+      const double numer = (c0.p.x - p.left.x) * d.y - (c0.p.y - p.left.y) * d.x;
+      sParam = std::fabs(denom) > 0 ? numer / denom : 0.5;
+      if (!(sParam > 1e-15)) vertex = p.leftVertex;
+      else if (!(sParam < 1 - 1e-15)) vertex = p.rightVertex;
+    }
+    SurfacePoint q;
+    if (vertex != TriangleMesh::kNone) {
+      q = SurfacePoint::atVertex(vertex);
+      const bool sameAsPrevious = out.empty()
+                                      ? (s.kind == SurfacePoint::Kind::Vertex && s.id == vertex)
+                                      : (out.back().kind == SurfacePoint::Kind::Vertex &&
+                                         out.back().id == vertex);
+      if (sameAsPrevious) continue;
+      if (i == k && t.kind == SurfacePoint::Kind::Vertex && t.id == vertex) continue;
+    } else {
+      const bool forward = mesh_.edgeVertices(edges[i - 1])[0] == p.leftVertex;
+      q = SurfacePoint::onEdge(edges[i - 1], forward ? sParam : 1 - sParam);
+    }
+    out.push_back(q);
+  }
+  return true;
+}
+
+}  // namespace geodesic

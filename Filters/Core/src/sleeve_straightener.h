@@ -1,0 +1,61 @@
+// Joint minimization of a run of edge-interior path points.
+//
+// Between two fixed path points S and T, a run of path points M_i lies on
+// edges E_1..E_k crossed in order through a strip ("sleeve") of triangles
+// F_0..F_k. Its length sum |M_{i+1} - M_i| is the convex function of
+// Eberly's Sections 2 and 4 (one point per edge, each moving along its
+// edge; the Hessian is tridiagonal and positive definite, Section 4.2). The
+// strip is developable, so the function equals the length of a planar
+// polyline once the strip is unfolded, and its exact minimum over the box
+// t_i in [0, 1] is the shortest path inside the unfolded strip: the funnel
+// algorithm (Lee and Preparata 1984) computes it in O(k). Where the minimum
+// clamps a parameter to 0 or 1, the path passes through a strip vertex; that
+// vertex is returned as a vertex point for the fan test of Sections 3-4.
+//
+// This replaces k independent two-triangle minimizations (Section 2), which
+// converge like Gauss-Seidel iterations, by their common fixed point.
+#pragma once
+
+#include <vector>
+
+#include "geodesic/surface_point.h"
+#include "geodesic/triangle_mesh.h"
+
+namespace geodesic {
+
+class SleeveStraightener {
+ public:
+  explicit SleeveStraightener(const TriangleMesh& mesh) : mesh_(mesh) {}
+
+  // `edges` are the crossed edges in order. On success `out` holds the new
+  // interior points (edge points and vertices, without S and T) and true is
+  // returned; false means the strip is inconsistent (nothing is changed).
+  bool straighten(const SurfacePoint& s, const std::vector<int>& edges, const SurfacePoint& t,
+                  std::vector<SurfacePoint>& out);
+
+ private:
+  struct Point2 {
+    double x, y;
+  };
+  struct Portal {
+    Point2 left, right;          // unfolded end points, left/right of the travel direction
+    int leftVertex, rightVertex;  // mesh vertex ids
+    // Unfolded copies of a vertex: the same vertex met again after the strip
+    // turned around it lies elsewhere in the plane and gets a new instance.
+    int leftInstance, rightInstance;
+  };
+  bool unfold(const SurfacePoint& s, const std::vector<int>& edges, const SurfacePoint& t);
+
+  const TriangleMesh& mesh_;
+  std::vector<int> faces_;
+  std::vector<Portal> portals_;
+  Point2 start_{0, 0}, end_{0, 0};
+  struct Corner {
+    Point2 p;
+    int instance;  // vertex instance, or the ids of S and T
+    int portal;  // index into the funnel's portal list
+  };
+  std::vector<Corner> corners_;
+};
+
+}  // namespace geodesic

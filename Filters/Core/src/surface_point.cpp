@@ -1,0 +1,151 @@
+#include "geodesic/surface_point.h"
+
+#include <algorithm>
+
+namespace geodesic {
+
+Vec3 positionOf(const TriangleMesh& mesh, const SurfacePoint& p) {
+  switch (p.kind) {
+    case SurfacePoint::Kind::Vertex:
+      return mesh.position(p.id);
+    case SurfacePoint::Kind::Edge: {
+      const auto& ev = mesh.edgeVertices(p.id);
+      const double t = p.edgeT();
+      return mesh.position(ev[0]) * (1 - t) + mesh.position(ev[1]) * t;
+    }
+    case SurfacePoint::Kind::Face: {
+      const auto& fv = mesh.faceVertices(p.id);
+      return mesh.position(fv[0]) * p.coords[0] + mesh.position(fv[1]) * p.coords[1] +
+             mesh.position(fv[2]) * p.coords[2];
+    }
+  }
+  return {};
+}
+
+SurfacePoint simplify(const TriangleMesh& mesh, const SurfacePoint& p, double eps) {
+  if (p.kind == SurfacePoint::Kind::Edge) {
+    const auto& ev = mesh.edgeVertices(p.id);
+    if (p.edgeT() <= eps) return SurfacePoint::atVertex(ev[0]);
+    if (p.edgeT() >= 1 - eps) return SurfacePoint::atVertex(ev[1]);
+    return p;
+  }
+  if (p.kind != SurfacePoint::Kind::Face) return p;
+  const auto& fv = mesh.faceVertices(p.id);
+  std::array<double, 3> b = p.coords;
+  for (double& w : b) w = std::max(0.0, w);
+  const double sum = b[0] + b[1] + b[2];
+  for (double& w : b) w /= sum;
+  int nonZero = 0, last = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (b[k] > eps) {
+      ++nonZero;
+      last = k;
+    }
+  }
+  if (nonZero <= 1) return SurfacePoint::atVertex(fv[last]);
+  if (nonZero == 3) return SurfacePoint::inFace(p.id, b[0], b[1], b[2]);
+  // On edge k (from corner k to corner k+1) where the opposite weight is zero.
+  for (int k = 0; k < 3; ++k) {
+    const int opposite = (k + 2) % 3;
+    if (b[opposite] > eps) continue;
+    const int e = mesh.faceEdge(p.id, k);
+    // A point on a cut (non-manifold) edge keeps its face: the edge alone
+    // does not say on which sheet it lies.
+    if (mesh.edgeFaces(e)[1] != TriangleMesh::kNone && mesh.isCutEdge(e)) {
+      return SurfacePoint::inFace(p.id, b[0], b[1], b[2]);
+    }
+    const double towardNext = b[(k + 1) % 3] / (b[k] + b[(k + 1) % 3]);
+    const bool forward = mesh.edgeVertices(e)[0] == fv[k];
+    return SurfacePoint::onEdge(e, forward ? towardNext : 1 - towardNext);
+  }
+  return p;
+}
+
+namespace {
+
+// Faces whose closure holds p, at most two, or the single face of a face point.
+// Vertices are handled by the callers (they have many faces).
+int facesOf(const TriangleMesh& mesh, const SurfacePoint& p, int out[2]) {
+  if (p.kind == SurfacePoint::Kind::Face) {
+    out[0] = p.id;
+    return 1;
+  }
+  const auto& ef = mesh.edgeFaces(p.id);
+  out[0] = ef[0];
+  out[1] = ef[1];
+  return ef[1] == TriangleMesh::kNone ? 1 : 2;
+}
+
+}  // namespace
+
+bool faceContains(const TriangleMesh& mesh, int f, const SurfacePoint& p) {
+  switch (p.kind) {
+    case SurfacePoint::Kind::Vertex:
+      return mesh.cornerOf(f, p.id) >= 0;
+    case SurfacePoint::Kind::Edge:
+      for (int k = 0; k < 3; ++k) {
+        if (mesh.faceEdge(f, k) == p.id) return true;
+      }
+      return false;
+    case SurfacePoint::Kind::Face:
+      return f == p.id;
+  }
+  return false;
+}
+
+bool shareFace(const TriangleMesh& mesh, const SurfacePoint& a, const SurfacePoint& b, int* face) {
+  if (a.kind == SurfacePoint::Kind::Vertex && b.kind == SurfacePoint::Kind::Vertex) {
+    if (a.id == b.id) {
+      if (face) *face = mesh.vertexFace(a.id);
+      return mesh.vertexFace(a.id) != TriangleMesh::kNone;
+    }
+    const int e = mesh.findEdge(a.id, b.id);
+    if (e == TriangleMesh::kNone) return false;
+    if (face) *face = mesh.edgeFaces(e)[0];
+    return true;
+  }
+  const SurfacePoint& p = (a.kind == SurfacePoint::Kind::Vertex) ? b : a;
+  const SurfacePoint& q = (a.kind == SurfacePoint::Kind::Vertex) ? a : b;
+  int faces[2];
+  const int n = facesOf(mesh, p, faces);
+  for (int i = 0; i < n; ++i) {
+    if (faceContains(mesh, faces[i], q)) {
+      if (face) *face = faces[i];
+      return true;
+    }
+  }
+  return false;
+}
+
+std::array<double, 3> barycentricIn(const TriangleMesh& mesh, const SurfacePoint& p, int f) {
+  const auto& fv = mesh.faceVertices(f);
+  std::array<double, 3> b{{0, 0, 0}};
+  switch (p.kind) {
+    case SurfacePoint::Kind::Vertex:
+      b[std::max(0, mesh.cornerOf(f, p.id))] = 1;
+      return b;
+    case SurfacePoint::Kind::Edge: {
+      const auto& ev = mesh.edgeVertices(p.id);
+      const int c0 = mesh.cornerOf(f, ev[0]), c1 = mesh.cornerOf(f, ev[1]);
+      if (c0 >= 0 && c1 >= 0) {
+        b[c0] = 1 - p.edgeT();
+        b[c1] = p.edgeT();
+        return b;
+      }
+      break;
+    }
+    case SurfacePoint::Kind::Face:
+      if (p.id == f) return p.coords;
+      break;
+  }
+  // Not in the closure of f: least-squares barycentric of the position.
+  const Vec3 x = positionOf(mesh, p);
+  const Vec3 a = mesh.position(fv[0]), e1 = mesh.position(fv[1]) - a,
+             e2 = mesh.position(fv[2]) - a, d = x - a;
+  const double d11 = dot(e1, e1), d12 = dot(e1, e2), d22 = dot(e2, e2);
+  const double r1 = dot(d, e1), r2 = dot(d, e2), det = d11 * d22 - d12 * d12;
+  const double u = (d22 * r1 - d12 * r2) / det, v = (d11 * r2 - d12 * r1) / det;
+  return {{1 - u - v, u, v}};
+}
+
+}  // namespace geodesic

@@ -1,0 +1,201 @@
+// Topology construction: O(n) with counting sorts, no hashing.
+#include "geodesic/triangle_mesh.h"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+#include <sstream>
+
+namespace geodesic {
+namespace {
+
+// Union-find over vertices for connected components.
+int findRoot(std::vector<int>& parent, int v) {
+  while (parent[v] != v) {
+    parent[v] = parent[parent[v]];
+    v = parent[v];
+  }
+  return v;
+}
+
+bool isDegenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double longest = std::max({norm2(b - a), norm2(c - b), norm2(a - c)});
+  // Twice the area against the squared longest edge: the sine of the largest
+  // angle's supplement. Below this the triangle has no usable shape.
+  return !(norm(cross(b - a, c - a)) > 1e-12 * longest);
+}
+
+}  // namespace
+
+Status TriangleMesh::build(const std::vector<double>& points,
+                           const std::vector<std::int64_t>& triangles, TriangleMesh& mesh) {
+  mesh = TriangleMesh();
+  if (points.size() % 3 != 0 || triangles.size() % 3 != 0) {
+    return Status::error(StatusCode::InvalidMesh,
+                         "points and triangles must hold 3 values per entry");
+  }
+  const std::int64_t numPoints = static_cast<std::int64_t>(points.size() / 3);
+  const std::int64_t numTriangles = static_cast<std::int64_t>(triangles.size() / 3);
+  if (numPoints > std::numeric_limits<int>::max() / 2 ||
+      numTriangles > std::numeric_limits<int>::max() / 4) {
+    return Status::error(StatusCode::InvalidMesh, "mesh too large for 32-bit indices");
+  }
+  if (numTriangles == 0) {
+    return Status::error(StatusCode::InvalidMesh,
+                         "the mesh has no triangles: a surface with at least one triangle is needed");
+  }
+  mesh.positions_.resize(numPoints);
+  for (std::int64_t i = 0; i < numPoints; ++i) {
+    mesh.positions_[i] = {points[3 * i], points[3 * i + 1], points[3 * i + 2]};
+  }
+
+  // Faces: validate indices and coordinates, drop degenerate ones.
+  mesh.faces_.reserve(numTriangles);
+  mesh.inputTriangle_.reserve(numTriangles);
+  for (std::int64_t t = 0; t < numTriangles; ++t) {
+    std::array<int, 3> f;
+    for (int k = 0; k < 3; ++k) {
+      const std::int64_t v = triangles[3 * t + k];
+      if (v < 0 || v >= numPoints) {
+        std::ostringstream msg;
+        msg << "triangle " << t << " refers to point " << v << ", but the mesh has " << numPoints
+            << " points (valid ids are 0.." << numPoints - 1 << ")";
+        return Status::error(StatusCode::InvalidMesh, msg.str());
+      }
+      if (!isFinite(mesh.positions_[v])) {
+        std::ostringstream msg;
+        msg << "point " << v << " (used by triangle " << t
+            << ") has a NaN or infinite coordinate; clean the mesh first";
+        return Status::error(StatusCode::InvalidMesh, msg.str());
+      }
+      f[k] = static_cast<int>(v);
+    }
+    if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0] ||
+        isDegenerate(mesh.positions_[f[0]], mesh.positions_[f[1]], mesh.positions_[f[2]])) {
+      ++mesh.droppedFaces_;
+      continue;
+    }
+    mesh.faces_.push_back(f);
+    mesh.inputTriangle_.push_back(t);
+  }
+  const int numFaces = static_cast<int>(mesh.faces_.size());
+  if (numFaces == 0) {
+    return Status::error(StatusCode::InvalidMesh,
+                         "every triangle of the mesh is degenerate (zero area)");
+  }
+
+  // Half-edges bucketed by their smaller vertex (counting sort), then matched
+  // by the larger vertex inside each small bucket.
+  const int nv = static_cast<int>(numPoints);
+  std::vector<int> bucketStart(nv + 1, 0);
+  for (const auto& f : mesh.faces_) {
+    for (int k = 0; k < 3; ++k) ++bucketStart[std::min(f[k], f[(k + 1) % 3]) + 1];
+  }
+  std::partial_sum(bucketStart.begin(), bucketStart.end(), bucketStart.begin());
+  std::vector<int> halfEdges(3 * static_cast<std::size_t>(numFaces));
+  {
+    std::vector<int> fill(bucketStart.begin(), bucketStart.end() - 1);
+    for (int f = 0; f < numFaces; ++f) {
+      for (int k = 0; k < 3; ++k) {
+        const auto& fv = mesh.faces_[f];
+        halfEdges[fill[std::min(fv[k], fv[(k + 1) % 3])]++] = 3 * f + k;
+      }
+    }
+  }
+  mesh.faceEdges_.assign(3 * static_cast<std::size_t>(numFaces), kNone);
+  mesh.faceAcross_.assign(3 * static_cast<std::size_t>(numFaces), kNone);
+  auto otherEnd = [&](int he) {
+    const auto& fv = mesh.faces_[he / 3];
+    const int a = fv[he % 3], b = fv[(he % 3 + 1) % 3];
+    return std::max(a, b);
+  };
+  std::vector<int> group;
+  for (int v = 0; v < nv; ++v) {
+    for (int i = bucketStart[v]; i < bucketStart[v + 1]; ++i) {
+      const int he = halfEdges[i];
+      if (mesh.faceEdges_[he] != kNone) continue;
+      const int w = otherEnd(he);
+      group.clear();
+      for (int j = i; j < bucketStart[v + 1]; ++j) {
+        if (mesh.faceEdges_[halfEdges[j]] == kNone && otherEnd(halfEdges[j]) == w) {
+          group.push_back(halfEdges[j]);
+        }
+      }
+      const int e = static_cast<int>(mesh.edgeVertices_.size());
+      mesh.edgeVertices_.push_back({v, w});
+      mesh.edgeFaces_.push_back({group[0] / 3, group.size() > 1 ? group[1] / 3 : kNone});
+      mesh.edgeCut_.push_back(group.size() > 2 ? 1 : 0);
+      for (int h : group) mesh.faceEdges_[h] = e;
+      if (group.size() == 2) {
+        mesh.faceAcross_[group[0]] = group[1] / 3;
+        mesh.faceAcross_[group[1]] = group[0] / 3;
+      } else if (group.size() == 1) {
+        ++mesh.boundaryEdges_;
+      } else {
+        ++mesh.nonManifoldEdges_;
+      }
+    }
+  }
+
+  // Edge graph adjacency (CSR), edge lengths, components.
+  const int ne = mesh.numEdges();
+  mesh.adjacencyOffsets_.assign(nv + 1, 0);
+  for (const auto& ev : mesh.edgeVertices_) {
+    ++mesh.adjacencyOffsets_[ev[0] + 1];
+    ++mesh.adjacencyOffsets_[ev[1] + 1];
+  }
+  std::partial_sum(mesh.adjacencyOffsets_.begin(), mesh.adjacencyOffsets_.end(),
+                   mesh.adjacencyOffsets_.begin());
+  mesh.adjacency_.resize(2 * static_cast<std::size_t>(ne));
+  mesh.adjacencyEdges_.resize(2 * static_cast<std::size_t>(ne));
+  std::vector<int> parent(nv);
+  std::iota(parent.begin(), parent.end(), 0);
+  {
+    std::vector<int> fill(mesh.adjacencyOffsets_.begin(), mesh.adjacencyOffsets_.end() - 1);
+    for (int e = 0; e < ne; ++e) {
+      const int a = mesh.edgeVertices_[e][0], b = mesh.edgeVertices_[e][1];
+      mesh.adjacency_[fill[a]] = b;
+      mesh.adjacencyEdges_[fill[a]++] = e;
+      mesh.adjacency_[fill[b]] = a;
+      mesh.adjacencyEdges_[fill[b]++] = e;
+      mesh.longestEdge_ = std::max(mesh.longestEdge_, distance(mesh.positions_[a], mesh.positions_[b]));
+      const int ra = findRoot(parent, a), rb = findRoot(parent, b);
+      if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+    }
+  }
+  mesh.component_.resize(nv);
+  for (int v = 0; v < nv; ++v) {
+    const int r = findRoot(parent, v);
+    mesh.component_[v] = (r == v) ? mesh.numComponents_++ : mesh.component_[r];
+  }
+  mesh.vertexFace_.assign(nv, kNone);
+  for (int f = numFaces - 1; f >= 0; --f) {
+    for (int v : mesh.faces_[f]) mesh.vertexFace_[v] = f;
+  }
+  return Status::success();
+}
+
+int TriangleMesh::findEdge(int u, int v) const {
+  for (int i = neighborBegin(u); i < neighborEnd(u); ++i) {
+    if (adjacency_[i] == v) return adjacencyEdges_[i];
+  }
+  return kNone;
+}
+
+int TriangleMesh::cornerOf(int f, int v) const {
+  const auto& fv = faces_[f];
+  return fv[0] == v ? 0 : (fv[1] == v ? 1 : (fv[2] == v ? 2 : -1));
+}
+
+std::size_t TriangleMesh::memoryBytes() const {
+  return positions_.capacity() * sizeof(Vec3) + faces_.capacity() * sizeof(faces_[0]) +
+         inputTriangle_.capacity() * sizeof(std::int64_t) +
+         (faceEdges_.capacity() + faceAcross_.capacity()) * sizeof(int) +
+         (edgeVertices_.capacity() + edgeFaces_.capacity()) * sizeof(edgeFaces_[0]) +
+         edgeCut_.capacity() +
+         (adjacencyOffsets_.capacity() + adjacency_.capacity() + adjacencyEdges_.capacity() +
+          vertexFace_.capacity() + component_.capacity()) *
+             sizeof(int);
+}
+
+}  // namespace geodesic

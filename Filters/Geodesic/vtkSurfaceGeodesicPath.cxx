@@ -1,0 +1,572 @@
+#include "vtkSurfaceGeodesicPath.h"
+
+#include "vtkSurfaceGeodesicMesh.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include "geodesic/geodesic_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkSurfaceGeodesicPath);
+
+namespace
+{
+std::string FormatPoint(const double x[3])
+{
+  std::ostringstream s;
+  s << "(" << x[0] << ", " << x[1] << ", " << x[2] << ")";
+  return s.str();
+}
+} // namespace
+
+struct vtkSurfaceGeodesicPath::vtkInternals
+{
+  vtkSmartPointer<vtkIdList> WaypointIds;
+  vtkSmartPointer<vtkPoints> Waypoints;
+
+  // Topology cache, keyed on the input's identity and modification time.
+  // The solver refers to Mesh, so it is destroyed before Mesh is rebuilt.
+  std::unique_ptr<geodesic::GeodesicSolver> Solver;
+  geodesic::TriangleMesh Mesh;
+  std::vector<vtkIdType> TriangleCell; // input cell of each core input triangle
+  const vtkPolyData* Input = nullptr;  // compared, never dereferenced
+  vtkMTimeType InputMTime = 0;
+  std::string BuildError; // why the cached input has no usable topology
+
+  // Rebuilds the topology if the input changed; returns true if it did.
+  bool Update(vtkPolyData* input, std::vector<std::string>& warnings)
+  {
+    if (input == this->Input && input->GetMTime() == this->InputMTime)
+    {
+      return false;
+    }
+    this->Solver.reset();
+    this->Mesh = geodesic::TriangleMesh();
+    this->TriangleCell.clear();
+    this->BuildError.clear();
+    this->Input = input;
+    this->InputMTime = input->GetMTime();
+
+    vtksurfacegeodesics::SurfaceArrays arrays;
+    if (!vtksurfacegeodesics::ConvertSurface(input, arrays, this->BuildError))
+    {
+      return true;
+    }
+    if (arrays.NumberOfVerts + arrays.NumberOfLines > 0)
+    {
+      warnings.push_back("The input's " + std::to_string(arrays.NumberOfVerts) +
+        " vertex and " + std::to_string(arrays.NumberOfLines) +
+        " line cells are ignored: only polygons and triangle strips define the surface.");
+    }
+    if (arrays.SkippedCells > 0)
+    {
+      warnings.push_back(std::to_string(arrays.SkippedCells) +
+        " polygons or strips with fewer than 3 points are ignored.");
+    }
+    if (arrays.FanTriangulated > 0)
+    {
+      warnings.push_back(std::to_string(arrays.FanTriangulated) +
+        " polygons could not be ear-cut (self-intersecting or degenerate) and were split into "
+        "fans; apply Triangulate upstream for control over the triangulation.");
+    }
+    if (arrays.Points.size() / 3 > static_cast<std::size_t>(std::numeric_limits<int>::max()) ||
+      arrays.TriangleCell.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    {
+      this->BuildError = "The input is too large for the geodesic core (more than 2^31 points "
+                         "or triangles): decimate or clip it first.";
+      return true;
+    }
+    geodesic::Status status =
+      geodesic::TriangleMesh::build(arrays.Points, arrays.Triangles, this->Mesh);
+    if (!status.ok())
+    {
+      this->BuildError = "The input surface is not a valid triangle mesh: " + status.message;
+      return true;
+    }
+    if (this->Mesh.numFaces() == 0)
+    {
+      this->BuildError = "All " + std::to_string(arrays.TriangleCell.size()) +
+        " triangles of the input are degenerate (zero area): there is no surface to follow.";
+      return true;
+    }
+    if (this->Mesh.droppedFaces() > 0)
+    {
+      warnings.push_back(std::to_string(this->Mesh.droppedFaces()) +
+        " degenerate triangles (zero area or repeated points) are ignored.");
+    }
+    if (this->Mesh.nonManifoldEdges() > 0)
+    {
+      warnings.push_back(std::to_string(this->Mesh.nonManifoldEdges()) +
+        " non-manifold edges are treated as cuts: the path may run along them, not across.");
+    }
+    this->TriangleCell = std::move(arrays.TriangleCell);
+    this->Solver.reset(new geodesic::GeodesicSolver(this->Mesh));
+    return true;
+  }
+
+  bool AddVertex(vtkIdType id, const char* what, std::vector<geodesic::SurfacePoint>& out,
+    std::string& error) const
+  {
+    if (id < 0 || id >= this->Mesh.numVertices())
+    {
+      error = std::string(what) + " = " + std::to_string(id) +
+        " is not a point id of the input (valid ids: 0 to " +
+        std::to_string(this->Mesh.numVertices() - 1) + "): set a valid id" +
+        (id == -1 ? " (-1 means unset)" : "") + " or give coordinates instead.";
+      return false;
+    }
+    if (this->Mesh.vertexFace(static_cast<int>(id)) == geodesic::TriangleMesh::kNone)
+    {
+      error = std::string(what) + " = " + std::to_string(id) +
+        " is a point that no polygon uses: pick a point of the surface.";
+      return false;
+    }
+    out.push_back(geodesic::SurfacePoint::atVertex(static_cast<int>(id)));
+    return true;
+  }
+
+  bool AddCoordinate(const double x[3], const std::string& what,
+    std::vector<geodesic::SurfacePoint>& out, std::string& error)
+  {
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+    {
+      error = what + " = " + FormatPoint(x) + " is not a finite coordinate: give a real point.";
+      return false;
+    }
+    geodesic::SurfacePoint point;
+    geodesic::Status status =
+      this->Solver->projectToSurface(geodesic::Vec3(x[0], x[1], x[2]), point);
+    if (!status.ok())
+    {
+      error = "Cannot project " + what + " = " + FormatPoint(x) + " to the surface: " +
+        status.message;
+      return false;
+    }
+    out.push_back(point);
+    return true;
+  }
+
+  bool AddPoints(vtkPoints* points, const std::string& what,
+    std::vector<geodesic::SurfacePoint>& out, std::string& error)
+  {
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      points->GetPoint(i, x);
+      if (!this->AddCoordinate(x, what + " point " + std::to_string(i), out, error))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkSurfaceGeodesicPath::vtkSurfaceGeodesicPath()
+  : Internals(new vtkInternals)
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(1);
+}
+
+vtkSurfaceGeodesicPath::~vtkSurfaceGeodesicPath()
+{
+  delete this->Internals;
+}
+
+//------------------------------------------------------------------------------
+void vtkSurfaceGeodesicPath::SetWaypointIds(vtkIdList* ids)
+{
+  if (this->Internals->WaypointIds != ids)
+  {
+    this->Internals->WaypointIds = ids;
+    this->Modified();
+  }
+}
+
+vtkIdList* vtkSurfaceGeodesicPath::GetWaypointIds()
+{
+  return this->Internals->WaypointIds;
+}
+
+void vtkSurfaceGeodesicPath::AddWaypointId(vtkIdType id)
+{
+  if (!this->Internals->WaypointIds)
+  {
+    this->Internals->WaypointIds = vtkSmartPointer<vtkIdList>::New();
+  }
+  this->Internals->WaypointIds->InsertNextId(id);
+  this->Modified();
+}
+
+void vtkSurfaceGeodesicPath::RemoveAllWaypointIds()
+{
+  if (this->Internals->WaypointIds)
+  {
+    this->Internals->WaypointIds = nullptr;
+    this->Modified();
+  }
+}
+
+void vtkSurfaceGeodesicPath::SetWaypoints(vtkPoints* points)
+{
+  if (this->Internals->Waypoints != points)
+  {
+    this->Internals->Waypoints = points;
+    this->Modified();
+  }
+}
+
+vtkPoints* vtkSurfaceGeodesicPath::GetWaypoints()
+{
+  return this->Internals->Waypoints;
+}
+
+void vtkSurfaceGeodesicPath::AddWaypoint(double x, double y, double z)
+{
+  if (!this->Internals->Waypoints)
+  {
+    this->Internals->Waypoints = vtkSmartPointer<vtkPoints>::New();
+    this->Internals->Waypoints->SetDataTypeToDouble();
+  }
+  this->Internals->Waypoints->InsertNextPoint(x, y, z);
+  this->Modified();
+}
+
+void vtkSurfaceGeodesicPath::RemoveAllWaypoints()
+{
+  if (this->Internals->Waypoints)
+  {
+    this->Internals->Waypoints = nullptr;
+    this->Modified();
+  }
+}
+
+void vtkSurfaceGeodesicPath::SetWaypointsConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkSurfaceGeodesicPath::SetWaypointsData(vtkDataObject* data)
+{
+  this->SetInputData(1, data);
+}
+
+vtkMTimeType vtkSurfaceGeodesicPath::GetMTime()
+{
+  vtkMTimeType mtime = this->Superclass::GetMTime();
+  if (this->Internals->WaypointIds)
+  {
+    mtime = std::max(mtime, this->Internals->WaypointIds->GetMTime());
+  }
+  if (this->Internals->Waypoints)
+  {
+    mtime = std::max(mtime, this->Internals->Waypoints->GetMTime());
+  }
+  return mtime;
+}
+
+//------------------------------------------------------------------------------
+int vtkSurfaceGeodesicPath::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    return 1;
+  }
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  return 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->Initialize();
+  this->EndpointSource = 0;
+  // Every error leaves the output empty and returns 1, so that a bad
+  // endpoint does not break the pipeline downstream.
+  auto fail = [&](const std::string& message) {
+    vtkErrorMacro(<< message);
+    output->Initialize();
+    return 1;
+  };
+  if (!input)
+  {
+    return fail("No input surface: connect a vtkPolyData to input port 0.");
+  }
+
+  vtkInternals& internals = *this->Internals;
+  std::vector<std::string> warnings;
+  if (internals.Update(input, warnings))
+  {
+    ++this->TopologyBuildCount;
+    for (const std::string& warning : warnings)
+    {
+      vtkWarningMacro(<< warning);
+    }
+  }
+  if (!internals.BuildError.empty())
+  {
+    return fail(internals.BuildError);
+  }
+  this->UpdateProgress(0.05);
+
+  // Endpoints, in the documented order of precedence.
+  std::vector<geodesic::SurfacePoint> waypoints;
+  std::string error;
+  std::string source;
+  bool ok = true;
+  vtkPointSet* waypointInput = this->GetNumberOfInputConnections(1) > 0
+    ? vtkPointSet::GetData(inputVector[1], 0)
+    : nullptr;
+  if (this->GetNumberOfInputConnections(1) > 0)
+  {
+    this->EndpointSource = 1;
+    source = "the Waypoints input (port 1)";
+    if (!waypointInput || waypointInput->GetNumberOfPoints() == 0)
+    {
+      return fail("The Waypoints input (port 1) has no points: give it at least two, or "
+                  "disconnect it to use the other endpoint settings.");
+    }
+    ok = internals.AddPoints(waypointInput->GetPoints(), "Waypoints input", waypoints, error);
+  }
+  else if (internals.Waypoints && internals.Waypoints->GetNumberOfPoints() > 0)
+  {
+    this->EndpointSource = 2;
+    source = "Waypoints";
+    ok = internals.AddPoints(internals.Waypoints, "Waypoints", waypoints, error);
+  }
+  else if (internals.WaypointIds && internals.WaypointIds->GetNumberOfIds() > 0)
+  {
+    this->EndpointSource = 3;
+    source = "WaypointIds";
+    for (vtkIdType i = 0; ok && i < internals.WaypointIds->GetNumberOfIds(); ++i)
+    {
+      const std::string what = "WaypointIds[" + std::to_string(i) + "]";
+      ok = internals.AddVertex(internals.WaypointIds->GetId(i), what.c_str(), waypoints, error);
+    }
+  }
+  else if (this->UseCoordinates)
+  {
+    this->EndpointSource = 4;
+    source = "StartPoint/EndPoint";
+    ok = internals.AddCoordinate(this->StartPoint, "StartPoint", waypoints, error) &&
+      internals.AddCoordinate(this->EndPoint, "EndPoint", waypoints, error);
+  }
+  else
+  {
+    this->EndpointSource = 5;
+    source = "StartVertex/EndVertex";
+    ok = internals.AddVertex(this->StartVertex, "StartVertex", waypoints, error) &&
+      internals.AddVertex(this->EndVertex, "EndVertex", waypoints, error);
+  }
+  if (!ok)
+  {
+    return fail(error);
+  }
+  if (waypoints.size() < 2)
+  {
+    return fail(source + " gives " + std::to_string(waypoints.size()) +
+      " waypoint; a path needs at least two.");
+  }
+
+  geodesic::GeodesicOptions options;
+  options.maxIterations = this->MaximumIterations;
+  options.lengthTolerance = this->ConvergenceTolerance;
+  options.closedLoop = this->ClosedLoop;
+  options.relax = !this->OutputInitialPath;
+  options.progress = [this](double fraction) {
+    this->UpdateProgress(0.05 + 0.9 * fraction);
+    return !this->GetAbortExecute();
+  };
+  geodesic::GeodesicResult result = internals.Solver->computePath(waypoints, options);
+  if (result.status.code == geodesic::StatusCode::NotConverged)
+  {
+    vtkWarningMacro(<< "The path is not fully relaxed after " << result.iterations
+                    << " iterations: " << result.status.message
+                    << " Raise MaximumIterations or lower ConvergenceTolerance.");
+  }
+  else if (!result.status.ok())
+  {
+    return fail("Cannot compute a path through " + source + ": " + result.status.message);
+  }
+  if (result.points.empty())
+  {
+    return fail("The geodesic core returned an empty path for " + source + ".");
+  }
+
+  // Output: double-precision points along the path, with where each lies.
+  const geodesic::TriangleMesh& mesh = internals.Mesh;
+  const vtkIdType n = static_cast<vtkIdType>(result.points.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkDoubleArray> arcLength;
+  arcLength->SetName("ArcLength");
+  arcLength->SetNumberOfTuples(n);
+  vtkNew<vtkIntArray> elementType;
+  elementType->SetName("ElementType");
+  elementType->SetNumberOfTuples(n);
+  vtkNew<vtkIdTypeArray> elementId;
+  elementId->SetName("ElementId");
+  elementId->SetNumberOfTuples(n);
+  vtkNew<vtkIdTypeArray> elementVertices;
+  elementVertices->SetName("ElementVertices");
+  elementVertices->SetNumberOfComponents(3);
+  elementVertices->SetNumberOfTuples(n);
+  vtkNew<vtkDoubleArray> parametric;
+  parametric->SetName("ParametricCoordinates");
+  parametric->SetNumberOfComponents(3);
+  parametric->SetNumberOfTuples(n);
+
+  double arc = 0.0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const geodesic::PathPoint& p = result.points[i];
+    points->SetPoint(i, p.position.x, p.position.y, p.position.z);
+    if (i > 0)
+    {
+      arc += geodesic::distance(result.points[i - 1].position, p.position);
+    }
+    arcLength->SetValue(i, arc);
+
+    const geodesic::SurfacePoint& where = p.where;
+    vtkIdType vertices[3] = { -1, -1, -1 };
+    double weights[3] = { 0.0, 0.0, 0.0 };
+    vtkIdType id = where.id;
+    int type = 0;
+    if (where.kind == geodesic::SurfacePoint::Kind::Vertex)
+    {
+      vertices[0] = where.id;
+      weights[0] = 1.0;
+    }
+    else if (where.kind == geodesic::SurfacePoint::Kind::Edge)
+    {
+      type = 1;
+      const auto& ev = mesh.edgeVertices(where.id);
+      vertices[0] = ev[0];
+      vertices[1] = ev[1];
+      weights[0] = 1.0 - where.edgeT();
+      weights[1] = where.edgeT();
+      id = internals.TriangleCell[mesh.inputTriangle(mesh.edgeFaces(where.id)[0])];
+    }
+    else
+    {
+      type = 2;
+      const auto& fv = mesh.faceVertices(where.id);
+      for (int k = 0; k < 3; ++k)
+      {
+        vertices[k] = fv[k];
+        weights[k] = where.coords[k];
+      }
+      id = internals.TriangleCell[mesh.inputTriangle(where.id)];
+    }
+    elementType->SetValue(i, type);
+    elementId->SetValue(i, id);
+    elementVertices->SetTypedTuple(i, vertices);
+    parametric->SetTypedTuple(i, weights);
+  }
+
+  // One polyline, or one per leg; consecutive legs share their waypoint.
+  vtkNew<vtkCellArray> lines;
+  std::vector<vtkIdType> starts;
+  if (this->SplitLegs)
+  {
+    for (int s : result.legStarts)
+    {
+      starts.push_back(s);
+    }
+  }
+  if (starts.empty() || starts.front() != 0)
+  {
+    starts.insert(starts.begin(), 0);
+  }
+  for (std::size_t leg = 0; leg < starts.size(); ++leg)
+  {
+    const vtkIdType begin = starts[leg];
+    const vtkIdType end = leg + 1 < starts.size() ? starts[leg + 1] : n - 1;
+    lines->InsertNextCell(end - begin + 1);
+    for (vtkIdType i = begin; i <= end; ++i)
+    {
+      lines->InsertCellPoint(i);
+    }
+  }
+
+  output->SetPoints(points);
+  output->SetLines(lines);
+  vtkPointData* pd = output->GetPointData();
+  pd->AddArray(arcLength);
+  pd->AddArray(elementType);
+  pd->AddArray(elementId);
+  pd->AddArray(elementVertices);
+  pd->AddArray(parametric);
+  pd->SetActiveScalars("ArcLength");
+
+  auto addField = [output](vtkDataArray* array, const char* name, double value) {
+    array->SetName(name);
+    array->SetNumberOfTuples(1);
+    array->SetTuple1(0, value);
+    output->GetFieldData()->AddArray(array);
+  };
+  addField(vtkNew<vtkDoubleArray>(), "GeodesicLength", result.length);
+  addField(vtkNew<vtkDoubleArray>(), "InitialPathLength", result.initialLength);
+  addField(vtkNew<vtkIntArray>(), "Iterations", result.iterations);
+  addField(vtkNew<vtkIntArray>(), "LocallyShortest", result.locallyShortest ? 1 : 0);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkSurfaceGeodesicPath::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "StartVertex: " << this->StartVertex << "\n";
+  os << indent << "EndVertex: " << this->EndVertex << "\n";
+  os << indent << "WaypointIds: "
+     << (this->Internals->WaypointIds ? this->Internals->WaypointIds->GetNumberOfIds() : 0)
+     << " ids\n";
+  os << indent << "StartPoint: " << FormatPoint(this->StartPoint) << "\n";
+  os << indent << "EndPoint: " << FormatPoint(this->EndPoint) << "\n";
+  os << indent << "UseCoordinates: " << this->UseCoordinates << "\n";
+  os << indent << "Waypoints: "
+     << (this->Internals->Waypoints ? this->Internals->Waypoints->GetNumberOfPoints() : 0)
+     << " points\n";
+  os << indent << "ClosedLoop: " << this->ClosedLoop << "\n";
+  os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
+  os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
+  os << indent << "OutputInitialPath: " << this->OutputInitialPath << "\n";
+  os << indent << "SplitLegs: " << this->SplitLegs << "\n";
+  os << indent << "TopologyBuildCount: " << this->TopologyBuildCount << "\n";
+  os << indent << "EndpointSource: " << this->EndpointSource << "\n";
+}

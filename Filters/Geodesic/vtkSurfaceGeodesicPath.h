@@ -1,0 +1,218 @@
+/**
+ * @class   vtkSurfaceGeodesicPath
+ * @brief   Exact locally-shortest geodesic path on a triangulated surface.
+ *
+ * Computes the shortest path over the surface of input port 0 (a vtkPolyData)
+ * through an ordered list of waypoints, with the method of David Eberly,
+ * "Geodesics on Triangle Meshes" (Geometric Tools, 2008): the shortest edge
+ * path is relaxed across faces until no path vertex can be bypassed, so the
+ * path runs through face interiors and crosses edges, not only along them.
+ * (The name avoids a clash with VTK's own vtkGeodesicPath, an edge-path
+ * filter.)
+ *
+ * Input port 0: polygons and triangle strips define the surface; polygons
+ * with more than three points are triangulated on the fly. Vertex and line
+ * cells are ignored (with a warning). An input without polygons or strips is
+ * an error.
+ *
+ * Endpoints. The first of these that is set wins:
+ *  1. input port 1 (optional, any vtkPointSet, e.g. a line, a spline or a
+ *     selection): its points, in order, are the waypoints;
+ *  2. SetWaypoints()/AddWaypoint(): an ordered list of coordinates;
+ *  3. SetWaypointIds()/AddWaypointId(): an ordered list of point ids;
+ *  4. StartPoint and EndPoint, if UseCoordinates is on;
+ *  5. StartVertex and EndVertex (point ids).
+ * Coordinates (1, 2, 4) are projected to the closest point of the surface
+ * (on a face or an edge; they are not snapped to the nearest vertex). At
+ * least two waypoints are needed.
+ *
+ * Output: one vtkPolyLine (one per leg with SplitLegs), double-precision
+ * points, and
+ *  - point data `ArcLength` (distance along the path from its start),
+ *    `ElementType` (0 vertex, 1 edge, 2 face: the mesh element the point lies
+ *    in), `ElementId` (the point id of a vertex, or the input cell id of the
+ *    face or of a face containing the edge), `ElementVertices` (3 point ids
+ *    of that vertex, edge or triangle, -1 when unused) and
+ *    `ParametricCoordinates` (the weights of `ElementVertices`: the point is
+ *    sum_i w_i x(ElementVertices_i));
+ *  - field data `GeodesicLength`, `InitialPathLength` (the initial shortest
+ *    edge path), `Iterations` (relaxation passes) and `LocallyShortest` (1
+ *    when every interior path vertex passed the locally-shortest test).
+ *
+ * The mesh topology is built once and reused while only the endpoints or the
+ * options change; a new input modification time rebuilds it
+ * (GetTopologyBuildCount() counts the builds).
+ *
+ * On bad input (no surface, an id out of range, a non-finite coordinate,
+ * waypoints on different connected components, ...) the filter reports the
+ * problem with vtkErrorMacro and produces an empty but valid output; the
+ * pipeline keeps running.
+ */
+#ifndef vtkSurfaceGeodesicPath_h
+#define vtkSurfaceGeodesicPath_h
+
+#include "SurfaceGeodesicsFiltersModule.h"  // for the export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class vtkIdList;
+class vtkPoints;
+class vtkPolyData;
+
+class SURFACEGEODESICSFILTERS_EXPORT vtkSurfaceGeodesicPath : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkSurfaceGeodesicPath* New();
+  vtkTypeMacro(vtkSurfaceGeodesicPath, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Start and end point ids (lowest precedence). Default -1: unset.
+   */
+  vtkSetMacro(StartVertex, vtkIdType);
+  vtkGetMacro(StartVertex, vtkIdType);
+  vtkSetMacro(EndVertex, vtkIdType);
+  vtkGetMacro(EndVertex, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * Ordered waypoint ids; used when it holds at least one id and neither
+   * input port 1 nor Waypoints is set. Changes to the list are seen by the
+   * filter (its MTime counts).
+   */
+  void SetWaypointIds(vtkIdList* ids);
+  vtkIdList* GetWaypointIds();
+  void AddWaypointId(vtkIdType id);
+  void RemoveAllWaypointIds();
+  ///@}
+
+  ///@{
+  /**
+   * Start and end coordinates, projected to the surface; used instead of
+   * StartVertex/EndVertex when UseCoordinates is on (default off).
+   */
+  vtkSetVector3Macro(StartPoint, double);
+  vtkGetVector3Macro(StartPoint, double);
+  vtkSetVector3Macro(EndPoint, double);
+  vtkGetVector3Macro(EndPoint, double);
+  vtkSetMacro(UseCoordinates, bool);
+  vtkGetMacro(UseCoordinates, bool);
+  vtkBooleanMacro(UseCoordinates, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Ordered waypoint coordinates, projected to the surface; used when it
+   * holds at least one point and input port 1 is not connected.
+   */
+  void SetWaypoints(vtkPoints* points);
+  vtkPoints* GetWaypoints();
+  void AddWaypoint(double x, double y, double z);
+  void RemoveAllWaypoints();
+  ///@}
+
+  ///@{
+  /**
+   * Optional input port 1: a vtkPointSet whose points are the waypoints
+   * (highest precedence).
+   */
+  void SetWaypointsConnection(vtkAlgorithmOutput* output);
+  void SetWaypointsData(vtkDataObject* data);
+  ///@}
+
+  ///@{
+  /**
+   * Close the path: after the last waypoint, return to the first. Default off.
+   */
+  vtkSetMacro(ClosedLoop, bool);
+  vtkGetMacro(ClosedLoop, bool);
+  vtkBooleanMacro(ClosedLoop, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Cap on the relaxation passes (each visits every path point). Default 10000.
+   */
+  vtkSetClampMacro(MaximumIterations, int, 0, VTK_INT_MAX);
+  vtkGetMacro(MaximumIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Stop when a pass shortens the path by less than this fraction of its
+   * length. Default 0: relax until no path vertex can be bypassed.
+   */
+  vtkSetClampMacro(ConvergenceTolerance, double, 0.0, 1.0);
+  vtkGetMacro(ConvergenceTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Output the initial shortest edge path instead of the geodesic (for
+   * comparison). Default off.
+   */
+  vtkSetMacro(OutputInitialPath, bool);
+  vtkGetMacro(OutputInitialPath, bool);
+  vtkBooleanMacro(OutputInitialPath, bool);
+  ///@}
+
+  ///@{
+  /**
+   * One polyline cell per leg (between consecutive waypoints) instead of a
+   * single cell for the whole path. Default off.
+   */
+  vtkSetMacro(SplitLegs, bool);
+  vtkGetMacro(SplitLegs, bool);
+  vtkBooleanMacro(SplitLegs, bool);
+  ///@}
+
+  /**
+   * How many times the mesh topology was built (it is rebuilt only when the
+   * input's modification time changes).
+   */
+  vtkGetMacro(TopologyBuildCount, int);
+
+  /**
+   * Where the last run took its waypoints from: 1 input port 1, 2 Waypoints,
+   * 3 WaypointIds, 4 StartPoint/EndPoint, 5 StartVertex/EndVertex, 0 none
+   * (error before the endpoints were read).
+   */
+  vtkGetMacro(EndpointSource, int);
+
+  /**
+   * Includes the modification times of the waypoint lists.
+   */
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkSurfaceGeodesicPath();
+  ~vtkSurfaceGeodesicPath() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  vtkIdType StartVertex = -1;
+  vtkIdType EndVertex = -1;
+  double StartPoint[3] = { 0.0, 0.0, 0.0 };
+  double EndPoint[3] = { 0.0, 0.0, 0.0 };
+  bool UseCoordinates = false;
+  bool ClosedLoop = false;
+  int MaximumIterations = 10000;
+  double ConvergenceTolerance = 0.0;
+  bool OutputInitialPath = false;
+  bool SplitLegs = false;
+  int TopologyBuildCount = 0;
+  int EndpointSource = 0;
+
+private:
+  vtkSurfaceGeodesicPath(const vtkSurfaceGeodesicPath&) = delete;
+  void operator=(const vtkSurfaceGeodesicPath&) = delete;
+
+  // Core mesh, solver and waypoint lists; keeps core types out of this header.
+  struct vtkInternals;
+  vtkInternals* Internals;
+};
+
+#endif

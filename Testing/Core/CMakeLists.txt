@@ -1,0 +1,15 @@
+# GoogleTest suite of the VTK-free core.
+add_executable(geodesic_core_tests
+  test_closest_point.cpp
+  test_developable.cpp
+  test_fan_minimizer.cpp
+  test_real_meshes.cpp
+  test_seed_examples.cpp
+  test_solver.cpp
+  test_triangle_mesh.cpp
+  test_meshes.cpp
+)
+target_link_libraries(geodesic_core_tests PRIVATE SurfaceGeodesics::Core GTest::gtest GTest::gtest_main)
+target_compile_definitions(geodesic_core_tests PRIVATE
+  GEODESIC_SHARED_DATA_DIR="${SURFACEGEODESICS_SHARED_DATA_DIR}")
+gtest_discover_tests(geodesic_core_tests DISCOVERY_TIMEOUT 60)
