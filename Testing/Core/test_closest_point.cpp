@@ -75,14 +75,17 @@ TEST(ClosestPointOnTriangle, KnownRegions) {
 TEST(ClosestPointOnTriangle, MatchesDenseSampling) {
   Random rng(7);
   const int kSamples = 300;
-  for (int trial = 0; trial < 150; ++trial) {
+  for (int trial = 0; trial < 200; ++trial) {
     const Vec3 a = randomPoint(rng, -1, 1), b = randomPoint(rng, -1, 1);
     Vec3 c = randomPoint(rng, -1, 1);
     const Vec3 side = cross(b - a, c - a);
     const Vec3 up = side / norm(side);
     const Vec3 off = cross(up, b - a);  // in-plane, perpendicular to ab
-    if (trial % 3 == 1) c = a + (b - a) * rng.uniform(0.3, 0.7) + off * 0.05;  // obtuse at c
-    if (trial % 3 == 2) c = a + (b - a) * rng.uniform(-0.5, 1.5) + off * 1e-9;  // sliver
+    // Generic, obtuse at c, and slivers (where plain region tests break down).
+    const double along = rng.uniform(-0.5, 1.5);
+    if (trial % 4 == 1) c = a + (b - a) * rng.uniform(0.3, 0.7) + off * 0.05;
+    if (trial % 4 == 2) c = a + (b - a) * along + off * 1e-9;
+    if (trial % 4 == 3) c = a + (b - a) * along + off * 1e-14;
     const double longest = std::max({distance(a, b), distance(b, c), distance(c, a)});
     for (int q = 0; q < 4; ++q) {
       const Vec3 p = (a + b + c) / 3 + randomPoint(rng, -1.5, 1.5) + up * rng.uniform(-1, 1);
@@ -94,6 +97,20 @@ TEST(ClosestPointOnTriangle, MatchesDenseSampling) {
       EXPECT_LE(d, sampled + 1e-12);
       EXPECT_GE(d, sampled - longest / kSamples);
     }
+  }
+}
+
+TEST(ClosestPointOnTriangle, SliversSatisfyOptimality) {
+  // Heights down to 1e-16 of the edge: plain region tests pick a wrong region
+  // for about 1% of these queries.
+  Random rng(9);
+  for (int trial = 0; trial < 30000; ++trial) {
+    const Vec3 a = randomPoint(rng, -1, 1), b = randomPoint(rng, -1, 1);
+    const Vec3 off = cross(randomPoint(rng, -1, 1), b - a);
+    const double height = std::pow(10.0, -12 - 2 * (trial % 3));
+    const Vec3 c = a + (b - a) * rng.uniform(-0.5, 1.5) + off * height;
+    const Vec3 p = randomPoint(rng, -2, 2);
+    expectClosest(p, a, b, c, closestPointOnTriangle(p, a, b, c));
   }
 }
 
@@ -151,7 +168,9 @@ void expectLocatorMatchesBruteForce(const MeshArrays& arrays, double lo, double 
                                 mesh.position(v[2]));
     EXPECT_NEAR(distance(x, onFace), d, 1e-15);
     EXPECT_NEAR(d, bruteForce(mesh, x), 1e-12) << "query " << q;
-    if (q % 4 == 0) EXPECT_LT(d, 1e-15);
+    if (q % 4 == 0) {
+      EXPECT_LT(d, 1e-15);
+    }
   }
 }
 

@@ -117,9 +117,11 @@ struct ClosestPointLocator::Node {
   int count;
 };
 
+// Only the split key is needed while partitioning: a small item keeps the
+// O(n log n) part (selection at every level) cache friendly. Single precision
+// is enough to choose a split; the node boxes themselves are exact.
 struct ClosestPointLocator::BuildItem {
-  double lo[3];
-  double hi[3];
+  float centre[3];
   int face;
 };
 
@@ -133,8 +135,9 @@ ClosestPointLocator::ClosestPointLocator(const TriangleMesh& mesh) : mesh_(mesh)
     BuildItem& item = items[f];
     item.face = f;
     for (int k = 0; k < 3; ++k) {
-      item.lo[k] = std::min({p[0][k], p[1][k], p[2][k]});
-      item.hi[k] = std::max({p[0][k], p[1][k], p[2][k]});
+      const double lo = std::min({p[0][k], p[1][k], p[2][k]});
+      const double hi = std::max({p[0][k], p[1][k], p[2][k]});
+      item.centre[k] = static_cast<float>(0.5 * lo + 0.5 * hi);
     }
   }
   // Median splits give leaves of at least two faces, so fewer than n nodes;
@@ -150,40 +153,53 @@ int ClosestPointLocator::buildNode(std::vector<BuildItem>& items, int begin, int
   const int index = static_cast<int>(nodes_.size());
   nodes_.emplace_back();
   Node node;
-  double clo[3], chi[3];  // bounds of the box centres (times two)
   for (int k = 0; k < 3; ++k) {
-    node.lo[k] = clo[k] = std::numeric_limits<double>::infinity();
-    node.hi[k] = chi[k] = -std::numeric_limits<double>::infinity();
-  }
-  for (int i = begin; i < end; ++i) {
-    const BuildItem& item = items[i];
-    for (int k = 0; k < 3; ++k) {
-      node.lo[k] = std::min(node.lo[k], item.lo[k]);
-      node.hi[k] = std::max(node.hi[k], item.hi[k]);
-      const double centre = item.lo[k] + item.hi[k];
-      clo[k] = std::min(clo[k], centre);
-      chi[k] = std::max(chi[k], centre);
-    }
+    node.lo[k] = std::numeric_limits<double>::infinity();
+    node.hi[k] = -std::numeric_limits<double>::infinity();
   }
   if (end - begin <= kLeafSize) {
     node.start = static_cast<int>(faceOrder_.size());
     node.count = end - begin;
-    for (int i = begin; i < end; ++i) faceOrder_.push_back(items[i].face);
+    for (int i = begin; i < end; ++i) {
+      const int f = items[i].face;
+      faceOrder_.push_back(f);
+      for (int v : mesh_.faceVertices(f)) {
+        const Vec3& p = mesh_.position(v);
+        for (int k = 0; k < 3; ++k) {
+          node.lo[k] = std::min(node.lo[k], p[k]);
+          node.hi[k] = std::max(node.hi[k], p[k]);
+        }
+      }
+    }
     nodes_[index] = node;
     return index;
   }
-  // Splitting the centres (not the boxes) on their longest axis keeps large
-  // faces from forcing a poor axis; the median keeps the tree balanced.
+  // Split the centres (not the boxes) on their longest axis, so that large
+  // faces do not force a poor axis; the median keeps the tree balanced.
+  float clo[3], chi[3];
+  for (int k = 0; k < 3; ++k) clo[k] = chi[k] = items[begin].centre[k];
+  for (int i = begin + 1; i < end; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      clo[k] = std::min(clo[k], items[i].centre[k]);
+      chi[k] = std::max(chi[k], items[i].centre[k]);
+    }
+  }
   int axis = 0;
   for (int k = 1; k < 3; ++k)
     if (chi[k] - clo[k] > chi[axis] - clo[axis]) axis = k;
   const int mid = begin + (end - begin) / 2;
   std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
                    [axis](const BuildItem& u, const BuildItem& v) {
-                     return u.lo[axis] + u.hi[axis] < v.lo[axis] + v.hi[axis];
+                     return u.centre[axis] < v.centre[axis];
                    });
-  buildNode(items, begin, mid);  // becomes node index + 1
-  node.start = buildNode(items, mid, end);
+  const int left = buildNode(items, begin, mid);  // == index + 1
+  const int right = buildNode(items, mid, end);
+  // Boxes are merged bottom-up: each face's corners are read once in total.
+  for (int k = 0; k < 3; ++k) {
+    node.lo[k] = std::min(nodes_[left].lo[k], nodes_[right].lo[k]);
+    node.hi[k] = std::max(nodes_[left].hi[k], nodes_[right].hi[k]);
+  }
+  node.start = right;
   node.count = 0;
   nodes_[index] = node;
   return index;

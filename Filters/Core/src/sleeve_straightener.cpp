@@ -86,10 +86,11 @@ bool SleeveStraightener::unfold(const SurfacePoint& s, const std::vector<int>& e
     const double ux = (pv.x - pu.x) / d, uy = (pv.y - pu.y) / d;
     const double along = dot(W - U, V - U) / d;
     const double across = std::sqrt(std::max(0.0, norm2(W - U) - along * along));
-    const double behind = (pu.x - pos[jw].x) * uy - (pu.y - pos[jw].y) * ux;  // side of jw
+    // Side of the corner behind, relative to the directed line u -> v.
+    const double behind = ux * (pos[jw].y - pu.y) - uy * (pos[jw].x - pu.x);
+    // (uy, -ux) is the right-hand normal: go to the side opposite the corner behind.
     const double side = behind >= 0 ? 1.0 : -1.0;
-    // Normal (uy, -ux) points to the side where `behind` is positive; go opposite.
-    const Point2 pw = {pu.x + along * ux - side * across * uy, pu.y + along * uy + side * across * ux};
+    const Point2 pw = {pu.x + along * ux + side * across * uy, pu.y + along * uy - side * across * ux};
     const double turn = (pv.x - pu.x) * (pw.y - pu.y) - (pv.y - pu.y) * (pw.x - pu.x);
     Portal& portal = portals_[i];
     if (turn > 0) {

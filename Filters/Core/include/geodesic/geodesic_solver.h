@@ -28,6 +28,14 @@
 
 namespace geodesic {
 
+inline FanOptions relaxationFanOptions() {
+  FanOptions o;
+  o.bisectionIterations = 40;
+  o.maxCoordinateSweeps = 24;
+  o.gradientEpsilon = 1e-9;
+  return o;
+}
+
 struct GeodesicOptions {
   // Relaxation passes at most (each pass visits every path point).
   int maxIterations = 10000;
@@ -38,7 +46,10 @@ struct GeodesicOptions {
   bool closedLoop = false;
   // false: return the initial shortest edge path without relaxation.
   bool relax = true;
-  FanOptions fan;
+  // The fan minimization at a path vertex only has to find the side and the
+  // fan vertices the path passes; the run straightening that follows places
+  // the points exactly. So a few coordinate sweeps suffice here.
+  FanOptions fan = relaxationFanOptions();
   // Called with a fraction in [0, 1] during long work; return false to cancel.
   std::function<bool(double)> progress;
 };

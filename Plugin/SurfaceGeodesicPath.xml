@@ -1,0 +1,216 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="SurfaceGeodesicPath"
+                 class="vtkSurfaceGeodesicPath"
+                 label="Surface Geodesic Path">
+      <Documentation
+        short_help="Shortest path over a surface between picked points."
+        long_help="Computes the exact locally-shortest geodesic path over a triangulated surface through two or more points.">
+        Computes the shortest path over the surface of the input through an
+        ordered list of points, with the method of David Eberly, "Geodesics on
+        Triangle Meshes" (2008): the shortest path along mesh edges is relaxed
+        across the faces until no point on it can be bypassed, so the result
+        runs straight through faces instead of zig-zagging along edges.
+        The endpoints are, in order of precedence: the points of the optional
+        Waypoints input; else the Waypoint Ids, if any are given; else the
+        Start Point and End Point, when Use Coordinates is on (place them with
+        the handles; press P to put the active handle on the surface under the
+        mouse); else the Start Vertex and End Vertex. Coordinates are projected to the closest point
+        of the surface. Polygons and triangle strips form the surface (other
+        polygons are triangulated on the fly); vertex and line cells are
+        ignored. The output is one polyline with the point arrays ArcLength,
+        ElementType (0 vertex, 1 edge, 2 face), ElementId, ElementVertices and
+        ParametricCoordinates, and the field data GeodesicLength,
+        InitialPathLength, Iterations and LocallyShortest. The mesh topology
+        is built once per input, so moving an endpoint only re-runs the path
+        query.
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          The surface: a polygonal mesh (apply Extract Surface to other
+          datasets first). Its polygons and triangle strips define the surface.
+        </Documentation>
+      </InputProperty>
+
+      <InputProperty name="Waypoints" command="SetInputConnection" port_index="1"
+                     null_on_empty="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Documentation>
+          Optional. Any point set (a Line, a Poly Line Source, a Spline, an
+          extracted selection, ...) whose points, in order, are the waypoints
+          of the path. When set, it takes precedence over every other endpoint
+          setting.
+        </Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
+      </InputProperty>
+
+      <IntVectorProperty name="UseCoordinates" command="SetUseCoordinates"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          When on, the path runs from Start Point to End Point (coordinates,
+          projected to the surface); when off, from Start Vertex to End Vertex
+          (point ids). Waypoint Ids and the Waypoints input, when given, take
+          precedence over both.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="StartPoint" command="SetStartPoint"
+                            number_of_elements="3" default_values="0 0 0">
+        <BoundsDomain name="range" mode="normal" default_mode="min">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>
+          Start of the path. It is projected to the closest point of the
+          surface (on a face or an edge, not snapped to a vertex). The default,
+          the lower corner of the input's bounds, and the End Point default,
+          the upper corner, give two far-apart surface points on any input.
+        </Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Start Point" panel_widget="InteractiveHandle">
+        <Property function="WorldPosition" name="StartPoint" />
+        <Property function="Input" name="Input" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="UseCoordinates" value="1" />
+        </Hints>
+      </PropertyGroup>
+
+      <DoubleVectorProperty name="EndPoint" command="SetEndPoint"
+                            number_of_elements="3" default_values="1 1 1">
+        <BoundsDomain name="range" mode="normal" default_mode="max">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>
+          End of the path, projected to the closest point of the surface
+          (default: the upper corner of the input's bounds).
+        </Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="End Point" panel_widget="InteractiveHandle">
+        <Property function="WorldPosition" name="EndPoint" />
+        <Property function="Input" name="Input" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="UseCoordinates" value="1" />
+        </Hints>
+      </PropertyGroup>
+
+      <IdTypeVectorProperty name="StartVertex" command="SetStartVertex"
+                            number_of_elements="1" default_values="0">
+        <Documentation>
+          Point id where the path starts, used when Use Coordinates is off and
+          no Waypoint Ids are given.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="UseCoordinates" value="0" />
+        </Hints>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="EndVertex" command="SetEndVertex"
+                            number_of_elements="1" default_values="1">
+        <Documentation>
+          Point id where the path ends, used when Use Coordinates is off and
+          no Waypoint Ids are given.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="UseCoordinates" value="0" />
+        </Hints>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="WaypointIds" command="AddWaypointId"
+                            clean_command="RemoveAllWaypointIds" repeat_command="1"
+                            number_of_elements_per_command="1" number_of_elements="0"
+                            panel_visibility="advanced">
+        <Documentation>
+          Ordered point ids the path passes through (at least two). When given,
+          they replace the Start/End Point and the Start/End Vertex settings;
+          the Waypoints input, when connected, replaces them.
+        </Documentation>
+      </IdTypeVectorProperty>
+
+      <IntVectorProperty name="ClosedLoop" command="SetClosedLoop"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Close the path: after the last waypoint, return to the first.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="OutputInitialPath" command="SetOutputInitialPath"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Output the initial shortest path along mesh edges instead of the
+          geodesic, for comparison.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SplitLegs" command="SetSplitLegs"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Output one polyline cell per leg (between consecutive waypoints)
+          instead of a single polyline.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations"
+                         number_of_elements="1" default_values="10000"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>
+          Cap on the relaxation passes (each pass visits every point of the
+          path). When it is reached, the path is output with a warning.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ConvergenceTolerance" command="SetConvergenceTolerance"
+                            number_of_elements="1" default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Stop relaxing when a pass shortens the path by less than this
+          fraction of its length. 0 (the default) relaxes until no point of
+          the path can be bypassed, which gives the locally shortest path.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <PropertyGroup label="Endpoints">
+        <Property name="UseCoordinates" />
+        <Property name="StartVertex" />
+        <Property name="EndVertex" />
+        <Property name="WaypointIds" />
+      </PropertyGroup>
+      <PropertyGroup label="Options">
+        <Property name="ClosedLoop" />
+        <Property name="OutputInitialPath" />
+        <Property name="SplitLegs" />
+        <Property name="MaximumIterations" />
+        <Property name="ConvergenceTolerance" />
+      </PropertyGroup>
+
+      <Hints>
+        <!-- Keep the surface visible under the path. -->
+        <Visibility replace_input="0" />
+        <ShowInMenu category="Geodesics" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,97 @@
+// Topology construction: counts, boundaries, cuts at non-manifold edges, and
+// the errors that name the offending element.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "geodesic/triangle_mesh.h"
+#include "test_meshes.h"
+
+namespace geodesic {
+namespace {
+
+using testing::MeshArrays;
+
+TEST(TriangleMesh, ClosedCubeHasNoBoundary) {
+  const MeshArrays cube = testing::unitCube(3);
+  TriangleMesh mesh;
+  ASSERT_TRUE(TriangleMesh::build(cube.points, cube.triangles, mesh).ok());
+  EXPECT_EQ(mesh.numFaces(), 12 * 9);
+  EXPECT_EQ(mesh.numEdges(), 3 * mesh.numFaces() / 2);
+  EXPECT_EQ(mesh.boundaryEdges(), 0);
+  EXPECT_EQ(mesh.nonManifoldEdges(), 0);
+  EXPECT_EQ(mesh.numComponents(), 1);
+  for (int f = 0; f < mesh.numFaces(); ++f) {
+    for (int k = 0; k < 3; ++k) EXPECT_NE(mesh.faceAcross(f, k), TriangleMesh::kNone);
+  }
+  // Euler characteristic of a sphere.
+  EXPECT_EQ(mesh.numVertices() - mesh.numEdges() + mesh.numFaces(), 2);
+}
+
+TEST(TriangleMesh, PlaneBoundaryAndAdjacency) {
+  const MeshArrays plane = testing::planeWithRandomInteriorVertices(5, 1);
+  TriangleMesh mesh;
+  ASSERT_TRUE(TriangleMesh::build(plane.points, plane.triangles, mesh).ok());
+  EXPECT_EQ(mesh.boundaryEdges(), 20);
+  for (int e = 0; e < mesh.numEdges(); ++e) {
+    const auto& ev = mesh.edgeVertices(e);
+    EXPECT_EQ(mesh.findEdge(ev[0], ev[1]), e);
+    EXPECT_EQ(mesh.findEdge(ev[1], ev[0]), e);
+  }
+}
+
+TEST(TriangleMesh, NonManifoldEdgeIsACut) {
+  // Three triangles on the edge (0, 1).
+  const std::vector<double> points = {0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, -1, 0, 0.5, 0, 1};
+  const std::vector<std::int64_t> triangles = {0, 1, 2, 1, 0, 3, 0, 1, 4};
+  TriangleMesh mesh;
+  ASSERT_TRUE(TriangleMesh::build(points, triangles, mesh).ok());
+  EXPECT_EQ(mesh.nonManifoldEdges(), 1);
+  const int e = mesh.findEdge(0, 1);
+  ASSERT_NE(e, TriangleMesh::kNone);
+  EXPECT_TRUE(mesh.isCutEdge(e));
+  for (int f = 0; f < 3; ++f) EXPECT_EQ(mesh.faceAcross(f, 0), TriangleMesh::kNone);
+}
+
+TEST(TriangleMesh, DegenerateFacesAreDroppedAndUnreferencedPointsKept) {
+  const std::vector<double> points = {0, 0, 0, 1, 0, 0, 0, 1, 0, 2, 0, 0, 5, 5, 5};
+  // Face 1 is collinear (zero area), face 2 repeats a vertex; point 4 is unused.
+  const std::vector<std::int64_t> triangles = {0, 1, 2, 0, 1, 3, 1, 1, 2};
+  TriangleMesh mesh;
+  ASSERT_TRUE(TriangleMesh::build(points, triangles, mesh).ok());
+  EXPECT_EQ(mesh.numFaces(), 1);
+  EXPECT_EQ(mesh.droppedFaces(), 2);
+  EXPECT_EQ(mesh.inputTriangle(0), 0);
+  EXPECT_EQ(mesh.numVertices(), 5);
+  EXPECT_EQ(mesh.vertexFace(4), TriangleMesh::kNone);
+  EXPECT_NE(mesh.component(4), mesh.component(0));
+}
+
+TEST(TriangleMesh, ErrorsNameTheElement) {
+  TriangleMesh mesh;
+  Status s = TriangleMesh::build({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 7}, mesh);
+  EXPECT_EQ(s.code, StatusCode::InvalidMesh);
+  EXPECT_NE(s.message.find("triangle 0 refers to point 7"), std::string::npos) << s.message;
+  s = TriangleMesh::build({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, -1}, mesh);
+  EXPECT_NE(s.message.find("point -1"), std::string::npos) << s.message;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s = TriangleMesh::build({0, 0, 0, 1, nan, 0, 0, 1, 0}, {0, 1, 2}, mesh);
+  EXPECT_NE(s.message.find("point 1"), std::string::npos) << s.message;
+  EXPECT_NE(s.message.find("NaN"), std::string::npos) << s.message;
+  s = TriangleMesh::build({0, 0, 0}, {}, mesh);
+  EXPECT_NE(s.message.find("no triangles"), std::string::npos) << s.message;
+  s = TriangleMesh::build({0, 0, 0, 1, 0, 0, 2, 0, 0}, {0, 1, 2}, mesh);
+  EXPECT_NE(s.message.find("degenerate"), std::string::npos) << s.message;
+}
+
+TEST(TriangleMesh, MemoryPerTriangleIsBounded) {
+  const MeshArrays sphere = testing::icosphere(5);
+  TriangleMesh mesh;
+  ASSERT_TRUE(TriangleMesh::build(sphere.points, sphere.triangles, mesh).ok());
+  const double perTriangle = double(mesh.memoryBytes()) / mesh.numFaces();
+  EXPECT_LT(perTriangle, 300.0);
+}
+
+}  // namespace
+}  // namespace geodesic
