@@ -65,6 +65,7 @@ vtkSmartPointer<vtkPolyData> WriteAndRead(vtkPolyData* data, const std::string& 
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetInputData(data);
   writer->SetFileName(path.c_str());
+  writer->SetDataModeToBinary(); // see WriterForReadBack in the header
   EXPECT_EQ(writer->Write(), 1) << path;
   vtkNew<vtkXMLPolyDataReader> reader;
   reader->SetFileName(path.c_str());
@@ -78,6 +79,7 @@ vtkSmartPointer<vtkPolyData> RunToFile(vtkAlgorithm* algorithm, const std::strin
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetInputConnection(algorithm->GetOutputPort());
   writer->SetFileName(path.c_str());
+  writer->SetDataModeToBinary(); // see WriterForReadBack in the header
   EXPECT_EQ(writer->Write(), 1) << path;
   vtkNew<vtkXMLPolyDataReader> reader;
   reader->SetFileName(path.c_str());

@@ -33,6 +33,9 @@ public:
 std::string TestOutputPath(const std::string& name);
 
 // Writes data to a .vtp file with vtkXMLPolyDataWriter and reads it back.
+// (WriterForReadBack) The writers use inline binary data: with Debian 12's
+// expat (2.5.0-1+deb12u5) VTK 9.2's reader rejects the writer's default,
+// base64-encoded appended data ("not well-formed (invalid token)").
 vtkSmartPointer<vtkPolyData> WriteAndRead(vtkPolyData* data, const std::string& name);
 
 // Runs `algorithm` and writes its output to `name` (.vtp) with

@@ -18,6 +18,7 @@
 #include "vtkPolyData.h"
 #include "vtkSphereSource.h"
 #include "vtkSurfaceGeodesicPath.h"
+#include "vtkXMLPolyDataWriter.h"
 
 namespace
 {
@@ -28,13 +29,18 @@ struct Run
   vtkNew<MessageCatcher> Executive;
 };
 
-// Runs the filter with messages captured; the output goes through a writer
-// and back, which shows that it is a valid (empty) dataset.
+// Runs the filter with messages captured, through a writer downstream (which
+// must accept the empty output). The file is not read back: VTK's reader
+// complains about files without points.
 void Execute(vtkSurfaceGeodesicPath* filter, Run& run, const std::string& name)
 {
   run.Filter->Attach(filter);
   run.Executive->Attach(filter->GetExecutive());
-  run.Output = RunToFile(filter, "error_" + name + ".vtp");
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputConnection(filter->GetOutputPort());
+  writer->SetFileName(TestOutputPath("error_" + name + ".vtp").c_str());
+  EXPECT_EQ(writer->Write(), 1);
+  run.Output = filter->GetOutput();
   // RequestData returned 1: the executive reports no failure.
   EXPECT_TRUE(run.Executive->Errors.empty());
 }

@@ -21,6 +21,7 @@ EdgePathSearch::EdgePathSearch(const TriangleMesh& mesh)
     : mesh_(mesh),
       dist_(mesh.numVertices()),
       parent_(mesh.numVertices()),
+      parentVia_(mesh.numVertices()),
       stamp_(mesh.numVertices(), 0),
       closedStamp_(mesh.numVertices(), 0),
       targetCost_(mesh.numVertices()) {}
@@ -50,8 +51,33 @@ void EdgePathSearch::links(const SurfacePoint& p, std::vector<Link>& out) const 
   }
 }
 
+double EdgePathSearch::acrossLink(int f, int corner, int& edge, int& vertex,
+                                  double& length) const {
+  const int k = (corner + 1) % 3;  // the edge opposite the corner
+  const int g = mesh_.faceAcross(f, k);
+  if (g == TriangleMesh::kNone) return -1;
+  const auto& fv = mesh_.faceVertices(f);
+  const int a = fv[k], b = fv[(k + 1) % 3];
+  const auto& gv = mesh_.faceVertices(g);
+  vertex = gv[0] != a && gv[0] != b ? gv[0] : (gv[1] != a && gv[1] != b ? gv[1] : gv[2]);
+  edge = mesh_.faceEdge(f, k);
+  // Unfold: a at the origin, b on the x axis, c above, d below.
+  const Vec3 A = mesh_.position(a), ab = mesh_.position(b) - A;
+  const double lab = norm(ab);
+  const Vec3 c = mesh_.position(fv[corner]) - A, d = mesh_.position(vertex) - A;
+  const double cx = dot(c, ab) / lab, cy = norm(cross(ab, c)) / lab;
+  const double dx = dot(d, ab) / lab, dy = norm(cross(ab, d)) / lab;
+  if (!(cy + dy > 0)) return -1;
+  const double x = cx + (dx - cx) * cy / (cy + dy);
+  const double t = x / lab;
+  if (!(t > 1e-9 && t < 1 - 1e-9)) return -1;
+  length = std::sqrt((dx - cx) * (dx - cx) + (cy + dy) * (cy + dy));
+  return mesh_.edgeVertices(edge)[0] == a ? t : 1 - t;
+}
+
 Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoint& target,
-                                    std::vector<SurfacePoint>& path, double& length) {
+                                    std::vector<SurfacePoint>& path, double& length,
+                                    bool acrossFaces) {
   path.clear();
   length = 0;
   settled_ = 0;
@@ -81,6 +107,7 @@ Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoi
       dist_[v] = std::numeric_limits<double>::infinity();
       targetCost_[v] = std::numeric_limits<double>::infinity();
       parent_[v] = TriangleMesh::kNone;
+      parentVia_[v] = TriangleMesh::kNone;
     }
   };
   for (const Link& l : targetLinks_) {
@@ -121,6 +148,24 @@ Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoi
       if (dw < dist_[w]) {
         dist_[w] = dw;
         parent_[w] = u;
+        parentVia_[w] = TriangleMesh::kNone;
+        heap_.push_back({dw + heuristic(w), w});
+        std::push_heap(heap_.begin(), heap_.end());
+      }
+    }
+    if (!acrossFaces) continue;
+    for (int i = mesh_.incidentBegin(u); i < mesh_.incidentEnd(u); ++i) {
+      const int f = mesh_.incidentFace(i);
+      int edge, w;
+      double linkLength;
+      if (acrossLink(f, mesh_.cornerOf(f, u), edge, w, linkLength) < 0) continue;
+      touch(w);
+      if (closedStamp_[w] == generation_) continue;
+      const double dw = du + linkLength;
+      if (dw < dist_[w]) {
+        dist_[w] = dw;
+        parent_[w] = u;
+        parentVia_[w] = f;  // the face on u's side; the edge is found again below
         heap_.push_back({dw + heuristic(w), w});
         std::push_heap(heap_.begin(), heap_.end());
       }
@@ -137,7 +182,17 @@ Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoi
   if (!(source.kind == SurfacePoint::Kind::Vertex && source.id == vertices.front())) {
     path.push_back(source);
   }
-  for (int v : vertices) path.push_back(SurfacePoint::atVertex(v));
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const int v = vertices[i];
+    const int f = parentVia_[v];
+    if (i > 0 && f != TriangleMesh::kNone) {
+      int edge, w;
+      double linkLength;
+      const double t = acrossLink(f, mesh_.cornerOf(f, vertices[i - 1]), edge, w, linkLength);
+      path.push_back(SurfacePoint::onEdge(edge, t));
+    }
+    path.push_back(SurfacePoint::atVertex(v));
+  }
   if (!(target.kind == SurfacePoint::Kind::Vertex && target.id == vertices.back())) {
     path.push_back(target);
   }

@@ -4,6 +4,12 @@
 // to the 2 ends of its edge and the 2 opposite corners (the 2->4 split).
 // A* search with the Euclidean distance to the target as heuristic (it never
 // overestimates an edge path, so the result is the Dijkstra path).
+//
+// Optionally the graph also joins the two vertices opposite each interior
+// edge when the straight line between them, in the two faces unfolded, crosses
+// that edge (a path <c, point on edge, d> of the surface). This finer graph
+// starts the relaxation closer to the geodesic, which more often ends in the
+// globally shortest class of paths.
 #pragma once
 
 #include <cstdint>
@@ -23,7 +29,7 @@ class EdgePathSearch {
   // appears once when it is itself a vertex) and `length` its length. Points
   // sharing a face give the direct segment [source, target].
   Status shortestPath(const SurfacePoint& source, const SurfacePoint& target,
-                      std::vector<SurfacePoint>& path, double& length);
+                      std::vector<SurfacePoint>& path, double& length, bool acrossFaces = false);
 
   // Number of vertices settled by the last search (for benchmarks).
   int settledVertices() const { return settled_; }
@@ -40,6 +46,11 @@ class EdgePathSearch {
   const TriangleMesh& mesh_;
   std::vector<double> dist_;
   std::vector<int> parent_;
+  std::vector<int> parentVia_;  // edge crossed from the parent, or kNone
+  // Crossing parameter (along edgeVertices order) of the link from the
+  // vertex at `corner` of face f over the opposite edge, or a negative value
+  // when the unfolded line misses the edge; `length` receives its length.
+  double acrossLink(int f, int corner, int& edge, int& vertex, double& length) const;
   std::vector<std::uint32_t> stamp_;
   std::vector<std::uint32_t> closedStamp_;
   std::vector<double> targetCost_;

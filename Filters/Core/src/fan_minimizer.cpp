@@ -16,12 +16,19 @@
 //  - Sec. 4 text: l0 = |t0 D0 - Delta0| (not Delta1); L_{t_{n-2}} uses b1 (not b_{n-2});
 //    the last term of eq. 57 is over lambda^3 (not lambda^2).
 //  - Example 2.3: Delta1 = P1 - A = (-1, 2, 0), not (2, -1, 0) (b1 = -1, c1 = 5 as stated).
+//    Example 3.1: M1 = t1 B1 = (1/4, 1/2, 0), not (1/4, 1/3, 0).
 //
 // Root of g_i'(r) = (r - c)/|E_{i-1} - r E_i| + g = 0 (eqs. 50, 68, 72, 84, 87): the equation
 // forces sign(r - c) = -sign(g), so the true root is r = c - g sqrt((1 - c^2)/(1 - g^2)) and the
 // "+" root is the extraneous one created by squaring. Both are tried, as in the paper, and the
 // positive one with the smaller |g_i'| wins. When 1 - g^2 is tiny (a needle triangle next to
 // P1, or rounding) the closed form divides by ~0, so a safeguarded bisection on g_i' is used.
+//
+// Beyond the seed: the coordinate search converges linearly, slowly on long fans (the Hessian is
+// a weighted path Laplacian) and it stalls in the narrow valley of a needle triangle between two
+// spokes. With FanOptions::newtonAcceleration each sweep is followed by a projected Newton step
+// with the seed's own tridiagonal Hessian (eqs. 57-58, positive definite by Sec. 4.2; the
+// Hessian-based directions of Sec. 3.4.2), safeguarded by backtracking.
 #include "geodesic/fan_minimizer.h"
 
 #include <algorithm>
@@ -34,6 +41,7 @@ namespace {
 constexpr double kShortenedRelEps = 1e-14;  // relative margin for FanSolution::shortened
 constexpr double kDegenerateRel = 1e-12;    // shorter lengths (relative to the fan) count as 0
 constexpr double kClosedFormMinDenom = 1e-6;  // 1 - g^2 below this: bisection, not eq. 87
+constexpr double kNeedle = 1e-8;  // sin^2 of the apex angle below which spokes count as parallel
 constexpr double kMaxRatio = 1e6;  // cap of a ratio r_i when g_i' < 0 up to there (g ~ -1)
 
 // Fan data shared by the whole recursion. Sub-fans use disjoint index ranges of the same
@@ -51,6 +59,11 @@ struct Work {
   double* u;                // direction U of the largest initial decrease
   double* r;                // ratios r_i = v_i / v_{i-1}
   double* prev;             // parameters before the current sweep
+  double* sigma;            // sigma_i = |D_i x D_{i+1}|^2 (eq. 19)
+  double* hd;               // Hessian diagonal, then Thomas pivots
+  double* ho;               // Hessian off-diagonal H_{i,i+1}
+  double* p;                // Newton step
+  double* tt;               // trial parameters
   int iterations = 60;      // bisection steps
 };
 
@@ -60,6 +73,7 @@ struct Sub {
   Vec3 delta0, delta1;
   double len0, len1;  // |delta0|, |delta1|
   double b0, b1;      // D_lo . delta0, D_{hi-1} . delta1
+  double s0, s1;      // |D_lo x delta0|^2, |D_{hi-1} x delta1|^2 (eq. 19)
 };
 
 // Derivative num/len of a segment length |t D - X| (num = D.(t D - X)). Cauchy-Schwarz bounds
@@ -101,9 +115,10 @@ bool prepare(const FanProblem& fan, Work& w, Sub& s, int iterations) {
   s.len1 = norm(s.delta1);
   w.iterations = std::max(1, iterations);
   w.d.resize(n);
-  w.buf.assign(10 * static_cast<size_t>(n), 0.0);
+  w.buf.assign(15 * static_cast<size_t>(n), 0.0);
   double* p = w.buf.data();
-  for (double** q : {&w.len, &w.a, &w.dn, &w.c, &w.w, &w.t, &w.g, &w.u, &w.r, &w.prev}) {
+  for (double** q : {&w.len, &w.a, &w.dn, &w.c, &w.w, &w.t, &w.g, &w.u, &w.r, &w.prev, &w.sigma,
+                     &w.hd, &w.ho, &w.p, &w.tt}) {
     *q = p;
     p += n;
   }
@@ -125,10 +140,13 @@ bool prepare(const FanProblem& fan, Work& w, Sub& s, int iterations) {
       const Vec3 e0 = w.d[i - 1] / w.len[i - 1], e1 = w.d[i] / w.len[i];
       w.c[i] = dot(e0, e1);
       w.w[i] = norm2(cross(e0, e1));
+      w.sigma[i - 1] = norm2(cross(w.d[i - 1], w.d[i]));
     }
   }
   s.b0 = dot(w.d[0], s.delta0);
   s.b1 = dot(w.d[n - 1], s.delta1);
+  s.s0 = norm2(cross(w.d[0], s.delta0));
+  s.s1 = norm2(cross(w.d[n - 1], s.delta1));
   return true;
 }
 
@@ -229,9 +247,9 @@ void clampToDomain(Work& w, const Sub& s) {
   if (root == smax) w.t[imax] = 1.0;
 }
 
-// L_{t_j} of eq. 56 at the current parameters.
-double partial(const Work& w, const Sub& s, int j) {
-  const double tj = w.t[j];
+// L_{t_j} of eq. 56 at the parameters t.
+double partial(const Work& w, const Sub& s, const double* t, int j) {
+  const double tj = t[j];
   const Vec3 mj = w.d[j] * tj;
   const double at = w.a[j] * tj;
   double num0, len0, num1, len1;
@@ -239,15 +257,15 @@ double partial(const Work& w, const Sub& s, int j) {
     num0 = at - s.b0;
     len0 = norm(mj - s.delta0);
   } else {
-    num0 = at - w.dn[j - 1] * w.t[j - 1];
-    len0 = norm(mj - w.d[j - 1] * w.t[j - 1]);
+    num0 = at - w.dn[j - 1] * t[j - 1];
+    len0 = norm(mj - w.d[j - 1] * t[j - 1]);
   }
   if (j == s.hi - 1) {
     num1 = at - s.b1;
     len1 = norm(mj - s.delta1);
   } else {
-    num1 = at - w.dn[j] * w.t[j + 1];
-    len1 = norm(mj - w.d[j + 1] * w.t[j + 1]);
+    num1 = at - w.dn[j] * t[j + 1];
+    len1 = norm(mj - w.d[j + 1] * t[j + 1]);
   }
   return segmentDerivative(num0, len0, w.len[j]) + segmentDerivative(num1, len1, w.len[j]);
 }
@@ -263,7 +281,7 @@ void search(Work& w, const Sub& s, int j) {
   const double save = tj;
   auto der = [&](double x) {
     tj = x;
-    return partial(w, s, j);
+    return partial(w, s, w.t, j);
   };
   if (w.g[j] > 0) {
     const double der0 = der(0.0);
@@ -274,30 +292,146 @@ void search(Work& w, const Sub& s, int j) {
   }
 }
 
+// The sub-fan's part of L (eq. 55) at the parameters t.
+double subLength(const Work& w, const Sub& s, const double* t) {
+  const int last = s.hi - 1;
+  double length = norm(w.d[s.lo] * t[s.lo] - s.delta0) + norm(w.d[last] * t[last] - s.delta1);
+  for (int j = s.lo; j < last; ++j) length += norm(w.d[j + 1] * t[j + 1] - w.d[j] * t[j]);
+  return length;
+}
+
+double projectedNorm(const Sub& s, const double* t, const double* g) {
+  double sum = 0;
+  for (int j = s.lo; j < s.hi; ++j) sum += projected(t[j], g[j]) * projected(t[j], g[j]);
+  return std::sqrt(sum);
+}
+
+// Projected Newton step on the free parameters with the tridiagonal Hessian of eqs. 57-58,
+// solved by the Thomas algorithm; a parameter held at a bound decouples its neighbours.
+// Backtracking accepts a shorter path, or, where L is flat to rounding, a smaller projected
+// gradient. Returns false when no step was taken.
+bool newtonStep(Work& w, const Sub& s, double& length) {
+  const int lo = s.lo, last = s.hi - 1;
+  auto isFree = [&](int j) { return projected(w.t[j], w.g[j]) != 0 || w.g[j] == 0; };
+  std::fill(w.hd + lo, w.hd + s.hi, 0.0);
+  const double l0 = norm(w.d[lo] * w.t[lo] - s.delta0), l1 = norm(w.d[last] * w.t[last] - s.delta1);
+  if (l0 > 0) w.hd[lo] += s.s0 / (l0 * l0 * l0);  // e_0
+  if (l1 > 0) w.hd[last] += s.s1 / (l1 * l1 * l1);  // e_1
+  for (int j = lo; j < last; ++j) {
+    const double l = norm(w.d[j + 1] * w.t[j + 1] - w.d[j] * w.t[j]);
+    const double f = l > 0 ? w.sigma[j] / (l * l * l) : 0.0;  // f_j
+    w.hd[j] += f * w.t[j + 1] * w.t[j + 1];
+    w.hd[j + 1] += f * w.t[j] * w.t[j];
+    w.ho[j] = -f * w.t[j] * w.t[j + 1];
+  }
+  for (int j = lo; j <= last; ++j) {  // forward elimination: hd = pivots, p = reduced rhs
+    w.p[j] = 0;
+    if (!isFree(j)) continue;
+    double diag = w.hd[j], rhs = -w.g[j];
+    if (j > lo && isFree(j - 1)) {
+      const double m = w.ho[j - 1] / w.hd[j - 1];
+      diag -= m * w.ho[j - 1];
+      rhs -= m * w.p[j - 1];
+    }
+    if (!(diag > 0) || !std::isfinite(diag)) return false;
+    w.hd[j] = diag;
+    w.p[j] = rhs;
+  }
+  for (int j = last; j >= lo; --j) {  // back substitution
+    if (!isFree(j)) continue;
+    w.p[j] = (w.p[j] - (j < last && isFree(j + 1) ? w.ho[j] * w.p[j + 1] : 0.0)) / w.hd[j];
+  }
+  const double gnorm = projectedNorm(s, w.t, w.g);
+  double alpha = 1;
+  for (int k = 0; k < 40; ++k, alpha *= 0.5) {
+    bool moved = false;
+    for (int j = lo; j <= last; ++j) {
+      w.tt[j] = std::clamp(w.t[j] + alpha * w.p[j], 0.0, 1.0);
+      moved = moved || w.tt[j] != w.t[j];
+    }
+    if (!moved) return false;
+    const double trial = subLength(w, s, w.tt);
+    bool accept = trial < length;
+    if (!accept && trial <= length * (1 + 4 * std::numeric_limits<double>::epsilon())) {
+      for (int j = lo; j <= last; ++j) w.hd[j] = partial(w, s, w.tt, j);  // pivots not needed
+      accept = projectedNorm(s, w.tt, w.hd) < gnorm;
+    }
+    if (!accept) continue;
+    std::copy(w.tt + lo, w.tt + s.hi, w.t + lo);
+    for (int j = lo; j <= last; ++j) w.g[j] = partial(w, s, w.t, j);
+    length = std::min(length, trial);
+    return true;
+  }
+  return false;
+}
+
+// A run [i0, i1] of nearly parallel spokes (needle triangles between them) makes L almost
+// kinked along t_k |D_k| = const: single coordinates cannot leave the kink and Newton sees no
+// curvature across it. Move the run's points along their rays by the same distance instead.
+void runSearch(Work& w, const Sub& s, int i0, int i1) {
+  auto refresh = [&]() {
+    for (int k = std::max(s.lo, i0 - 1); k <= std::min(s.hi - 1, i1 + 1); ++k) {
+      w.g[k] = partial(w, s, w.t, k);
+    }
+  };
+  auto derivative = [&]() {
+    double sum = 0;
+    for (int k = i0; k <= i1; ++k) sum += w.g[k] / w.len[k];
+    return sum;
+  };
+  double smin = -std::numeric_limits<double>::infinity(), smax = -smin;
+  for (int k = i0; k <= i1; ++k) {
+    w.tt[k] = w.t[k];
+    smin = std::max(smin, -w.t[k] * w.len[k]);
+    smax = std::min(smax, (1 - w.t[k]) * w.len[k]);
+  }
+  auto moveTo = [&](double sv) {
+    for (int k = i0; k <= i1; ++k) w.t[k] = std::clamp(w.tt[k] + sv / w.len[k], 0.0, 1.0);
+    refresh();
+    return derivative();
+  };
+  const double der = derivative();
+  double target = 0;
+  if (der > 0 && smin < 0) {
+    target = moveTo(smin) < 0 ? bisect(moveTo, smin, 0.0, w.iterations) : smin;
+  } else if (der < 0 && smax > 0) {
+    target = moveTo(smax) > 0 ? bisect(moveTo, 0.0, smax, w.iterations) : smax;
+  }
+  moveTo(target);
+}
+
 // Coordinate-direction search from the clamped start; returns the sweeps used.
 int coordinateSearch(Work& w, const Sub& s, const FanOptions& o) {
   for (int j = s.lo; j < s.hi; ++j) {
-    w.g[j] = partial(w, s, j);
+    w.g[j] = partial(w, s, w.t, j);
     w.prev[j] = 0.0;
   }
+  double length = subLength(w, s, w.t);
   int sweeps = 0;
   while (sweeps < o.maxCoordinateSweeps) {
-    double pg2 = 0, dt2 = 0;
-    for (int j = s.lo; j < s.hi; ++j) {
-      const double pg = projected(w.t[j], w.g[j]);
-      const double dt = w.t[j] - w.prev[j];
-      pg2 += pg * pg;
-      dt2 += dt * dt;
+    double dt2 = 0;
+    for (int j = s.lo; j < s.hi; ++j) dt2 += (w.t[j] - w.prev[j]) * (w.t[j] - w.prev[j]);
+    if (projectedNorm(s, w.t, w.g) < o.gradientEpsilon || std::sqrt(dt2) < o.differenceEpsilon) {
+      break;
     }
-    if (std::sqrt(pg2) < o.gradientEpsilon || std::sqrt(dt2) < o.differenceEpsilon) break;
     std::copy(w.t + s.lo, w.t + s.hi, w.prev + s.lo);
     for (int j = s.lo; j < s.hi; ++j) {
       if (projected(w.t[j], w.g[j]) == 0) continue;
       search(w, s, j);
       // Only the two segments at M_j changed: refresh the three affected partials.
       for (int k = std::max(s.lo, j - 1); k <= std::min(s.hi - 1, j + 1); ++k) {
-        w.g[k] = partial(w, s, k);
+        w.g[k] = partial(w, s, w.t, k);
       }
+    }
+    for (int i0 = s.lo; i0 + 1 < s.hi;) {
+      int i1 = i0;
+      while (i1 + 1 < s.hi && w.w[i1 + 1] < kNeedle && w.c[i1 + 1] > 0) ++i1;
+      if (i1 > i0) runSearch(w, s, i0, i1);
+      i0 = i1 + 1;
+    }
+    if (o.newtonAcceleration) {
+      length = std::min(length, subLength(w, s, w.t));
+      newtonStep(w, s, length);
     }
     ++sweeps;
   }
@@ -317,10 +451,11 @@ double solve(Work& w, const Sub& s, const FanOptions& o, int& sweeps) {
   sweeps += coordinateSearch(w, s, o);
   for (int j = s.lo; j < s.hi; ++j) {
     if (w.t[j] != 1.0) continue;
-    const Sub left{s.lo, j, s.delta0, w.d[j], s.len0, w.len[j], s.b0,
-                   j > s.lo ? w.dn[j - 1] : 0.0};
-    const Sub right{j + 1, s.hi, w.d[j], s.delta1, w.len[j], s.len1,
-                    j + 1 < s.hi ? w.dn[j] : 0.0, s.b1};
+    const bool hasLeft = j > s.lo, hasRight = j + 1 < s.hi;
+    const Sub left{s.lo,  j,       s.delta0, w.d[j], s.len0, w.len[j], s.b0,
+                   hasLeft ? w.dn[j - 1] : 0.0, s.s0, hasLeft ? w.sigma[j - 1] : 0.0};
+    const Sub right{j + 1, s.hi, w.d[j], s.delta1, w.len[j], s.len1, hasRight ? w.dn[j] : 0.0,
+                    s.b1, hasRight ? w.sigma[j] : 0.0, s.s1};
     solve(w, left, o, sweeps);
     solve(w, right, o, sweeps);
     break;

@@ -14,7 +14,7 @@ struct GeodesicSolver::Workspace {
   EdgePathSearch search;
   PathRelaxer relaxer;
   std::unique_ptr<ClosestPointLocator> locator;  // built on the first projection
-  std::vector<SurfacePoint> leg;
+  std::vector<SurfacePoint> leg, otherLeg;
 };
 
 GeodesicSolver::GeodesicSolver(const TriangleMesh& mesh)
@@ -122,10 +122,26 @@ GeodesicResult GeodesicSolver::computePath(const std::vector<SurfacePoint>& wayp
           return options.progress((legIndex + within) / numLegs);
         };
       }
-      const RelaxationReport report =
-          work_->relaxer.relax(leg, options.maxIterations, options.lengthTolerance, options.fan,
-                               onPass);
-      result.iterations += report.passes;
+      auto relaxLeg = [&](std::vector<SurfacePoint>& path) {
+        const RelaxationReport report = work_->relaxer.relax(
+            path, options.maxIterations, options.lengthTolerance, options.fan, onPass);
+        result.iterations += report.passes;
+        return report;
+      };
+      RelaxationReport report;
+      if (options.start != StartPath::AcrossFaces) report = relaxLeg(leg);
+      if (options.start != StartPath::Edges && !report.cancelled) {
+        // Relax from the refined start too and keep the shorter local geodesic.
+        std::vector<SurfacePoint>& other = work_->otherLeg;
+        double across = 0;
+        work_->search.shortestPath(from, to, other, across, true);
+        const RelaxationReport otherReport = relaxLeg(other);
+        if (options.start == StartPath::AcrossFaces || otherReport.cancelled ||
+            PathRelaxer::length(mesh_, other) < PathRelaxer::length(mesh_, leg)) {
+          leg.swap(other);
+          report = otherReport;
+        }
+      }
       if (report.cancelled) {
         return fail(Status::error(StatusCode::NotConverged, "cancelled by the caller"));
       }

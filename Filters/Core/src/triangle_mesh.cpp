@@ -168,9 +168,18 @@ Status TriangleMesh::build(const std::vector<double>& points,
     const int r = findRoot(parent, v);
     mesh.component_[v] = (r == v) ? mesh.numComponents_++ : mesh.component_[r];
   }
-  mesh.vertexFace_.assign(nv, kNone);
-  for (int f = numFaces - 1; f >= 0; --f) {
-    for (int v : mesh.faces_[f]) mesh.vertexFace_[v] = f;
+  mesh.incidentOffsets_.assign(nv + 1, 0);
+  for (const auto& f : mesh.faces_) {
+    for (int v : f) ++mesh.incidentOffsets_[v + 1];
+  }
+  std::partial_sum(mesh.incidentOffsets_.begin(), mesh.incidentOffsets_.end(),
+                   mesh.incidentOffsets_.begin());
+  mesh.incidentFaces_.resize(3 * static_cast<std::size_t>(numFaces));
+  {
+    std::vector<int> fill(mesh.incidentOffsets_.begin(), mesh.incidentOffsets_.end() - 1);
+    for (int f = 0; f < numFaces; ++f) {
+      for (int v : mesh.faces_[f]) mesh.incidentFaces_[fill[v]++] = f;
+    }
   }
   return Status::success();
 }
@@ -194,7 +203,7 @@ std::size_t TriangleMesh::memoryBytes() const {
          (edgeVertices_.capacity() + edgeFaces_.capacity()) * sizeof(edgeFaces_[0]) +
          edgeCut_.capacity() +
          (adjacencyOffsets_.capacity() + adjacency_.capacity() + adjacencyEdges_.capacity() +
-          vertexFace_.capacity() + component_.capacity()) *
+          incidentOffsets_.capacity() + incidentFaces_.capacity() + component_.capacity()) *
              sizeof(int);
 }
 

@@ -36,6 +36,10 @@ struct FanOptions {
   double gradientEpsilon = 1e-13;
   // ... or when a sweep moves the parameters less than this.
   double differenceEpsilon = 1e-15;
+  // After every sweep, a projected Newton step with the seed's tridiagonal Hessian (eqs. 57-58).
+  // The pure coordinate search converges linearly and stalls on needle triangles; false keeps
+  // the seed's coordinate search alone.
+  bool newtonAcceleration = true;
 };
 
 // The fan problem: apex A, path neighbours P0 and P1, spoke end points B_i.

@@ -31,10 +31,12 @@ namespace geodesic {
 inline FanOptions relaxationFanOptions() {
   FanOptions o;
   o.bisectionIterations = 40;
-  o.maxCoordinateSweeps = 24;
+  o.maxCoordinateSweeps = 2;
   o.gradientEpsilon = 1e-9;
   return o;
 }
+
+enum class StartPath { Edges, AcrossFaces, BestOfBoth };
 
 struct GeodesicOptions {
   // Relaxation passes at most (each pass visits every path point).
@@ -46,6 +48,11 @@ struct GeodesicOptions {
   bool closedLoop = false;
   // false: return the initial shortest edge path without relaxation.
   bool relax = true;
+  // Where the relaxation starts: the shortest edge path, the shortest path in
+  // the edge graph refined by links across pairs of faces (edge_path.h), or
+  // both, keeping the shorter result (local geodesics from different starts
+  // can differ; the best of both is more often the global one).
+  StartPath start = StartPath::BestOfBoth;
   // The fan minimization at a path vertex only has to find the side and the
   // fan vertices the path passes; the run straightening that follows places
   // the points exactly. So a few coordinate sweeps suffice here.

@@ -58,8 +58,14 @@ class TriangleMesh {
   int neighborEnd(int v) const { return adjacencyOffsets_[v + 1]; }
   int neighbor(int i) const { return adjacency_[i]; }
   int neighborEdge(int i) const { return adjacencyEdges_[i]; }
-  // One face incident to v, or kNone for an isolated vertex.
-  int vertexFace(int v) const { return vertexFace_[v]; }
+  // Faces incident to v: [begin, end) into incidentFace(); one face incident
+  // to v, or kNone for an isolated vertex.
+  int incidentBegin(int v) const { return incidentOffsets_[v]; }
+  int incidentEnd(int v) const { return incidentOffsets_[v + 1]; }
+  int incidentFace(int i) const { return incidentFaces_[i]; }
+  int vertexFace(int v) const {
+    return incidentBegin(v) < incidentEnd(v) ? incidentFaces_[incidentBegin(v)] : kNone;
+  }
 
   // Edge joining u and v, or kNone.
   int findEdge(int u, int v) const;
@@ -85,7 +91,8 @@ class TriangleMesh {
   std::vector<int> adjacencyOffsets_;
   std::vector<int> adjacency_;
   std::vector<int> adjacencyEdges_;
-  std::vector<int> vertexFace_;
+  std::vector<int> incidentOffsets_;
+  std::vector<int> incidentFaces_;
   std::vector<int> component_;
   int numComponents_ = 0;
   int droppedFaces_ = 0;

@@ -1,0 +1,107 @@
+"""Loads the SurfaceGeodesics plugin in pvpython or pvbatch, applies Surface
+Geodesic Path to Sphere(), and checks the output against geometry and against
+the Python wrapping of the same filter (surfacegeodesics, on PYTHONPATH).
+
+Run as: pvpython|pvbatch TestPluginSphere.py, with SURFACEGEODESICS_PLUGIN set
+to the plugin library.
+"""
+import math
+import os
+import sys
+
+from paraview.simple import *  # noqa: F401,F403
+from paraview import servermanager
+
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+        print("FAIL:", message)
+
+
+def on_sphere(latitude, longitude, r):
+    la, lo = math.radians(latitude), math.radians(longitude)
+    return [r * math.cos(la) * math.cos(lo), r * math.cos(la) * math.sin(lo), r * math.sin(la)]
+
+
+plugin = os.environ["SURFACEGEODESICS_PLUGIN"]
+LoadPlugin(plugin, remote=False, ns=globals())
+check("SurfaceGeodesicPath" in globals(), "LoadPlugin defines SurfaceGeodesicPath")
+
+radius = 1.0
+sphere = Sphere(Radius=radius, ThetaResolution=64, PhiResolution=32)
+sphere.UpdatePipeline()
+path = SurfaceGeodesicPath(Input=sphere)
+
+# Defaults: the corners of the input's bounds, which project to two antipodal
+# surface points: a path of about half the circumference.
+bounds = sphere.GetDataInformation().GetBounds()
+check(list(path.StartPoint) == [bounds[0], bounds[2], bounds[4]],
+      "StartPoint defaults to the lower bounds corner: %s" % list(path.StartPoint))
+check(list(path.EndPoint) == [bounds[1], bounds[3], bounds[5]],
+      "EndPoint defaults to the upper bounds corner: %s" % list(path.EndPoint))
+path.UpdatePipeline()
+data = servermanager.Fetch(path)
+length = data.GetFieldData().GetArray("GeodesicLength").GetValue(0)
+print("default endpoints: GeodesicLength %.12f, %d points" % (length, data.GetNumberOfPoints()))
+check(abs(length - math.pi * radius) < 0.01 * math.pi * radius,
+      "default path is about half a great circle: %r" % length)
+
+# Two points at latitude 45 degrees, 90 degrees apart: great circle pi/3.
+a, b = on_sphere(45, 0, radius), on_sphere(45, 90, radius)
+path.StartPoint = a
+path.EndPoint = b
+path.UpdatePipeline()
+data = servermanager.Fetch(path)
+n = data.GetNumberOfPoints()
+length = data.GetFieldData().GetArray("GeodesicLength").GetValue(0)
+print("latitude 45: GeodesicLength %.12f, %d points" % (length, n))
+check(length <= math.pi / 3 * radius + 1e-9, "not longer than the great circle: %r" % length)
+check(length > 0.99 * math.pi / 3 * radius, "close to the great circle: %r" % length)
+check(n > 2 and data.GetNumberOfCells() == 1 and data.GetCellType(0) == 4,
+      "one VTK_POLY_LINE over %d points" % n)
+check(path.GetDataInformation().GetNumberOfPoints() == n, "data information agrees on the points")
+initial = data.GetFieldData().GetArray("InitialPathLength").GetValue(0)
+check(length <= initial + 1e-12, "not longer than the edge path")
+for name in ("ArcLength", "ElementType", "ElementId", "ElementVertices", "ParametricCoordinates"):
+    array = data.GetPointData().GetArray(name)
+    check(array is not None and array.GetNumberOfTuples() == n, name + " has one tuple per point")
+arc = data.GetPointData().GetArray("ArcLength")
+check(abs(arc.GetValue(n - 1) - length) < 1e-12, "ArcLength ends at GeodesicLength")
+check(path.FieldData["GeodesicLength"].GetRange()[0] == length, "field data information")
+
+# The same filter through the Python wrapping gives the same path.
+from surfacegeodesics import vtkSurfaceGeodesicPath
+from vtkmodules.vtkFiltersSources import vtkSphereSource
+
+source = vtkSphereSource()
+source.SetRadius(radius)
+source.SetThetaResolution(64)
+source.SetPhiResolution(32)
+direct = vtkSurfaceGeodesicPath()
+direct.SetInputConnection(source.GetOutputPort())
+direct.UseCoordinatesOn()
+direct.SetStartPoint(a)
+direct.SetEndPoint(b)
+direct.Update()
+check(direct.GetOutput().GetFieldData().GetArray("GeodesicLength").GetValue(0) == length,
+      "pvpython plugin and Python wrapping agree")
+check(direct.GetOutput().GetNumberOfPoints() == n, "same number of points")
+
+# Vertex ids instead of coordinates: pole to pole.
+path.UseCoordinates = 0
+path.StartVertex = 0
+path.EndVertex = 1
+path.UpdatePipeline()
+data = servermanager.Fetch(path)
+length = data.GetFieldData().GetArray("GeodesicLength").GetValue(0)
+print("poles: GeodesicLength %.12f" % length)
+check(length <= math.pi * radius + 1e-9 and length > 0.998 * math.pi * radius,
+      "pole to pole is about pi r: %r" % length)
+
+if failures:
+    print("%d check(s) failed" % len(failures))
+    sys.exit(1)
+print("all checks passed")

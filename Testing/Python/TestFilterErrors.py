@@ -1,0 +1,94 @@
+"""Bad inputs from Python: a clear error text, an empty but valid output that
+a writer accepts, and a pipeline that keeps running."""
+import math
+import sys
+import unittest
+
+from surfacegeodesics import vtkSurfaceGeodesicPath
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+
+from geodesic_test_utils import Messages, check_path, output_path, sphere_source
+
+
+class FilterErrorsTest(unittest.TestCase):
+    def run_filter(self, geodesic, name):
+        """Runs the filter into a writer, which must accept the (empty) output;
+        the file is not read back (VTK's reader complains about files
+        without points)."""
+        messages = Messages(geodesic)
+        executive = Messages(geodesic.GetExecutive())
+        writer = vtkXMLPolyDataWriter()
+        writer.SetInputConnection(geodesic.GetOutputPort())
+        writer.SetFileName(output_path("python_error_" + name + ".vtp"))
+        self.assertEqual(writer.Write(), 1)
+        self.assertEqual(executive.errors, [], "RequestData must not fail")
+        return geodesic.GetOutput(), messages
+
+    def assert_empty(self, output):
+        self.assertEqual(output.GetNumberOfPoints(), 0)
+        self.assertEqual(output.GetNumberOfCells(), 0)
+
+    def test_lines_only(self):
+        points = vtkPoints()
+        points.InsertNextPoint(0, 0, 0)
+        points.InsertNextPoint(1, 0, 0)
+        lines = vtkCellArray()
+        lines.InsertNextCell(2)
+        lines.InsertCellPoint(0)
+        lines.InsertCellPoint(1)
+        data = vtkPolyData()
+        data.SetPoints(points)
+        data.SetLines(lines)
+        geodesic = vtkSurfaceGeodesicPath()
+        geodesic.SetInputData(data)
+        geodesic.SetStartVertex(0)
+        geodesic.SetEndVertex(1)
+        output, messages = self.run_filter(geodesic, "lines_only")
+        self.assert_empty(output)
+        self.assertEqual(len(messages.errors), 1)
+        self.assertIn("has no polygons or triangle strips", messages.errors[0])
+
+    def test_bad_vertex_then_fixed(self):
+        sphere = sphere_source(1.0, 16, 8)
+        sphere.Update()
+        n = sphere.GetOutput().GetNumberOfPoints()
+        geodesic = vtkSurfaceGeodesicPath()
+        geodesic.SetInputConnection(sphere.GetOutputPort())
+        geodesic.SetStartVertex(-5)
+        geodesic.SetEndVertex(1)
+        output, messages = self.run_filter(geodesic, "bad_vertex")
+        self.assert_empty(output)
+        self.assertIn("StartVertex = -5 is not a point id of the input (valid ids: 0 to %d)" % (n - 1),
+                      messages.errors[0])
+        geodesic.SetStartVertex(0)
+        output, messages = self.run_filter(geodesic, "bad_vertex_fixed")
+        self.assertEqual(messages.errors, [])
+        check_path(self, output, sphere.GetOutput())
+
+    def test_nan_waypoint(self):
+        geodesic = vtkSurfaceGeodesicPath()
+        sphere = sphere_source(1.0, 16, 8)  # keep the source alive while connected
+        geodesic.SetInputConnection(sphere.GetOutputPort())
+        geodesic.AddWaypoint(1, 0, 0)
+        geodesic.AddWaypoint(0, math.nan, 0)
+        output, messages = self.run_filter(geodesic, "nan_waypoint")
+        self.assert_empty(output)
+        self.assertIn("Waypoints point 1 = (0, nan, 0) is not a finite coordinate",
+                      messages.errors[0])
+
+    def test_single_waypoint_id(self):
+        geodesic = vtkSurfaceGeodesicPath()
+        sphere = sphere_source(1.0, 16, 8)  # keep the source alive while connected
+        geodesic.SetInputConnection(sphere.GetOutputPort())
+        geodesic.AddWaypointId(3)
+        output, messages = self.run_filter(geodesic, "single_waypoint")
+        self.assert_empty(output)
+        self.assertIn("WaypointIds gives 1 waypoint; a path needs at least two", messages.errors[0])
+
+
+if __name__ == "__main__":
+    result = unittest.main(exit=False, verbosity=2).result
+    sys.exit(0 if result.wasSuccessful() and result.testsRun > 0 else 1)
