@@ -6,9 +6,9 @@ set(classes
 # Internal helpers: not wrapped, not installed, keep core types out of the
 # wrapped header.
 set(private_sources
-  vtkSurfaceGeodesicMesh.cxx)
+  vtkSurfaceGeodesicConversion.cxx)
 set(private_headers
-  vtkSurfaceGeodesicMesh.h)
+  vtkSurfaceGeodesicConversion.h)
 
 vtk_module_add_module(SurfaceGeodesics::FiltersGeodesic
   CLASSES         ${classes}
@@ -21,3 +21,9 @@ if (NOT TARGET SurfaceGeodesics::Core)
 endif ()
 vtk_module_link(SurfaceGeodesics::FiltersGeodesic
   PRIVATE SurfaceGeodesics::Core)
+# A symbol missing from the static core must fail this link, not the first
+# `import surfacegeodesics` or LoadPlugin at run time.
+if (CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  vtk_module_link_options(SurfaceGeodesics::FiltersGeodesic
+    PRIVATE "-Wl,--no-undefined")
+endif ()

@@ -1,19 +1,13 @@
 #include "vtkSurfaceGeodesicPath.h"
 
-#include "vtkSurfaceGeodesicMesh.h"
+#include "vtkSurfaceGeodesicConversion.h"
 
-#include "vtkCellArray.h"
 #include "vtkDataObject.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
 #include "vtkIdList.h"
-#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -426,123 +420,8 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
     return fail("The geodesic core returned an empty path for " + source + ".");
   }
 
-  // Output: double-precision points along the path, with where each lies.
-  const geodesic::TriangleMesh& mesh = internals.Mesh;
-  const vtkIdType n = static_cast<vtkIdType>(result.points.size());
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
-  vtkNew<vtkDoubleArray> arcLength;
-  arcLength->SetName("ArcLength");
-  arcLength->SetNumberOfTuples(n);
-  vtkNew<vtkIntArray> elementType;
-  elementType->SetName("ElementType");
-  elementType->SetNumberOfTuples(n);
-  vtkNew<vtkIdTypeArray> elementId;
-  elementId->SetName("ElementId");
-  elementId->SetNumberOfTuples(n);
-  vtkNew<vtkIdTypeArray> elementVertices;
-  elementVertices->SetName("ElementVertices");
-  elementVertices->SetNumberOfComponents(3);
-  elementVertices->SetNumberOfTuples(n);
-  vtkNew<vtkDoubleArray> parametric;
-  parametric->SetName("ParametricCoordinates");
-  parametric->SetNumberOfComponents(3);
-  parametric->SetNumberOfTuples(n);
-
-  double arc = 0.0;
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const geodesic::PathPoint& p = result.points[i];
-    points->SetPoint(i, p.position.x, p.position.y, p.position.z);
-    if (i > 0)
-    {
-      arc += geodesic::distance(result.points[i - 1].position, p.position);
-    }
-    arcLength->SetValue(i, arc);
-
-    const geodesic::SurfacePoint& where = p.where;
-    vtkIdType vertices[3] = { -1, -1, -1 };
-    double weights[3] = { 0.0, 0.0, 0.0 };
-    vtkIdType id = where.id;
-    int type = 0;
-    if (where.kind == geodesic::SurfacePoint::Kind::Vertex)
-    {
-      vertices[0] = where.id;
-      weights[0] = 1.0;
-    }
-    else if (where.kind == geodesic::SurfacePoint::Kind::Edge)
-    {
-      type = 1;
-      const auto& ev = mesh.edgeVertices(where.id);
-      vertices[0] = ev[0];
-      vertices[1] = ev[1];
-      weights[0] = 1.0 - where.edgeT();
-      weights[1] = where.edgeT();
-      id = internals.TriangleCell[mesh.inputTriangle(mesh.edgeFaces(where.id)[0])];
-    }
-    else
-    {
-      type = 2;
-      const auto& fv = mesh.faceVertices(where.id);
-      for (int k = 0; k < 3; ++k)
-      {
-        vertices[k] = fv[k];
-        weights[k] = where.coords[k];
-      }
-      id = internals.TriangleCell[mesh.inputTriangle(where.id)];
-    }
-    elementType->SetValue(i, type);
-    elementId->SetValue(i, id);
-    elementVertices->SetTypedTuple(i, vertices);
-    parametric->SetTypedTuple(i, weights);
-  }
-
-  // One polyline, or one per leg; consecutive legs share their waypoint.
-  vtkNew<vtkCellArray> lines;
-  std::vector<vtkIdType> starts;
-  if (this->SplitLegs)
-  {
-    for (int s : result.legStarts)
-    {
-      starts.push_back(s);
-    }
-  }
-  if (starts.empty() || starts.front() != 0)
-  {
-    starts.insert(starts.begin(), 0);
-  }
-  for (std::size_t leg = 0; leg < starts.size(); ++leg)
-  {
-    const vtkIdType begin = starts[leg];
-    const vtkIdType end = leg + 1 < starts.size() ? starts[leg + 1] : n - 1;
-    lines->InsertNextCell(end - begin + 1);
-    for (vtkIdType i = begin; i <= end; ++i)
-    {
-      lines->InsertCellPoint(i);
-    }
-  }
-
-  output->SetPoints(points);
-  output->SetLines(lines);
-  vtkPointData* pd = output->GetPointData();
-  pd->AddArray(arcLength);
-  pd->AddArray(elementType);
-  pd->AddArray(elementId);
-  pd->AddArray(elementVertices);
-  pd->AddArray(parametric);
-  pd->SetActiveScalars("ArcLength");
-
-  auto addField = [output](vtkDataArray* array, const char* name, double value) {
-    array->SetName(name);
-    array->SetNumberOfTuples(1);
-    array->SetTuple1(0, value);
-    output->GetFieldData()->AddArray(array);
-  };
-  addField(vtkNew<vtkDoubleArray>(), "GeodesicLength", result.length);
-  addField(vtkNew<vtkDoubleArray>(), "InitialPathLength", result.initialLength);
-  addField(vtkNew<vtkIntArray>(), "Iterations", result.iterations);
-  addField(vtkNew<vtkIntArray>(), "LocallyShortest", result.locallyShortest ? 1 : 0);
+  vtksurfacegeodesics::BuildPathOutput(
+    result, internals.Mesh, internals.TriangleCell, this->SplitLegs, output);
   this->UpdateProgress(1.0);
   return 1;
 }

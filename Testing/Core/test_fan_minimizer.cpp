@@ -107,8 +107,8 @@ void lineSearch(const FanProblem& f, std::vector<double>& t, const std::vector<d
 }
 
 // Rounds of coordinate line searches, a pattern move along each round's displacement
-// (Hooke-Jeeves) and a random direction, from three starts; the smallest length wins.
-double bruteForce(const FanProblem& f, uint64_t seed, int maxRounds = 3000, int starts = 3) {
+// (Hooke-Jeeves) and a random direction, from two starts; the smallest length wins.
+double bruteForce(const FanProblem& f, uint64_t seed, int maxRounds = 3000, int starts = 2) {
   const size_t n = f.spokes.size();
   Rng rng(seed);
   double best = pathLength(f, std::vector<double>(n, 0.0));
@@ -230,7 +230,8 @@ FanProblem liftedFan(int triangles, Rng& rng) {
   std::vector<Vec3> ring;
   double phi = 0;
   for (int k = 0; k <= triangles; ++k) {
-    const double rho = uniform(rng, 0.3, 2.0);
+    // Short spokes (down to 0.1) make the minimum clamp at fan vertices often.
+    const double rho = k == 0 || k == triangles ? uniform(rng, 0.5, 2.0) : uniform(rng, 0.1, 2.0);
     ring.push_back({rho * std::cos(phi), rho * std::sin(phi), uniform(rng, -0.4, 0.4)});
     if (k < triangles) phi += gaps[k];
   }
@@ -240,6 +241,55 @@ FanProblem liftedFan(int triangles, Rng& rng) {
   f.p1 = ring.back();
   f.spokes.assign(ring.begin() + 1, ring.end() - 1);
   return f;
+}
+
+// A folded fan of random triangles with total angle < pi: the path shortens, often clamped.
+FanProblem foldedFan(int triangles, Rng& rng) {
+  Intrinsic in{randomAngles(triangles, uniform(rng, 0.3, 0.95) * kPi, rng), {}};
+  for (int k = 0; k <= triangles; ++k) {
+    in.radius.push_back(k == 0 || k == triangles ? uniform(rng, 0.5, 2.0) : uniform(rng, 0.1, 2.0));
+  }
+  return embed(in, rng, false);
+}
+
+// Exact minimum of L from the unfolding: L depends only on the triangles, so lay them out in the
+// plane around A. A total angle >= pi keeps the path through A. Otherwise the unfolding is a
+// polygon star-shaped from A, and the shortest path from P0 to P1 in it is the chain, facing A,
+// of the convex hull of P0, P1 and the fan vertices inside the triangle A P0 P1.
+double unfoldedMinimum(const FanProblem& f) {
+  std::vector<Vec3> rays{f.p0 - f.apex};
+  for (const Vec3& b : f.spokes) rays.push_back(b - f.apex);
+  rays.push_back(f.p1 - f.apex);
+  std::vector<double> x, y;
+  double phi = 0;
+  for (size_t k = 0; k < rays.size(); ++k) {
+    if (k > 0) phi += std::atan2(norm(cross(rays[k - 1], rays[k])), dot(rays[k - 1], rays[k]));
+    x.push_back(norm(rays[k]) * std::cos(phi));
+    y.push_back(norm(rays[k]) * std::sin(phi));
+  }
+  if (phi >= kPi) return edgePathLength(f);
+  // cross(b - a, c - a) for point indices; index -1 is A at the origin.
+  auto px = [&](int i) { return i < 0 ? 0.0 : x[i]; };
+  auto py = [&](int i) { return i < 0 ? 0.0 : y[i]; };
+  auto side = [&](int a, int b, int c) {
+    return (px(b) - px(a)) * (py(c) - py(a)) - (py(b) - py(a)) * (px(c) - px(a));
+  };
+  const int last = static_cast<int>(rays.size()) - 1;
+  std::vector<int> chain{0};
+  for (int k = 1; k <= last; ++k) {
+    if (k < last && !(side(0, last, k) * side(0, last, -1) > 0)) continue;  // beyond P0 P1
+    while (chain.size() >= 2) {
+      const int a = chain[chain.size() - 2], b = chain.back();
+      if (side(a, k, b) * side(a, k, -1) > 0) break;  // b bulges toward A: a hull vertex
+      chain.pop_back();
+    }
+    chain.push_back(k);
+  }
+  double length = 0;
+  for (size_t i = 1; i < chain.size(); ++i) {
+    length += std::hypot(x[chain[i]] - x[chain[i - 1]], y[chain[i]] - y[chain[i - 1]]);
+  }
+  return length;
 }
 
 void expectValid(const FanProblem& f, const FanSolution& sol, const std::string& where) {
@@ -266,6 +316,7 @@ std::string label(uint64_t seed, int triangles, const char* kind) {
 // unfolding, crossing spoke i at the known parameter.
 TEST(FanMinimizer, ConvexFansGiveTheUnfoldedSegment) {
   int fans = 0;
+  double worst = 0;
   for (int triangles = 2; triangles <= 12; ++triangles) {
     for (uint64_t k = 0; k < 8; ++k) {
       const uint64_t seed = 1000 * triangles + k;
@@ -279,6 +330,7 @@ TEST(FanMinimizer, ConvexFansGiveTheUnfoldedSegment) {
         expectValid(f, sol, where);
         const double exact = segmentLength(in);
         EXPECT_NEAR(sol.length, exact, 1e-9 * exact) << where;
+        worst = std::max(worst, std::fabs(sol.length - exact) / exact);
         EXPECT_TRUE(sol.shortened) << where;
         EXPECT_LT(sol.initialDecrease, 0) << where;
         for (size_t i = 0; i < tExpected.size(); ++i) {
@@ -292,6 +344,7 @@ TEST(FanMinimizer, ConvexFansGiveTheUnfoldedSegment) {
     }
   }
   EXPECT_EQ(fans, 176);
+  std::cout << "[ convex fans ] " << fans << " fans, worst relative error " << worst << "\n";
 }
 
 // Total angle > pi: the apex is a reflex vertex of the unfolding, no direction decreases L.
@@ -320,6 +373,7 @@ TEST(FanMinimizer, FansWiderThanPiDoNotShorten) {
 // Spoke j ends short of the segment P0 P1, so the segment leaves the fan: the path wraps around
 // B_j (t_j clamped to 1) and the two sides, solved recursively, are straight.
 TEST(FanMinimizer, ClampedSpokeRecursesToPathThroughVertex) {
+  double worst = 0;
   for (int triangles = 2; triangles <= 12; ++triangles) {
     for (uint64_t k = 0; k < 4; ++k) {
       const uint64_t seed = 3000 * triangles + k;
@@ -340,6 +394,7 @@ TEST(FanMinimizer, ClampedSpokeRecursesToPathThroughVertex) {
         expectValid(f, sol, where);
         EXPECT_EQ(sol.t[j], 1.0) << where << " j " << j;
         EXPECT_NEAR(sol.length, exact, 1e-9 * exact) << where;
+        worst = std::max(worst, std::fabs(sol.length - exact) / exact);
         if (planar) {
           const double direct = distance(f.p0, f.spokes[j]) + distance(f.spokes[j], f.p1);
           EXPECT_NEAR(sol.length, direct, 1e-9 * exact) << where;
@@ -349,40 +404,72 @@ TEST(FanMinimizer, ClampedSpokeRecursesToPathThroughVertex) {
       }
     }
   }
+  std::cout << "[ clamped fans ] 88 fans, worst relative error " << worst << "\n";
 }
 
-// Generic non-planar fans against the brute force: N = 2..12 triangles, 10 fans each.
+// Generic non-planar fans, lifted-apex and folded, N = 2..12 triangles, 10 fans each: against
+// the independent brute force (1e-8) and the exact unfolded minimum (1e-9, relative).
 TEST(FanMinimizer, RandomNonPlanarFansMatchBruteForce) {
-  int decreased = 0, clamped = 0, stayed = 0;
-  double worst = 0;
+  int decreased = 0, clamped = 0, stayed = 0, fans = 0;
+  double worstBrute = 0, worstExact = 0;
   for (int triangles = 2; triangles <= 12; ++triangles) {
     for (uint64_t k = 0; k < 10; ++k) {
       const uint64_t seed = 4000 * triangles + k;
       Rng rng(seed);
-      const FanProblem f = liftedFan(triangles, rng);
-      const std::string where = label(seed, triangles, "lifted");
+      const bool lifted = k < 6;
+      const FanProblem f = lifted ? liftedFan(triangles, rng) : foldedFan(triangles, rng);
+      const std::string where = label(seed, triangles, lifted ? "lifted" : "folded");
       const FanSolution sol = minimizeFan(f);
       expectValid(f, sol, where);
-      const double brute = bruteForce(f, seed);
+      const double brute = bruteForce(f, seed), exact = unfoldedMinimum(f);
       EXPECT_LE(sol.length, brute + 1e-8) << where;
       EXPECT_GE(sol.length, brute - 1e-8) << where;
-      worst = std::max(worst, std::fabs(sol.length - brute));
+      EXPECT_NEAR(sol.length, exact, 1e-9 * exact) << where;
+      EXPECT_NEAR(brute, exact, 1e-8) << where << " (brute force against the unfolding)";
+      worstBrute = std::max(worstBrute, std::fabs(sol.length - brute));
+      worstExact = std::max(worstExact, std::fabs(sol.length - exact) / exact);
+      ++fans;
       if (sol.shortened) {
         ++decreased;
         if (std::count(sol.t.begin(), sol.t.end(), 1.0) > 0) ++clamped;
       } else {
         ++stayed;
-        EXPECT_GE(brute, edgePathLength(f) - 1e-12) << where;
       }
     }
   }
   // The sample must exercise every branch.
-  EXPECT_GE(decreased, 30);
-  EXPECT_GE(clamped, 10);
-  EXPECT_GE(stayed, 10);
-  std::cout << "[ lifted fans ] shortened " << decreased << " (clamped " << clamped
-            << "), stayed " << stayed << ", worst |minimizeFan - brute force| = " << worst
-            << "\n";
+  EXPECT_GE(decreased, 40);
+  EXPECT_GE(clamped, 15);
+  EXPECT_GE(stayed, 15);
+  std::cout << "[ random fans ] " << fans << " fans: shortened " << decreased << " (clamped "
+            << clamped << "), stayed " << stayed << "; worst |minimizeFan - brute force| "
+            << worstBrute << ", worst relative error to the unfolding " << worstExact << "\n";
+}
+
+// FanOptions::newtonAcceleration = false, the seed's coordinate search alone: still exact on
+// non-degenerate fans up to 12 triangles, only slower.
+TEST(FanMinimizer, SeedCoordinateSearchAlone) {
+  FanOptions seedOnly;
+  seedOnly.newtonAcceleration = false;
+  long sweeps = 0, accelerated = 0;
+  for (int triangles = 2; triangles <= 12; ++triangles) {
+    for (uint64_t k = 0; k < 6; ++k) {
+      const uint64_t seed = 4500 * triangles + k;
+      Rng rng(seed);
+      const FanProblem f = k % 2 ? liftedFan(triangles, rng) : foldedFan(triangles, rng);
+      const std::string where = label(seed, triangles, "seed-only");
+      const FanSolution sol = minimizeFan(f, seedOnly);
+      expectValid(f, sol, where);
+      const double exact = unfoldedMinimum(f);
+      EXPECT_NEAR(sol.length, exact, 1e-9 * exact) << where;
+      EXPECT_LE(sol.sweeps, seedOnly.maxCoordinateSweeps * triangles) << where;
+      sweeps += sol.sweeps;
+      accelerated += minimizeFan(f).sweeps;
+    }
+  }
+  EXPECT_LT(accelerated, sweeps);
+  std::cout << "[ seed-only ] 66 fans: " << sweeps << " sweeps, " << accelerated
+            << " with newtonAcceleration\n";
 }
 
 // ComputeLargestInitialDecrease: U is a unit direction with F'(0) of eq. 61 equal to H_min
@@ -563,20 +650,25 @@ TEST(FanMinimizer, SweepCapIsHonoured) {
 TEST(FanMinimizer, Timing) {
   Rng rng(10000);
   std::vector<FanProblem> fans;
-  for (int k = 0; k < 2000; ++k) fans.push_back(liftedFan(3 + k % 5, rng));
-  const auto start = std::chrono::steady_clock::now();
-  double sum = 0;
-  long sweeps = 0;
-  for (const FanProblem& f : fans) {
-    const FanSolution sol = minimizeFan(f);
-    sum += sol.length;
-    sweeps += sol.sweeps;
+  for (int k = 0; k < 400; ++k) fans.push_back(liftedFan(3 + k % 5, rng));
+  for (const bool newton : {true, false}) {
+    FanOptions options;
+    options.newtonAcceleration = newton;
+    const auto start = std::chrono::steady_clock::now();
+    double sum = 0;
+    long sweeps = 0;
+    for (const FanProblem& f : fans) {
+      const FanSolution sol = minimizeFan(f, options);
+      sum += sol.length;
+      sweeps += sol.sweeps;
+    }
+    const double us = std::chrono::duration<double, std::micro>(
+                          std::chrono::steady_clock::now() - start).count() / fans.size();
+    EXPECT_TRUE(std::isfinite(sum));
+    std::cout << "[ timing ] " << (newton ? "accelerated" : "seed-only") << ": " << us
+              << " us per fan (3-7 triangles), mean sweeps "
+              << static_cast<double>(sweeps) / fans.size() << "\n";
   }
-  const double us = std::chrono::duration<double, std::micro>(
-                        std::chrono::steady_clock::now() - start).count() / fans.size();
-  EXPECT_TRUE(std::isfinite(sum));
-  std::cout << "[ timing ] " << us << " us per fan (3-7 triangles), mean sweeps "
-            << static_cast<double>(sweeps) / fans.size() << "\n";
 }
 
 }  // namespace

@@ -57,7 +57,7 @@ MeshArrays planeWithRandomInteriorVertices(int n, unsigned seed) {
   const double h = 1.0 / n;
   for (int j = 0; j <= n; ++j) {
     for (int i = 0; i <= n; ++i) {
-      double x = i * h, y = j * h;
+      double x = static_cast<double>(i) / n, y = static_cast<double>(j) / n;
       if (i > 0 && i < n && j > 0 && j < n) {
         // 0.2 cell: the worst case leaves every triangle a height of 0.14 cell.
         x += rng.uniform(-0.2, 0.2) * h;

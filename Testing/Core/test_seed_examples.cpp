@@ -133,7 +133,8 @@ TEST(SeedExamples, Example3_3ClampedAtVertex) {
   EXPECT_NEAR(sol.length, expected, kTol);
   expectPoint(pathPoint(fan, sol, 1), {1.5, 0, 0}, "M1");
   EXPECT_TRUE(sol.shortened);
-  EXPECT_LT(sol.initialDecrease, 0.0);
+  EXPECT_LT(largestInitialDecrease(fan), 0.0);
+  EXPECT_EQ(sol.initialDecrease, largestInitialDecrease(fan));
   EXPECT_NEAR(sol.initialDecrease, scanH3(fan), 1e-7);
   // The unconstrained minimum L(7/5, 7/12) = 5 lies outside the domain.
   EXPECT_NEAR(fanLength(fan, {1.4, 7.0 / 12.0}), 5.0, 1e-14);
@@ -152,6 +153,32 @@ TEST(SeedExamples, Example3_4StaysAtApex) {
   EXPECT_GE(largestInitialDecrease(fan, &u), 0.0);
   EXPECT_EQ(u, std::vector<double>(2, 0.0));
   EXPECT_NEAR(largestInitialDecrease(fan), scanH3(fan), 1e-7);
+}
+
+// The seed's coordinate search alone (no Newton acceleration) reproduces Section 3.3 as well.
+TEST(SeedExamples, CoordinateSearchAlone) {
+  FanOptions seedOnly;
+  seedOnly.newtonAcceleration = false;
+  struct Case {
+    FanProblem fan;
+    std::vector<double> t;
+    double length;
+  };
+  const std::vector<Case> cases{
+      {{{0, 0, 0}, {1, -1, 0}, {0, 1, 0}, {{3, 1, 0}, {1, 2, 0}}}, {1.0 / 7.0, 0.25}, std::sqrt(5.0)},
+      {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {{3, 1, 0}, {1, 2, 0}}}, {0.25, 1.0 / 3.0}, std::sqrt(2.0)},
+      {{{0, 0, 0}, {4, -3, 0}, {1, 1, 0}, {{2, -1, 0}, {3, 0, 0}}},
+       {1.0, 0.5},
+       std::sqrt(8.0) + 2 * std::sqrt(1.25)},
+      {{{0, 0, 0}, {-1, -1, 0}, {-1, 1, 0}, {{1, 0, 0}, {1, 1, 0}}}, {0.0, 0.0}, 2 * std::sqrt(2.0)},
+  };
+  for (size_t k = 0; k < cases.size(); ++k) {
+    const FanSolution sol = minimizeFan(cases[k].fan, seedOnly);
+    ASSERT_EQ(sol.t.size(), 2u);
+    EXPECT_NEAR(sol.t[0], cases[k].t[0], kTol) << "example 3." << k + 1;
+    EXPECT_NEAR(sol.t[1], cases[k].t[1], kTol) << "example 3." << k + 1;
+    EXPECT_NEAR(sol.length, cases[k].length, kTol) << "example 3." << k + 1;
+  }
 }
 
 }  // namespace

@@ -354,6 +354,9 @@ TEST(SurfaceGeodesicPath, DataMeshesMatchTheCore)
       vtkPolyData* surface = triangles->GetOutput();
       if (surface->GetNumberOfPolys() == 0)
       {
+        // A file the reader cannot load (see WriterForReadBack in
+        // FilterTestUtilities.h about appended base64 data) must not pass.
+        ADD_FAILURE() << "no polygons read from " << entry.path();
         continue;
       }
       // From the first point used by a face to the point farthest from it.

@@ -22,7 +22,7 @@
 
 namespace
 {
-struct Run
+struct FilterRun
 {
   vtkSmartPointer<vtkPolyData> Output;
   vtkNew<MessageCatcher> Filter;
@@ -32,7 +32,7 @@ struct Run
 // Runs the filter with messages captured, through a writer downstream (which
 // must accept the empty output). The file is not read back: VTK's reader
 // complains about files without points.
-void Execute(vtkSurfaceGeodesicPath* filter, Run& run, const std::string& name)
+void Execute(vtkSurfaceGeodesicPath* filter, FilterRun& run, const std::string& name)
 {
   run.Filter->Attach(filter);
   run.Executive->Attach(filter->GetExecutive());
@@ -45,7 +45,7 @@ void Execute(vtkSurfaceGeodesicPath* filter, Run& run, const std::string& name)
   EXPECT_TRUE(run.Executive->Errors.empty());
 }
 
-void ExpectEmpty(const Run& run)
+void ExpectEmpty(const FilterRun& run)
 {
   ASSERT_NE(run.Output, nullptr);
   EXPECT_EQ(run.Output->GetNumberOfPoints(), 0);
@@ -82,7 +82,7 @@ TEST(SurfaceGeodesicPathErrors, InputWithoutPolygons)
   filter->SetInputData(input);
   filter->SetStartVertex(0);
   filter->SetEndVertex(1);
-  Run run;
+  FilterRun run;
   Execute(filter, run, "no_polygons");
   ExpectEmpty(run);
   EXPECT_TRUE(run.Filter->ErrorContains("has no polygons or triangle strips"));
@@ -94,7 +94,7 @@ TEST(SurfaceGeodesicPathErrors, EmptyInput)
   vtkNew<vtkPolyData> input;
   vtkNew<vtkSurfaceGeodesicPath> filter;
   filter->SetInputData(input);
-  Run run;
+  FilterRun run;
   Execute(filter, run, "empty");
   ExpectEmpty(run);
   EXPECT_TRUE(run.Filter->ErrorContains("0 points, 0 polygons, 0 strips"));
@@ -113,7 +113,7 @@ TEST(SurfaceGeodesicPathErrors, VerticesAndLinesAreIgnoredWithAWarning)
   filter->SetInputData(sphere);
   filter->SetStartVertex(0);
   filter->SetEndVertex(1);
-  Run run;
+  FilterRun run;
   Execute(filter, run, "verts_lines");
   EXPECT_TRUE(run.Filter->Errors.empty());
   EXPECT_TRUE(run.Filter->WarningContains("1 vertex and 1 line cells are ignored"));
@@ -127,7 +127,7 @@ TEST(SurfaceGeodesicPathErrors, VertexIdOutOfRangeThenFixed)
   filter->SetInputData(sphere);
   filter->SetStartVertex(0);
   filter->SetEndVertex(sphere->GetNumberOfPoints());
-  Run run;
+  FilterRun run;
   Execute(filter, run, "id_out_of_range");
   ExpectEmpty(run);
   EXPECT_TRUE(run.Filter->ErrorContains(
@@ -142,7 +142,7 @@ TEST(SurfaceGeodesicPathErrors, UnsetEndpoints)
 {
   vtkNew<vtkSurfaceGeodesicPath> filter;
   filter->SetInputData(MakeSphere(1.0, 16, 8));
-  Run run;
+  FilterRun run;
   Execute(filter, run, "unset");
   ExpectEmpty(run);
   EXPECT_TRUE(run.Filter->ErrorContains("StartVertex = -1 is not a point id"));
@@ -156,7 +156,7 @@ TEST(SurfaceGeodesicPathErrors, NonFiniteCoordinate)
   filter->UseCoordinatesOn();
   filter->SetStartPoint(std::numeric_limits<double>::quiet_NaN(), 0, 0);
   filter->SetEndPoint(0, 0, 1);
-  Run run;
+  FilterRun run;
   Execute(filter, run, "nan_point");
   ExpectEmpty(run);
   EXPECT_TRUE(run.Filter->ErrorContains("StartPoint = (nan, 0, 0) is not a finite coordinate"));
@@ -168,7 +168,7 @@ TEST(SurfaceGeodesicPathErrors, WaypointsInputWithTooFewPoints)
   filter->SetInputData(MakeSphere(1.0, 16, 8));
   vtkNew<vtkPolyData> none;
   filter->SetWaypointsData(none);
-  Run run;
+  FilterRun run;
   Execute(filter, run, "port1_empty");
   ExpectEmpty(run);
   EXPECT_TRUE(run.Filter->ErrorContains("The Waypoints input (port 1) has no points"));
@@ -178,7 +178,7 @@ TEST(SurfaceGeodesicPathErrors, WaypointsInputWithTooFewPoints)
   vtkNew<vtkPolyData> single;
   single->SetPoints(one);
   filter->SetWaypointsData(single);
-  Run run1;
+  FilterRun run1;
   Execute(filter, run1, "port1_single");
   ExpectEmpty(run1);
   EXPECT_TRUE(
@@ -199,7 +199,7 @@ TEST(SurfaceGeodesicPathErrors, EndpointsOnDifferentComponents)
   filter->SetInputConnection(both->GetOutputPort());
   filter->SetStartVertex(0);
   filter->SetEndVertex(n - 1);
-  Run run;
+  FilterRun run;
   Execute(filter, run, "disconnected");
   ExpectEmpty(run);
   EXPECT_TRUE(run.Filter->ErrorContains("Cannot compute a path through StartVertex/EndVertex"));
@@ -213,7 +213,7 @@ TEST(SurfaceGeodesicPathErrors, PointNotOnAnyPolygon)
   filter->SetInputData(triangle);
   filter->SetStartVertex(0);
   filter->SetEndVertex(3);
-  Run run;
+  FilterRun run;
   Execute(filter, run, "isolated_point");
   ExpectEmpty(run);
   EXPECT_TRUE(run.Filter->ErrorContains("EndVertex = 3 is a point that no polygon uses"));
@@ -225,7 +225,7 @@ TEST(SurfaceGeodesicPathErrors, OnlyDegenerateTriangles)
   filter->SetInputData(Polygon({ { { 0, 0, 0 } }, { { 1, 0, 0 } }, { { 2, 0, 0 } } }));
   filter->SetStartVertex(0);
   filter->SetEndVertex(2);
-  Run run;
+  FilterRun run;
   Execute(filter, run, "degenerate");
   ExpectEmpty(run);
   EXPECT_TRUE(run.Filter->ErrorContains("degenerate"));
@@ -238,7 +238,7 @@ TEST(SurfaceGeodesicPathErrors, NonFiniteSurfacePoint)
   filter->SetInputData(Polygon({ { { 0, 0, 0 } }, { { 1, 0, 0 } }, { { nan, 1, 0 } } }));
   filter->SetStartVertex(0);
   filter->SetEndVertex(1);
-  Run run;
+  FilterRun run;
   Execute(filter, run, "nan_surface");
   ExpectEmpty(run);
   EXPECT_TRUE(run.Filter->ErrorContains("The input surface is not a valid triangle mesh"));

@@ -101,6 +101,36 @@ print("poles: GeodesicLength %.12f" % length)
 check(length <= math.pi * radius + 1e-9 and length > 0.998 * math.pi * radius,
       "pole to pole is about pi r: %r" % length)
 
+# Waypoint ids (a repeatable property) take precedence over the vertex pair.
+path.WaypointIds = [0, 1, 0]
+path.UpdatePipeline()
+data = servermanager.Fetch(path)
+round_trip = data.GetFieldData().GetArray("GeodesicLength").GetValue(0)
+check(abs(round_trip - 2 * length) < 1e-9, "pole, pole, pole is twice pole to pole: %r" % round_trip)
+path.WaypointIds = []
+
+# The optional Waypoints input: a Line whose 3 points are the waypoints
+# (the middle one is inside the sphere and is projected to the surface).
+line = Line(Point1=on_sphere(10, 0, radius), Point2=on_sphere(10, 90, radius), Resolution=2)
+path.Waypoints = line
+path.SplitLegs = 1
+path.UpdatePipeline()
+data = servermanager.Fetch(path)
+length = data.GetFieldData().GetArray("GeodesicLength").GetValue(0)
+print("Waypoints input: GeodesicLength %.12f, %d cells" % (length, data.GetNumberOfCells()))
+check(data.GetNumberOfCells() == 2, "one polyline per leg")
+mid = data.GetPoint(data.GetCell(0).GetPointIds().GetId(data.GetCell(0).GetNumberOfPoints() - 1))
+mid_norm = math.sqrt(sum(x * x for x in mid))
+check(0.99 * radius < mid_norm <= radius + 1e-12, "middle waypoint projected onto the surface")
+direction = [x / mid_norm for x in mid]
+gc = (math.acos(sum(x * y for x, y in zip(on_sphere(10, 0, 1), direction)))
+      + math.acos(sum(x * y for x, y in zip(direction, on_sphere(10, 90, 1))))) * radius
+check(abs(length - gc) < 0.01 * gc, "legs follow great circles: %r vs %r" % (length, gc))
+midpoint = [0.5 * (x + y) for x, y in zip(on_sphere(10, 0, radius), on_sphere(10, 90, radius))]
+midpoint_norm = math.sqrt(sum(x * x for x in midpoint))
+check(all(abs(d - m / midpoint_norm) < 0.01 for d, m in zip(direction, midpoint)),
+      "middle waypoint is the surface point nearest the line's midpoint: %s" % direction)
+
 if failures:
     print("%d check(s) failed" % len(failures))
     sys.exit(1)

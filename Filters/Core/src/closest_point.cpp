@@ -15,6 +15,16 @@ constexpr int kLeafSize = 4;
 // Deep enough for any tree over fewer than 2^31 faces (median splits halve).
 constexpr int kMaxStack = 96;
 
+// Single-precision box bounds that still contain the double-precision box.
+float roundDown(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+float roundUp(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+
 double clamp01(double t) { return t < 0 ? 0 : (t > 1 ? 1 : t); }
 
 // Weights of the point of segment [a, b] closest to p: (1 - t, t).
@@ -108,9 +118,11 @@ std::array<double, 3> closestPointOnTriangle(const Vec3& p, const Vec3& a, const
   return best;
 }
 
+// Single-precision bounds (rounded outward, so still conservative) halve the
+// node size: a query on a large mesh is bound by cache misses on nodes.
 struct ClosestPointLocator::Node {
-  double lo[3];
-  double hi[3];
+  float lo[3];
+  float hi[3];
   // Leaf (count > 0): faces faceOrder_[start, start + count). Inner node
   // (count == 0): children are this node + 1 and node `start`.
   int start;
@@ -153,11 +165,12 @@ int ClosestPointLocator::buildNode(std::vector<BuildItem>& items, int begin, int
   const int index = static_cast<int>(nodes_.size());
   nodes_.emplace_back();
   Node node;
-  for (int k = 0; k < 3; ++k) {
-    node.lo[k] = std::numeric_limits<double>::infinity();
-    node.hi[k] = -std::numeric_limits<double>::infinity();
-  }
   if (end - begin <= kLeafSize) {
+    double lo[3], hi[3];
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::numeric_limits<double>::infinity();
+      hi[k] = -std::numeric_limits<double>::infinity();
+    }
     node.start = static_cast<int>(faceOrder_.size());
     node.count = end - begin;
     for (int i = begin; i < end; ++i) {
@@ -166,10 +179,14 @@ int ClosestPointLocator::buildNode(std::vector<BuildItem>& items, int begin, int
       for (int v : mesh_.faceVertices(f)) {
         const Vec3& p = mesh_.position(v);
         for (int k = 0; k < 3; ++k) {
-          node.lo[k] = std::min(node.lo[k], p[k]);
-          node.hi[k] = std::max(node.hi[k], p[k]);
+          lo[k] = std::min(lo[k], p[k]);
+          hi[k] = std::max(hi[k], p[k]);
         }
       }
+    }
+    for (int k = 0; k < 3; ++k) {
+      node.lo[k] = roundDown(lo[k]);
+      node.hi[k] = roundUp(hi[k]);
     }
     nodes_[index] = node;
     return index;
@@ -207,6 +224,7 @@ int ClosestPointLocator::buildNode(std::vector<BuildItem>& items, int begin, int
 
 namespace {
 
+// Squared distance from x to the node's box (0 inside).
 template <class NodeT>
 double boxDistance2(const NodeT& node, const Vec3& x) {
   double d2 = 0;

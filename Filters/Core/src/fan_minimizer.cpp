@@ -24,84 +24,36 @@
 // positive one with the smaller |g_i'| wins. When 1 - g^2 is tiny (a needle triangle next to
 // P1, or rounding) the closed form divides by ~0, so a safeguarded bisection on g_i' is used.
 //
-// Beyond the seed: the coordinate search converges linearly, slowly on long fans (the Hessian is
-// a weighted path Laplacian) and it stalls in the narrow valley of a needle triangle between two
-// spokes. With FanOptions::newtonAcceleration each sweep is followed by a projected Newton step
-// with the seed's own tridiagonal Hessian (eqs. 57-58, positive definite by Sec. 4.2; the
-// Hessian-based directions of Sec. 3.4.2), safeguarded by backtracking.
+// Beyond the seed (both in fan_search.cpp): the coordinate search converges linearly, slowly on
+// long fans (the Hessian is a weighted path Laplacian, Sec. 4.2), and it stalls where L is almost
+// kinked: in the valley t_k |D_k| = t_{k+1} |D_{k+1}| of a needle triangle between two spokes.
+//  - A run of nearly parallel spokes is also searched along the direction that moves all its
+//    points by the same distance along their rays.
+//  - With FanOptions::newtonAcceleration, each sweep is followed by a projected Newton step with
+//    the seed's tridiagonal Hessian (eqs. 57-58, positive definite by Sec. 4.2; the Hessian-based
+//    directions of Sec. 3.4.2), safeguarded by backtracking. Sweeps drop from ~140 to ~2 on
+//    typical fans.
 #include "geodesic/fan_minimizer.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "fan_minimizer_detail.h"
+
 namespace geodesic {
 namespace {
+
+using fan_detail::bisect;
+using fan_detail::coordinateSearch;
+using fan_detail::segmentDerivative;
+using fan_detail::Sub;
+using fan_detail::Work;
 
 constexpr double kShortenedRelEps = 1e-14;  // relative margin for FanSolution::shortened
 constexpr double kDegenerateRel = 1e-12;    // shorter lengths (relative to the fan) count as 0
 constexpr double kClosedFormMinDenom = 1e-6;  // 1 - g^2 below this: bisection, not eq. 87
-constexpr double kNeedle = 1e-8;  // sin^2 of the apex angle below which spokes count as parallel
 constexpr double kMaxRatio = 1e6;  // cap of a ratio r_i when g_i' < 0 up to there (g ~ -1)
-
-// Fan data shared by the whole recursion. Sub-fans use disjoint index ranges of the same
-// arrays, so one allocation serves every level.
-struct Work {
-  std::vector<Vec3> d;      // D_i = B_i - A
-  std::vector<double> buf;  // storage of the arrays below
-  double* len;              // |D_i|
-  double* a;                // a_i = |D_i|^2
-  double* dn;               // d_i = D_i . D_{i+1}
-  double* c;                // c[i] = E_{i-1} . E_i                      (i >= 1)
-  double* w;                // w[i] = 1 - c[i]^2 = |E_{i-1} x E_i|^2     (i >= 1)
-  double* t;                // parameters
-  double* g;                // partial derivatives L_{t_i}
-  double* u;                // direction U of the largest initial decrease
-  double* r;                // ratios r_i = v_i / v_{i-1}
-  double* prev;             // parameters before the current sweep
-  double* sigma;            // sigma_i = |D_i x D_{i+1}|^2 (eq. 19)
-  double* hd;               // Hessian diagonal, then Thomas pivots
-  double* ho;               // Hessian off-diagonal H_{i,i+1}
-  double* p;                // Newton step
-  double* tt;               // trial parameters
-  int iterations = 60;      // bisection steps
-};
-
-// Sub-fan: spokes [lo, hi) between the fixed path points A + delta0 and A + delta1.
-struct Sub {
-  int lo, hi;
-  Vec3 delta0, delta1;
-  double len0, len1;  // |delta0|, |delta1|
-  double b0, b1;      // D_lo . delta0, D_{hi-1} . delta1
-  double s0, s1;      // |D_lo x delta0|^2, |D_{hi-1} x delta1|^2 (eq. 19)
-};
-
-// Derivative num/len of a segment length |t D - X| (num = D.(t D - X)). Cauchy-Schwarz bounds
-// it by |D|; where the segment vanishes (degenerate input only) the right derivative |D| is used.
-inline double segmentDerivative(double num, double len, double bound) {
-  if (!(len > 0)) return bound;
-  return std::clamp(num / len, -bound, bound);
-}
-
-// Root of a nondecreasing derivative f with f(s0) < 0 < f(s1): the seed's GetFRoot/GetLRoot.
-// Ends early when f vanishes, is NaN, or the interval stops shrinking (no endless loops).
-template <class F>
-double bisect(F f, double s0, double s1, int iterations) {
-  double root = 0.5 * (s0 + s1);
-  for (int i = 0; i < iterations; ++i) {
-    root = 0.5 * (s0 + s1);
-    if (root <= s0 || root >= s1) break;
-    const double der = f(root);
-    if (der < 0) {
-      s0 = root;
-    } else if (der > 0) {
-      s1 = root;
-    } else {
-      break;
-    }
-  }
-  return root;
-}
 
 // Fills w and the full-range sub-fan; false for degenerate input (non-finite coordinates,
 // zero-length spokes or Delta), where the path through A cannot be improved.
@@ -247,197 +199,6 @@ void clampToDomain(Work& w, const Sub& s) {
   if (root == smax) w.t[imax] = 1.0;
 }
 
-// L_{t_j} of eq. 56 at the parameters t.
-double partial(const Work& w, const Sub& s, const double* t, int j) {
-  const double tj = t[j];
-  const Vec3 mj = w.d[j] * tj;
-  const double at = w.a[j] * tj;
-  double num0, len0, num1, len1;
-  if (j == s.lo) {
-    num0 = at - s.b0;
-    len0 = norm(mj - s.delta0);
-  } else {
-    num0 = at - w.dn[j - 1] * t[j - 1];
-    len0 = norm(mj - w.d[j - 1] * t[j - 1]);
-  }
-  if (j == s.hi - 1) {
-    num1 = at - s.b1;
-    len1 = norm(mj - s.delta1);
-  } else {
-    num1 = at - w.dn[j] * t[j + 1];
-    len1 = norm(mj - w.d[j + 1] * t[j + 1]);
-  }
-  return segmentDerivative(num0, len0, w.len[j]) + segmentDerivative(num1, len1, w.len[j]);
-}
-
-// The gradient component that can still move t_j inside [0, 1].
-inline double projected(double t, double g) {
-  return ((t >= 1 && g < 0) || (t <= 0 && g > 0)) ? 0.0 : g;
-}
-
-// Search: the minimum of L along coordinate j, by bisection on L_{t_j}.
-void search(Work& w, const Sub& s, int j) {
-  double& tj = w.t[j];
-  const double save = tj;
-  auto der = [&](double x) {
-    tj = x;
-    return partial(w, s, w.t, j);
-  };
-  if (w.g[j] > 0) {
-    const double der0 = der(0.0);
-    tj = der0 < 0 ? bisect(der, 0.0, save, w.iterations) : 0.0;
-  } else {
-    const double der1 = der(1.0);
-    tj = der1 > 0 ? bisect(der, save, 1.0, w.iterations) : 1.0;
-  }
-}
-
-// The sub-fan's part of L (eq. 55) at the parameters t.
-double subLength(const Work& w, const Sub& s, const double* t) {
-  const int last = s.hi - 1;
-  double length = norm(w.d[s.lo] * t[s.lo] - s.delta0) + norm(w.d[last] * t[last] - s.delta1);
-  for (int j = s.lo; j < last; ++j) length += norm(w.d[j + 1] * t[j + 1] - w.d[j] * t[j]);
-  return length;
-}
-
-double projectedNorm(const Sub& s, const double* t, const double* g) {
-  double sum = 0;
-  for (int j = s.lo; j < s.hi; ++j) sum += projected(t[j], g[j]) * projected(t[j], g[j]);
-  return std::sqrt(sum);
-}
-
-// Projected Newton step on the free parameters with the tridiagonal Hessian of eqs. 57-58,
-// solved by the Thomas algorithm; a parameter held at a bound decouples its neighbours.
-// Backtracking accepts a shorter path, or, where L is flat to rounding, a smaller projected
-// gradient. Returns false when no step was taken.
-bool newtonStep(Work& w, const Sub& s, double& length) {
-  const int lo = s.lo, last = s.hi - 1;
-  auto isFree = [&](int j) { return projected(w.t[j], w.g[j]) != 0 || w.g[j] == 0; };
-  std::fill(w.hd + lo, w.hd + s.hi, 0.0);
-  const double l0 = norm(w.d[lo] * w.t[lo] - s.delta0), l1 = norm(w.d[last] * w.t[last] - s.delta1);
-  if (l0 > 0) w.hd[lo] += s.s0 / (l0 * l0 * l0);  // e_0
-  if (l1 > 0) w.hd[last] += s.s1 / (l1 * l1 * l1);  // e_1
-  for (int j = lo; j < last; ++j) {
-    const double l = norm(w.d[j + 1] * w.t[j + 1] - w.d[j] * w.t[j]);
-    const double f = l > 0 ? w.sigma[j] / (l * l * l) : 0.0;  // f_j
-    w.hd[j] += f * w.t[j + 1] * w.t[j + 1];
-    w.hd[j + 1] += f * w.t[j] * w.t[j];
-    w.ho[j] = -f * w.t[j] * w.t[j + 1];
-  }
-  for (int j = lo; j <= last; ++j) {  // forward elimination: hd = pivots, p = reduced rhs
-    w.p[j] = 0;
-    if (!isFree(j)) continue;
-    double diag = w.hd[j], rhs = -w.g[j];
-    if (j > lo && isFree(j - 1)) {
-      const double m = w.ho[j - 1] / w.hd[j - 1];
-      diag -= m * w.ho[j - 1];
-      rhs -= m * w.p[j - 1];
-    }
-    if (!(diag > 0) || !std::isfinite(diag)) return false;
-    w.hd[j] = diag;
-    w.p[j] = rhs;
-  }
-  for (int j = last; j >= lo; --j) {  // back substitution
-    if (!isFree(j)) continue;
-    w.p[j] = (w.p[j] - (j < last && isFree(j + 1) ? w.ho[j] * w.p[j + 1] : 0.0)) / w.hd[j];
-  }
-  const double gnorm = projectedNorm(s, w.t, w.g);
-  double alpha = 1;
-  for (int k = 0; k < 40; ++k, alpha *= 0.5) {
-    bool moved = false;
-    for (int j = lo; j <= last; ++j) {
-      w.tt[j] = std::clamp(w.t[j] + alpha * w.p[j], 0.0, 1.0);
-      moved = moved || w.tt[j] != w.t[j];
-    }
-    if (!moved) return false;
-    const double trial = subLength(w, s, w.tt);
-    bool accept = trial < length;
-    if (!accept && trial <= length * (1 + 4 * std::numeric_limits<double>::epsilon())) {
-      for (int j = lo; j <= last; ++j) w.hd[j] = partial(w, s, w.tt, j);  // pivots not needed
-      accept = projectedNorm(s, w.tt, w.hd) < gnorm;
-    }
-    if (!accept) continue;
-    std::copy(w.tt + lo, w.tt + s.hi, w.t + lo);
-    for (int j = lo; j <= last; ++j) w.g[j] = partial(w, s, w.t, j);
-    length = std::min(length, trial);
-    return true;
-  }
-  return false;
-}
-
-// A run [i0, i1] of nearly parallel spokes (needle triangles between them) makes L almost
-// kinked along t_k |D_k| = const: single coordinates cannot leave the kink and Newton sees no
-// curvature across it. Move the run's points along their rays by the same distance instead.
-void runSearch(Work& w, const Sub& s, int i0, int i1) {
-  auto refresh = [&]() {
-    for (int k = std::max(s.lo, i0 - 1); k <= std::min(s.hi - 1, i1 + 1); ++k) {
-      w.g[k] = partial(w, s, w.t, k);
-    }
-  };
-  auto derivative = [&]() {
-    double sum = 0;
-    for (int k = i0; k <= i1; ++k) sum += w.g[k] / w.len[k];
-    return sum;
-  };
-  double smin = -std::numeric_limits<double>::infinity(), smax = -smin;
-  for (int k = i0; k <= i1; ++k) {
-    w.tt[k] = w.t[k];
-    smin = std::max(smin, -w.t[k] * w.len[k]);
-    smax = std::min(smax, (1 - w.t[k]) * w.len[k]);
-  }
-  auto moveTo = [&](double sv) {
-    for (int k = i0; k <= i1; ++k) w.t[k] = std::clamp(w.tt[k] + sv / w.len[k], 0.0, 1.0);
-    refresh();
-    return derivative();
-  };
-  const double der = derivative();
-  double target = 0;
-  if (der > 0 && smin < 0) {
-    target = moveTo(smin) < 0 ? bisect(moveTo, smin, 0.0, w.iterations) : smin;
-  } else if (der < 0 && smax > 0) {
-    target = moveTo(smax) > 0 ? bisect(moveTo, 0.0, smax, w.iterations) : smax;
-  }
-  moveTo(target);
-}
-
-// Coordinate-direction search from the clamped start; returns the sweeps used.
-int coordinateSearch(Work& w, const Sub& s, const FanOptions& o) {
-  for (int j = s.lo; j < s.hi; ++j) {
-    w.g[j] = partial(w, s, w.t, j);
-    w.prev[j] = 0.0;
-  }
-  double length = subLength(w, s, w.t);
-  int sweeps = 0;
-  while (sweeps < o.maxCoordinateSweeps) {
-    double dt2 = 0;
-    for (int j = s.lo; j < s.hi; ++j) dt2 += (w.t[j] - w.prev[j]) * (w.t[j] - w.prev[j]);
-    if (projectedNorm(s, w.t, w.g) < o.gradientEpsilon || std::sqrt(dt2) < o.differenceEpsilon) {
-      break;
-    }
-    std::copy(w.t + s.lo, w.t + s.hi, w.prev + s.lo);
-    for (int j = s.lo; j < s.hi; ++j) {
-      if (projected(w.t[j], w.g[j]) == 0) continue;
-      search(w, s, j);
-      // Only the two segments at M_j changed: refresh the three affected partials.
-      for (int k = std::max(s.lo, j - 1); k <= std::min(s.hi - 1, j + 1); ++k) {
-        w.g[k] = partial(w, s, w.t, k);
-      }
-    }
-    for (int i0 = s.lo; i0 + 1 < s.hi;) {
-      int i1 = i0;
-      while (i1 + 1 < s.hi && w.w[i1 + 1] < kNeedle && w.c[i1 + 1] > 0) ++i1;
-      if (i1 > i0) runSearch(w, s, i0, i1);
-      i0 = i1 + 1;
-    }
-    if (o.newtonAcceleration) {
-      length = std::min(length, subLength(w, s, w.t));
-      newtonStep(w, s, length);
-    }
-    ++sweeps;
-  }
-  return sweeps;
-}
-
 // Sections 3-4 on one sub-fan, with the recursion at a parameter clamped to 1 (Example 3.3):
 // the path then passes through B_j and the two sides are independent smaller fans.
 double solve(Work& w, const Sub& s, const FanOptions& o, int& sweeps) {
@@ -452,10 +213,10 @@ double solve(Work& w, const Sub& s, const FanOptions& o, int& sweeps) {
   for (int j = s.lo; j < s.hi; ++j) {
     if (w.t[j] != 1.0) continue;
     const bool hasLeft = j > s.lo, hasRight = j + 1 < s.hi;
-    const Sub left{s.lo,  j,       s.delta0, w.d[j], s.len0, w.len[j], s.b0,
-                   hasLeft ? w.dn[j - 1] : 0.0, s.s0, hasLeft ? w.sigma[j - 1] : 0.0};
-    const Sub right{j + 1, s.hi, w.d[j], s.delta1, w.len[j], s.len1, hasRight ? w.dn[j] : 0.0,
-                    s.b1, hasRight ? w.sigma[j] : 0.0, s.s1};
+    const Sub left{s.lo, j, s.delta0, w.d[j], s.len0, w.len[j],
+                   s.b0, hasLeft ? w.dn[j - 1] : 0.0, s.s0, hasLeft ? w.sigma[j - 1] : 0.0};
+    const Sub right{j + 1, s.hi, w.d[j], s.delta1, w.len[j], s.len1,
+                    hasRight ? w.dn[j] : 0.0, s.b1, hasRight ? w.sigma[j] : 0.0, s.s1};
     solve(w, left, o, sweeps);
     solve(w, right, o, sweeps);
     break;
@@ -550,3 +311,4 @@ double largestInitialDecrease(const FanProblem& fan, std::vector<double>* u) {
 }
 
 }  // namespace geodesic
+

@@ -54,7 +54,8 @@ struct FanSolution {
   std::vector<double> t;     // one parameter per spoke, in [0, 1]
   double length = 0;         // L(t)
   // H_min of ComputeLargestInitialDecrease for the whole fan: negative when
-  // the path through A can be shortened on this side.
+  // the path through A can be shortened on this side (0 when the paper's early
+  // exit finds none; with no spokes, the relative length change of P0 P1).
   double initialDecrease = 0;
   bool shortened = false;    // true when L(t) < |Delta_0| + |Delta_1|
   int sweeps = 0;            // coordinate-search sweeps used (all sub-fans)
@@ -65,11 +66,14 @@ struct FanSolution {
 double minimizeOverEdge(const Vec3& p0, const Vec3& p1, const Vec3& a, const Vec3& b,
                         int bisectionIterations = 60);
 
-// Length L(t) of the fan path for the given parameters.
+// Length L(t) of the fan path for the given parameters (NaN unless t has one
+// entry per spoke).
 double fanLength(const FanProblem& fan, const std::vector<double>& t);
 
 // Sections 3-4: minimize L over t in [0, 1]^{n-1}, with the recursion on
 // parameters clamped to 1. With no spokes the path is the segment P0 P1.
+// Degenerate input (zero-length spokes or Delta, non-finite coordinates) gives
+// t = 0: the path through A is kept.
 FanSolution minimizeFan(const FanProblem& fan, const FanOptions& options = {});
 
 // ComputeLargestInitialDecrease alone: returns H_min (< 0 means a decrease

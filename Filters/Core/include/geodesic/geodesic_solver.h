@@ -31,7 +31,7 @@ namespace geodesic {
 inline FanOptions relaxationFanOptions() {
   FanOptions o;
   o.bisectionIterations = 40;
-  o.maxCoordinateSweeps = 2;
+  o.maxCoordinateSweeps = 10;
   o.gradientEpsilon = 1e-9;
   return o;
 }

@@ -1,9 +1,13 @@
-// Conversion of a vtkPolyData surface into the flat arrays of the geodesic
-// core (geodesic::TriangleMesh::build). Internal to the module: not wrapped.
-#ifndef vtkSurfaceGeodesicMesh_h
-#define vtkSurfaceGeodesicMesh_h
+// Conversions between VTK and the geodesic core, internal to the module (not
+// wrapped): a vtkPolyData surface into the flat arrays of
+// geodesic::TriangleMesh::build, and a geodesic::GeodesicResult into the
+// filter's output polyline.
+#ifndef vtkSurfaceGeodesicConversion_h
+#define vtkSurfaceGeodesicConversion_h
 
 #include "vtkType.h"
+
+#include "geodesic/geodesic_solver.h"
 
 #include <cstdint>
 #include <string>
@@ -30,6 +34,15 @@ struct SurfaceArrays
 // (verts, lines, polys, strips). Returns false with `error` set when the
 // input has no polygon or strip to build a surface from.
 bool ConvertSurface(vtkPolyData* input, SurfaceArrays& out, std::string& error);
+
+// Fills `output` with the path: double-precision points, one vtkPolyLine (or
+// one per leg with splitLegs; legs share their waypoint), the point arrays
+// ArcLength, ElementType, ElementId, ElementVertices, ParametricCoordinates
+// and the field data GeodesicLength, InitialPathLength, Iterations,
+// LocallyShortest (see vtkSurfaceGeodesicPath.h). `triangleCell` maps the
+// mesh's input triangles to input cell ids.
+void BuildPathOutput(const geodesic::GeodesicResult& result, const geodesic::TriangleMesh& mesh,
+  const std::vector<vtkIdType>& triangleCell, bool splitLegs, vtkPolyData* output);
 
 } // namespace vtksurfacegeodesics
 

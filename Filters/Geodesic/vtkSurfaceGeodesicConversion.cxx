@@ -1,0 +1,260 @@
+#include "vtkSurfaceGeodesicConversion.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolygon.h"
+#include "vtkSmartPointer.h"
+
+namespace vtksurfacegeodesics
+{
+
+namespace
+{
+void AddTriangle(SurfaceArrays& out, vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType cell)
+{
+  out.Triangles.push_back(a);
+  out.Triangles.push_back(b);
+  out.Triangles.push_back(c);
+  out.TriangleCell.push_back(cell);
+}
+} // namespace
+
+bool ConvertSurface(vtkPolyData* input, SurfaceArrays& out, std::string& error)
+{
+  out = SurfaceArrays();
+  const vtkIdType numPoints = input ? input->GetNumberOfPoints() : 0;
+  const vtkIdType numPolys = input ? input->GetNumberOfPolys() : 0;
+  const vtkIdType numStrips = input ? input->GetNumberOfStrips() : 0;
+  if (!input || numPoints == 0 || numPolys + numStrips == 0)
+  {
+    error = "The input has no polygons or triangle strips (" + std::to_string(numPoints) +
+      " points, " + std::to_string(numPolys) + " polygons, " + std::to_string(numStrips) +
+      " strips): connect a surface mesh, or apply Extract Surface to a volume mesh first.";
+    return false;
+  }
+  out.NumberOfVerts = input->GetNumberOfVerts();
+  out.NumberOfLines = input->GetNumberOfLines();
+
+  vtkPoints* points = input->GetPoints();
+  out.Points.resize(3 * static_cast<std::size_t>(numPoints));
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    points->GetPoint(i, &out.Points[3 * i]);
+  }
+  out.Triangles.reserve(3 * static_cast<std::size_t>(numPolys + numStrips));
+
+  // Cell ids of vtkPolyData: verts, then lines, then polys, then strips.
+  vtkIdType cellId = out.NumberOfVerts + out.NumberOfLines;
+  vtkNew<vtkPolygon> polygon;
+  vtkNew<vtkIdList> localTriangles;
+  auto polys = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell(), ++cellId)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    polys->GetCurrentCell(n, ids);
+    if (n < 3)
+    {
+      ++out.SkippedCells;
+      continue;
+    }
+    if (n == 3)
+    {
+      AddTriangle(out, ids[0], ids[1], ids[2], cellId);
+      continue;
+    }
+    // Ear cut handles non-convex polygons; a fan is only the fallback for
+    // polygons it rejects (e.g. self-intersecting or degenerate ones).
+    polygon->GetPointIds()->SetNumberOfIds(n);
+    polygon->GetPoints()->SetNumberOfPoints(n);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      polygon->GetPointIds()->SetId(k, ids[k]);
+      polygon->GetPoints()->SetPoint(k, points->GetPoint(ids[k]));
+    }
+    localTriangles->Reset();
+    if (polygon->Triangulate(localTriangles) && localTriangles->GetNumberOfIds() == 3 * (n - 2))
+    {
+      for (vtkIdType t = 0; t < localTriangles->GetNumberOfIds(); t += 3)
+      {
+        AddTriangle(out, ids[localTriangles->GetId(t)], ids[localTriangles->GetId(t + 1)],
+          ids[localTriangles->GetId(t + 2)], cellId);
+      }
+    }
+    else
+    {
+      ++out.FanTriangulated;
+      for (vtkIdType k = 1; k + 1 < n; ++k)
+      {
+        AddTriangle(out, ids[0], ids[k], ids[k + 1], cellId);
+      }
+    }
+  }
+
+  auto strips = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
+  for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell(), ++cellId)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    strips->GetCurrentCell(n, ids);
+    if (n < 3)
+    {
+      ++out.SkippedCells;
+      continue;
+    }
+    for (vtkIdType k = 0; k + 2 < n; ++k)
+    {
+      // Alternate the winding like vtkTriangleStrip::Decompose (the core
+      // does not need consistent orientation, but the output stays faithful).
+      if (k % 2 == 0)
+      {
+        AddTriangle(out, ids[k], ids[k + 1], ids[k + 2], cellId);
+      }
+      else
+      {
+        AddTriangle(out, ids[k + 1], ids[k], ids[k + 2], cellId);
+      }
+    }
+  }
+
+  if (out.TriangleCell.empty())
+  {
+    error = "The input's " + std::to_string(numPolys + numStrips) +
+      " polygons and strips all have fewer than 3 points: there is no surface to follow.";
+    return false;
+  }
+  return true;
+}
+
+void BuildPathOutput(const geodesic::GeodesicResult& result, const geodesic::TriangleMesh& mesh,
+  const std::vector<vtkIdType>& triangleCell, bool splitLegs, vtkPolyData* output)
+{
+  // Output: double-precision points along the path, with where each lies.
+  const vtkIdType n = static_cast<vtkIdType>(result.points.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkDoubleArray> arcLength;
+  arcLength->SetName("ArcLength");
+  arcLength->SetNumberOfTuples(n);
+  vtkNew<vtkIntArray> elementType;
+  elementType->SetName("ElementType");
+  elementType->SetNumberOfTuples(n);
+  vtkNew<vtkIdTypeArray> elementId;
+  elementId->SetName("ElementId");
+  elementId->SetNumberOfTuples(n);
+  vtkNew<vtkIdTypeArray> elementVertices;
+  elementVertices->SetName("ElementVertices");
+  elementVertices->SetNumberOfComponents(3);
+  elementVertices->SetNumberOfTuples(n);
+  vtkNew<vtkDoubleArray> parametric;
+  parametric->SetName("ParametricCoordinates");
+  parametric->SetNumberOfComponents(3);
+  parametric->SetNumberOfTuples(n);
+
+  double arc = 0.0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const geodesic::PathPoint& p = result.points[i];
+    points->SetPoint(i, p.position.x, p.position.y, p.position.z);
+    if (i > 0)
+    {
+      arc += geodesic::distance(result.points[i - 1].position, p.position);
+    }
+    arcLength->SetValue(i, arc);
+
+    const geodesic::SurfacePoint& where = p.where;
+    vtkIdType vertices[3] = { -1, -1, -1 };
+    double weights[3] = { 0.0, 0.0, 0.0 };
+    vtkIdType id = where.id;
+    int type = 0;
+    if (where.kind == geodesic::SurfacePoint::Kind::Vertex)
+    {
+      vertices[0] = where.id;
+      weights[0] = 1.0;
+    }
+    else if (where.kind == geodesic::SurfacePoint::Kind::Edge)
+    {
+      type = 1;
+      const auto& ev = mesh.edgeVertices(where.id);
+      vertices[0] = ev[0];
+      vertices[1] = ev[1];
+      weights[0] = 1.0 - where.edgeT();
+      weights[1] = where.edgeT();
+      id = triangleCell[mesh.inputTriangle(mesh.edgeFaces(where.id)[0])];
+    }
+    else
+    {
+      type = 2;
+      const auto& fv = mesh.faceVertices(where.id);
+      for (int k = 0; k < 3; ++k)
+      {
+        vertices[k] = fv[k];
+        weights[k] = where.coords[k];
+      }
+      id = triangleCell[mesh.inputTriangle(where.id)];
+    }
+    elementType->SetValue(i, type);
+    elementId->SetValue(i, id);
+    elementVertices->SetTypedTuple(i, vertices);
+    parametric->SetTypedTuple(i, weights);
+  }
+
+  // One polyline, or one per leg; consecutive legs share their waypoint.
+  vtkNew<vtkCellArray> lines;
+  std::vector<vtkIdType> starts;
+  if (splitLegs)
+  {
+    for (int s : result.legStarts)
+    {
+      starts.push_back(s);
+    }
+  }
+  if (starts.empty() || starts.front() != 0)
+  {
+    starts.insert(starts.begin(), 0);
+  }
+  for (std::size_t leg = 0; leg < starts.size(); ++leg)
+  {
+    const vtkIdType begin = starts[leg];
+    const vtkIdType end = leg + 1 < starts.size() ? starts[leg + 1] : n - 1;
+    lines->InsertNextCell(end - begin + 1);
+    for (vtkIdType i = begin; i <= end; ++i)
+    {
+      lines->InsertCellPoint(i);
+    }
+  }
+
+  output->SetPoints(points);
+  output->SetLines(lines);
+  vtkPointData* pd = output->GetPointData();
+  pd->AddArray(arcLength);
+  pd->AddArray(elementType);
+  pd->AddArray(elementId);
+  pd->AddArray(elementVertices);
+  pd->AddArray(parametric);
+  pd->SetActiveScalars("ArcLength");
+
+  auto addField = [output](vtkDataArray* array, const char* name, double value) {
+    array->SetName(name);
+    array->SetNumberOfTuples(1);
+    array->SetTuple1(0, value);
+    output->GetFieldData()->AddArray(array);
+  };
+  addField(vtkNew<vtkDoubleArray>(), "GeodesicLength", result.length);
+  addField(vtkNew<vtkDoubleArray>(), "InitialPathLength", result.initialLength);
+  addField(vtkNew<vtkIntArray>(), "Iterations", result.iterations);
+  addField(vtkNew<vtkIntArray>(), "LocallyShortest", result.locallyShortest ? 1 : 0);
+}
+
+} // namespace vtksurfacegeodesics

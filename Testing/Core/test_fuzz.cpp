@@ -1,0 +1,374 @@
+// Property-based test of the whole core: random meshes (the generators of
+// test_meshes.h, randomly perturbed, with holes, degenerate and needle faces,
+// flipped faces, unwelded and pinched vertices, non-manifold flaps and stray
+// points) and random end points (vertices, edge points, face points, projected
+// coordinates), waypoints and closed loops. Every result must satisfy the
+// invariants of path_invariants.h, and every locally shortest claim is
+// re-checked independently; every refusal must be one the input explains.
+//
+// Reproducing a failure: each case is generated from (master seed, case
+// index) alone, and a failing assertion prints both. Run one case with
+//   GEODESIC_FUZZ_CASE=<index> ./geodesic_core_tests --gtest_filter='Fuzz.*'
+// (it prints the case's mesh and query). GEODESIC_FUZZ_SEED changes the master
+// seed and GEODESIC_FUZZ_CASES the number of cases (default 2400).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+
+#include "geodesic/geodesic_solver.h"
+#include "path_invariants.h"
+#include "test_meshes.h"
+
+namespace geodesic {
+namespace {
+
+using testing::MeshArrays;
+using testing::Random;
+
+long envOr(const char* name, long fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::strtol(v, nullptr, 10) : fallback;
+}
+
+int below(Random& rng, int n) { return std::min(n - 1, static_cast<int>(rng.uniform() * n)); }
+
+MeshArrays baseMesh(Random& rng, std::ostream& what) {
+  const unsigned seed = static_cast<unsigned>(rng.uniform() * 4294967295.0);
+  switch (below(rng, 6)) {
+    case 0: {
+      const int n = 4 + below(rng, 17);
+      what << "plane(" << n << ", " << seed << ")";
+      return testing::planeWithRandomInteriorVertices(n, seed);
+    }
+    case 1: {
+      const double r = rng.uniform(0.3, 2), h = rng.uniform(0.3, 3);
+      const int around = 5 + below(rng, 20), rings = 1 + below(rng, 20);
+      const bool open = rng.uniform() < 0.6;
+      what << "cylinder(" << r << ", " << h << ", " << around << ", " << rings << ", " << open << ")";
+      return testing::cylinder(r, h, around, rings, open);
+    }
+    case 2: {
+      const int s = rng.uniform() < 0.1 ? 3 : below(rng, 3);
+      what << "icosphere(" << s << ")";
+      return testing::icosphere(s);
+    }
+    case 3: {
+      const int n = 2 + below(rng, 19);
+      what << "saddle(" << n << ")";
+      return testing::saddle(n);
+    }
+    case 4: {
+      const double r = rng.uniform(0.3, 2), h = rng.uniform(0.05, 3);
+      const int around = 4 + below(rng, 17), rings = 1 + below(rng, 10);
+      what << "cone(" << r << ", " << h << ", " << around << ", " << rings << ")";
+      return testing::cone(r, h, around, rings);
+    }
+    default: {
+      const int n = 1 + below(rng, 5);
+      what << "cube(" << n << ")";
+      return testing::unitCube(n);
+    }
+  }
+}
+
+double meanEdge(const MeshArrays& m) {
+  double sum = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      sum += distance(m.point(int(m.triangles[3 * f + k])),
+                      m.point(int(m.triangles[3 * f + (k + 1) % 3])));
+    }
+  }
+  return sum / (3.0 * std::max(1, m.numFaces()));
+}
+
+int addPoint(MeshArrays& m, const Vec3& p) {
+  m.points.insert(m.points.end(), {p.x, p.y, p.z});
+  return m.numVertices() - 1;
+}
+
+std::int64_t& corner(MeshArrays& m, int f, int k) { return m.triangles[3 * f + k]; }
+
+// One random change to the mesh; appends what it did to `what`.
+void mutate(MeshArrays& m, Random& rng, std::ostream& what) {
+  if (m.numFaces() < 2) return;
+  const double h = meanEdge(m);
+  const int f = below(rng, m.numFaces()), k = below(rng, 3);
+  const int a = int(corner(m, f, k)), b = int(corner(m, f, (k + 1) % 3)),
+            c = int(corner(m, f, (k + 2) % 3));
+  switch (below(rng, 10)) {
+    case 0: {  // holes: delete random faces (faces, not points: points stay, unreferenced)
+      const int count = 1 + below(rng, std::max(1, m.numFaces() / 8));
+      for (int i = 0; i < count && m.numFaces() > 1; ++i) {
+        const int g = below(rng, m.numFaces());
+        m.triangles.erase(m.triangles.begin() + 3 * g, m.triangles.begin() + 3 * g + 3);
+      }
+      what << " holes(" << count << ")";
+      break;
+    }
+    case 1: {  // degenerate: repeated index, collinear flap, or a T-junction crack
+      const int type = below(rng, 3);
+      if (type == 0) {
+        m.triangles.insert(m.triangles.end(), {a, a, b});
+      } else {
+        const int mid = addPoint(m, m.point(a) * 0.5 + m.point(b) * 0.5);
+        if (type == 1) {
+          m.triangles.insert(m.triangles.end(), {a, mid, b});
+        } else {  // split face f at the midpoint of ab, leaving the neighbour unsplit
+          corner(m, f, (k + 1) % 3) = mid;
+          m.triangles.insert(m.triangles.end(), {mid, b, c, a, b, mid});
+        }
+      }
+      what << " degenerate(" << type << ")";
+      break;
+    }
+    case 2: {  // needle: move corner c towards the opposite edge ab
+      const Vec3 pa = m.point(a), ab = m.point(b) - pa;
+      const double t = rng.uniform(0.05, 0.95);
+      const Vec3 foot = pa + ab * t;
+      const double scale = std::pow(10.0, -rng.uniform(3, 11));
+      const Vec3 q = foot + (m.point(c) - foot) * scale;
+      m.points[3 * c] = q.x;
+      m.points[3 * c + 1] = q.y;
+      m.points[3 * c + 2] = q.z;
+      what << " needle(" << scale << ")";
+      break;
+    }
+    case 3: {  // orientation: flip random faces
+      int flipped = 0;
+      for (int g = 0; g < m.numFaces(); ++g) {
+        if (rng.uniform() < 0.3) {
+          std::swap(corner(m, g, 1), corner(m, g, 2));
+          ++flipped;
+        }
+      }
+      what << " flip(" << flipped << ")";
+      break;
+    }
+    case 4: {  // duplicated point: unweld a vertex in some of its faces
+      const int copy = addPoint(m, m.point(a));
+      for (int g = 0; g < m.numFaces(); ++g) {
+        for (int j = 0; j < 3; ++j) {
+          if (corner(m, g, j) == a && rng.uniform() < 0.5) corner(m, g, j) = copy;
+        }
+      }
+      what << " unweld(" << a << ")";
+      break;
+    }
+    case 5: {  // non-manifold edge: a flap on edge ab
+      const Vec3 n = cross(m.point(b) - m.point(a), m.point(c) - m.point(a));
+      const Vec3 tip = m.point(a) * 0.5 + m.point(b) * 0.5 + n / std::max(1e-300, norm(n)) * h;
+      const int t = addPoint(m, tip);
+      m.triangles.insert(m.triangles.end(), {a, b, t});
+      what << " flap(" << a << "," << b << ")";
+      break;
+    }
+    case 6: {  // pinch: weld a far vertex onto a (a non-manifold vertex)
+      const int other = int(corner(m, below(rng, m.numFaces()), 0));
+      if (other == a) break;
+      for (auto& v : m.triangles) {
+        if (v == other) v = a;
+      }
+      what << " pinch(" << other << "->" << a << ")";
+      break;
+    }
+    case 7: {  // stray points, some with NaN coordinates (allowed when unreferenced)
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      addPoint(m, {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)});
+      addPoint(m, {nan, 0, std::numeric_limits<double>::infinity()});
+      what << " stray";
+      break;
+    }
+    default: {
+      const double amount = rng.uniform(0.01, 0.4) * h;
+      m = testing::perturbed(m, amount, static_cast<unsigned>(rng.uniform() * 4294967295.0));
+      what << " perturb(" << amount << ")";
+      break;
+    }
+  }
+}
+
+SurfacePoint randomPoint(const TriangleMesh& mesh, GeodesicSolver& solver, Random& rng,
+                         std::ostream& what) {
+  const double r = rng.uniform();
+  if (r < 0.25) {
+    const int v = below(rng, mesh.numVertices());
+    what << " v" << v;
+    return SurfacePoint::atVertex(v);
+  }
+  if (r < 0.45) {
+    const int e = below(rng, mesh.numEdges());
+    const double u = rng.uniform();
+    const double t = u < 0.1 ? 0.0 : (u < 0.2 ? 1.0 : rng.uniform());
+    what << " e" << e << "@" << t;
+    return SurfacePoint::onEdge(e, t);
+  }
+  if (r < 0.7) {
+    const int f = below(rng, mesh.numFaces());
+    double w[3] = {rng.uniform(), rng.uniform(), rng.uniform()};
+    const double u = rng.uniform();
+    if (u < 0.2) w[below(rng, 3)] = 0;
+    if (u < 0.05) w[(below(rng, 3))] = 0;
+    double s = w[0] + w[1] + w[2];
+    if (!(s > 0)) w[0] = s = 1;
+    what << " f" << f << "(" << w[0] / s << "," << w[1] / s << "," << w[2] / s << ")";
+    return SurfacePoint::inFace(f, w[0] / s, w[1] / s, w[2] / s);
+  }
+  // A coordinate anywhere in the (enlarged) bounding box, projected.
+  Vec3 lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300);
+  for (int f = 0; f < mesh.numFaces(); ++f) {
+    for (int v : mesh.faceVertices(f)) {
+      const Vec3& p = mesh.position(v);
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+  }
+  const Vec3 pad = (hi - lo) * 0.25;
+  lo -= pad;
+  hi += pad;
+  const Vec3 x(rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y), rng.uniform(lo.z, hi.z));
+  SurfacePoint p;
+  const Status s = solver.projectToSurface(x, p);
+  what << " proj(" << x.x << "," << x.y << "," << x.z << ")";
+  return s.ok() ? p : SurfacePoint::atVertex(mesh.faceVertices(0)[0]);
+}
+
+struct Outcome {
+  std::string failure;  // empty: every check passed
+  bool converged = true;
+};
+
+Outcome runCase(unsigned master, long index, bool verbose) {
+  Random rng(master * 2654435761u + static_cast<unsigned>(index) * 40503u + 1u);
+  std::ostringstream what;
+  what.precision(17);
+  MeshArrays arrays = baseMesh(rng, what);
+  const int mutations = below(rng, 4);
+  for (int i = 0; i < mutations; ++i) mutate(arrays, rng, what);
+  Outcome out;
+  auto fail = [&](const std::string& why) {
+    out.failure = why + "\n  case: " + what.str();
+    return out;
+  };
+  TriangleMesh mesh;
+  const Status built = TriangleMesh::build(arrays.points, arrays.triangles, mesh);
+  if (!built.ok()) {
+    // Only possible refusal here: every face deleted or degenerate.
+    if (built.code != StatusCode::InvalidMesh || built.message.empty()) return fail("bad build status");
+    return out;
+  }
+  GeodesicSolver solver(mesh);
+  std::vector<SurfacePoint> stops;
+  const int count = rng.uniform() < 0.7 ? 2 : 3 + below(rng, 3);
+  what << " |";
+  for (int i = 0; i < count; ++i) stops.push_back(randomPoint(mesh, solver, rng, what));
+  GeodesicOptions options;
+  options.closedLoop = rng.uniform() < 0.15;
+  const double u = rng.uniform();
+  options.maxIterations = u < 0.15 ? 1 + below(rng, 5) : (u < 0.3 ? 50 : 1000);
+  options.start = static_cast<StartPath>(below(rng, 3));
+  options.relax = rng.uniform() < 0.95;
+  options.lengthTolerance = rng.uniform() < 0.1 ? 1e-6 : 0;
+  what << " | loop " << options.closedLoop << " cap " << options.maxIterations << " start "
+       << int(options.start) << " relax " << options.relax << " tol " << options.lengthTolerance;
+  if (verbose) std::printf("%s\n", what.str().c_str());
+
+  const GeodesicResult r = solver.computePath(stops, options);
+  if (verbose) {
+    std::printf("status %d '%s', %zu points, length %.17g, initial %.17g, passes %d, shortest %d\n",
+                int(r.status.code), r.status.message.c_str(), r.points.size(), r.length,
+                r.initialLength, r.iterations, int(r.locallyShortest));
+  }
+  const std::string broken = testing::checkResult(mesh, stops, options.closedLoop, r);
+  if (!broken.empty()) return fail(broken);
+
+  // Which refusals the input explains.
+  bool unused = false, same = false, apart = false;
+  std::vector<SurfacePoint> ring = stops;
+  if (options.closedLoop) ring.push_back(stops.front());
+  for (const SurfacePoint& p : stops) {
+    unused |= p.kind == SurfacePoint::Kind::Vertex && mesh.vertexFace(p.id) == TriangleMesh::kNone;
+  }
+  for (std::size_t i = 0; !unused && i + 1 < ring.size(); ++i) {
+    const SurfacePoint a = simplify(mesh, ring[i]), b = simplify(mesh, ring[i + 1]);
+    if (distance(positionOf(mesh, a), positionOf(mesh, b)) == 0) same = true;
+    const int va = a.kind == SurfacePoint::Kind::Vertex
+                       ? a.id
+                       : (a.kind == SurfacePoint::Kind::Edge ? mesh.edgeVertices(a.id)[0]
+                                                             : mesh.faceVertices(a.id)[0]);
+    const int vb = b.kind == SurfacePoint::Kind::Vertex
+                       ? b.id
+                       : (b.kind == SurfacePoint::Kind::Edge ? mesh.edgeVertices(b.id)[0]
+                                                             : mesh.faceVertices(b.id)[0]);
+    apart |= mesh.component(va) != mesh.component(vb);
+  }
+  if (!r.status.ok()) {
+    const bool explained =
+        (r.status.code == StatusCode::InvalidEndpoint && (unused || same)) ||
+        (r.status.code == StatusCode::Disconnected && apart && !unused);
+    if (!explained) return fail("unexplained refusal: " + r.status.message);
+    return out;
+  }
+  if (unused) return fail("a point off the surface was accepted");
+  if (apart) return fail("a path joined two components");
+  const int legs = static_cast<int>(ring.size()) - 1;
+  if (r.iterations > 2 * legs * options.maxIterations) return fail("iteration cap exceeded");
+  if (options.relax && r.locallyShortest) {
+    const std::string notShortest = testing::checkLocallyShortest(mesh, r);
+    if (!notShortest.empty()) return fail("claimed locally shortest, but " + notShortest);
+  }
+  out.converged = r.locallyShortest || !options.relax || options.maxIterations < 1000 ||
+                  options.lengthTolerance > 0;
+  // The solver's scratch memory must not leak state between queries.
+  if (index % 8 == 0) {
+    const GeodesicResult again = solver.computePath(stops, options);
+    if (again.length != r.length || again.points.size() != r.points.size()) {
+      return fail("the same query gave a different answer the second time");
+    }
+  }
+  return out;
+}
+
+TEST(Fuzz, RandomMeshesAndEndPointsKeepEveryInvariant) {
+  const unsigned master = static_cast<unsigned>(envOr("GEODESIC_FUZZ_SEED", 20240607));
+  const long only = envOr("GEODESIC_FUZZ_CASE", -1);
+  const long cases = only >= 0 ? 1 : envOr("GEODESIC_FUZZ_CASES", 2400);
+  int failures = 0, unconverged = 0;
+  double slowest = 0;
+  long slowestCase = -1;
+  const auto begin = std::chrono::steady_clock::now();
+  for (long n = 0; n < cases && failures < 20; ++n) {
+    const long index = only >= 0 ? only : n;
+    const auto t0 = std::chrono::steady_clock::now();
+    const Outcome o = runCase(master, index, only >= 0);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (seconds > slowest) {
+      slowest = seconds;
+      slowestCase = index;
+    }
+    if (!o.converged) {
+      ++unconverged;
+      ADD_FAILURE() << "case " << index << " (GEODESIC_FUZZ_SEED=" << master
+                    << " GEODESIC_FUZZ_CASE=" << index << "): not converged in 1000 passes";
+    }
+    if (!o.failure.empty()) {
+      ++failures;
+      ADD_FAILURE() << "case " << index << " (GEODESIC_FUZZ_SEED=" << master
+                    << " GEODESIC_FUZZ_CASE=" << index << "): " << o.failure;
+    }
+  }
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  std::printf("[fuzz] %ld cases, seed %u, %.2f s; slowest case %ld took %.3f s\n", cases, master,
+              total, slowestCase, slowest);
+  // A case that takes this long is a hang in the making, not a slow machine.
+  EXPECT_LT(slowest, 5.0) << "case " << slowestCase;
+  EXPECT_EQ(unconverged, 0);
+}
+
+}  // namespace
+}  // namespace geodesic

@@ -1,0 +1,233 @@
+// Benchmark of the geodesic core on one OBJ mesh: topology build time and
+// memory, then per-path time, length and initial edge-path length for vertex
+// pairs read from a CSV or generated (random far-apart pairs, fixed seed).
+//
+//   bench_geodesic --mesh FILE.obj [--pairs PAIRS.csv [--mesh-name NAME]]
+//                  [--random N] [--seed S] [--vertex-limit M] [--write-pairs OUT.csv]
+//                  [--json OUT.json] [--start edges|faces|best] [--quiet]
+//
+// PAIRS.csv has a header with `source` and `target` columns (0-based vertex
+// ids of the file); when it also has a `mesh` column, only the rows naming
+// this mesh (NAME, default the file name of --mesh) are used. Without
+// --pairs, N random pairs are made: a random surface vertex (with id < M when
+// --vertex-limit is given), then the farthest (Euclidean) of 64 random
+// vertices of its component.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench_stats.h"
+#include "geodesic/geodesic_solver.h"
+#include "geodesic/triangle_mesh.h"
+#include "mesh_io.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using geodesic::bench::VertexPair;
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+struct Args {
+  std::string mesh, pairs, meshName, writePairs, json, start = "best";
+  int random = 20;
+  unsigned seed = 7;
+  long long vertexLimit = -1;
+  bool quiet = false;
+};
+
+bool parseArgs(int argc, char** argv, Args& a) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string k = argv[i];
+    auto value = [&](std::string& out) {
+      if (i + 1 >= argc) return false;
+      out = argv[++i];
+      return true;
+    };
+    std::string v;
+    if (k == "--mesh") {
+      if (!value(a.mesh)) return false;
+    } else if (k == "--pairs") {
+      if (!value(a.pairs)) return false;
+    } else if (k == "--mesh-name") {
+      if (!value(a.meshName)) return false;
+    } else if (k == "--write-pairs") {
+      if (!value(a.writePairs)) return false;
+    } else if (k == "--json") {
+      if (!value(a.json)) return false;
+    } else if (k == "--start") {
+      if (!value(a.start)) return false;
+    } else if (k == "--random") {
+      if (!value(v)) return false;
+      a.random = std::stoi(v);
+    } else if (k == "--seed") {
+      if (!value(v)) return false;
+      a.seed = static_cast<unsigned>(std::stoul(v));
+    } else if (k == "--vertex-limit") {
+      if (!value(v)) return false;
+      a.vertexLimit = std::stoll(v);
+    } else if (k == "--quiet") {
+      a.quiet = true;
+    } else {
+      std::fprintf(stderr, "bench_geodesic: unknown argument '%s'\n", k.c_str());
+      return false;
+    }
+  }
+  return !a.mesh.empty() && (a.start == "best" || a.start == "edges" || a.start == "faces");
+}
+
+std::vector<VertexPair> randomPairs(const geodesic::TriangleMesh& mesh, int count, unsigned seed,
+                                    long long limit) {
+  std::vector<int> surface;
+  const int n = limit > 0 ? static_cast<int>(std::min<long long>(limit, mesh.numVertices()))
+                          : mesh.numVertices();
+  for (int v = 0; v < n; ++v) {
+    if (mesh.vertexFace(v) != geodesic::TriangleMesh::kNone) surface.push_back(v);
+  }
+  std::vector<VertexPair> pairs;
+  if (surface.size() < 2) return pairs;
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<std::size_t> pick(0, surface.size() - 1);
+  while (static_cast<int>(pairs.size()) < count) {
+    const int a = surface[pick(rng)];
+    int best = -1;
+    double bestDistance = -1;
+    for (int c = 0; c < 64; ++c) {
+      const int b = surface[pick(rng)];
+      if (b == a || mesh.component(b) != mesh.component(a)) continue;
+      const double d = geodesic::norm2(mesh.position(b) - mesh.position(a));
+      if (d > bestDistance) bestDistance = d, best = b;
+    }
+    if (best >= 0) pairs.push_back({a, best});
+  }
+  return pairs;
+}
+
+std::string baseName(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  if (!parseArgs(argc, argv, args)) {
+    std::fprintf(stderr,
+                 "usage: %s --mesh FILE.obj [--pairs PAIRS.csv [--mesh-name NAME]] [--random N]"
+                 " [--seed S] [--vertex-limit M] [--write-pairs OUT.csv] [--json OUT.json]"
+                 " [--start edges|faces|best] [--quiet]\n",
+                 argv[0]);
+    return 2;
+  }
+  const std::string meshName = args.meshName.empty() ? baseName(args.mesh) : args.meshName;
+
+  std::vector<double> points;
+  std::vector<std::int64_t> triangles;
+  std::string error;
+  auto t0 = Clock::now();
+  if (!geodesic::bench::readObj(args.mesh, points, triangles, error)) {
+    std::fprintf(stderr, "bench_geodesic: %s\n", error.c_str());
+    return 1;
+  }
+  const double loadSeconds = secondsSince(t0);
+  const long long rssBeforeBuild = geodesic::bench::residentBytes("VmRSS:");
+
+  geodesic::TriangleMesh mesh;
+  t0 = Clock::now();
+  const geodesic::Status built = geodesic::TriangleMesh::build(points, triangles, mesh);
+  const double buildSeconds = secondsSince(t0);
+  if (!built.ok()) {
+    std::fprintf(stderr, "bench_geodesic: %s: %s\n", args.mesh.c_str(), built.message.c_str());
+    return 1;
+  }
+  const long long rssAfterBuild = geodesic::bench::residentBytes("VmRSS:");
+  const double bytesPerTriangle = double(mesh.memoryBytes()) / std::max(1, mesh.numFaces());
+  std::printf("mesh %s: %d vertices, %d triangles, %d edges (%d boundary, %d non-manifold)\n",
+              meshName.c_str(), mesh.numVertices(), mesh.numFaces(), mesh.numEdges(),
+              mesh.boundaryEdges(), mesh.nonManifoldEdges());
+  std::printf("load %.3f s, topology build %.3f s (%.3f s per 1M triangles)\n", loadSeconds,
+              buildSeconds, buildSeconds * 1e6 / std::max(1, mesh.numFaces()));
+  std::printf("topology memory %.1f MB (%.1f bytes/triangle), RSS growth in build %.1f MB\n",
+              mesh.memoryBytes() / 1e6, bytesPerTriangle, (rssAfterBuild - rssBeforeBuild) / 1e6);
+
+  std::vector<VertexPair> pairs;
+  if (!args.pairs.empty()) {
+    if (!geodesic::bench::readPairs(args.pairs, meshName, pairs, error)) {
+      std::fprintf(stderr, "bench_geodesic: %s\n", error.c_str());
+      return 1;
+    }
+  } else {
+    pairs = randomPairs(mesh, args.random, args.seed, args.vertexLimit);
+  }
+  if (!args.writePairs.empty() && !geodesic::bench::writePairs(args.writePairs, meshName, pairs)) {
+    std::fprintf(stderr, "bench_geodesic: cannot write %s\n", args.writePairs.c_str());
+    return 1;
+  }
+
+  geodesic::GeodesicOptions options;
+  options.start = args.start == "edges"   ? geodesic::StartPath::Edges
+                  : args.start == "faces" ? geodesic::StartPath::AcrossFaces
+                                          : geodesic::StartPath::BestOfBoth;
+  geodesic::GeodesicSolver solver(mesh);
+  std::vector<geodesic::bench::PathRecord> records;
+  if (!pairs.empty()) {  // warm-up: first-touch of the solver's scratch memory
+    solver.computePath({geodesic::SurfacePoint::atVertex(pairs[0].source),
+                        geodesic::SurfacePoint::atVertex(pairs[0].target)},
+                       options);
+  }
+  if (!args.quiet) std::printf("%5s %9s %9s %10s %20s %20s %5s %s\n", "pair", "source", "target",
+                               "time_ms", "length", "initial_length", "iter", "status");
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    t0 = Clock::now();
+    const geodesic::GeodesicResult r =
+        solver.computePath({geodesic::SurfacePoint::atVertex(pairs[i].source),
+                            geodesic::SurfacePoint::atVertex(pairs[i].target)},
+                           options);
+    geodesic::bench::PathRecord rec;
+    rec.pair = pairs[i];
+    rec.milliseconds = secondsSince(t0) * 1e3;
+    rec.ok = r.status.ok() || r.status.code == geodesic::StatusCode::NotConverged;
+    rec.length = r.length;
+    rec.initialLength = r.initialLength;
+    rec.error = r.status.message;
+    records.push_back(rec);
+    if (!args.quiet) {
+      std::printf("%5zu %9d %9d %10.3f %20.15g %20.15g %5d %s\n", i, rec.pair.source,
+                  rec.pair.target, rec.milliseconds, rec.length, rec.initialLength, r.iterations,
+                  r.status.ok() ? (r.locallyShortest ? "ok" : "ok(not locally shortest)")
+                                : r.status.message.c_str());
+    }
+  }
+  std::vector<double> times;
+  for (const auto& rec : records) times.push_back(rec.milliseconds);
+  const long long peak = geodesic::bench::residentBytes("VmHWM:");
+  std::printf("paths %zu: median %.3f ms, p90 %.3f ms; peak RSS %.1f MB\n", records.size(),
+              geodesic::bench::percentile(times, 50), geodesic::bench::percentile(times, 90),
+              peak / 1e6);
+
+  if (!args.json.empty()) {
+    geodesic::bench::RunInfo info;
+    info.method = "ours";
+    info.mesh = meshName;
+    info.vertices = mesh.numVertices();
+    info.triangles = mesh.numFaces();
+    info.loadSeconds = loadSeconds;
+    info.setupSeconds = buildSeconds;
+    info.memoryBytes = static_cast<long long>(mesh.memoryBytes());
+    info.peakRssBytes = peak;
+    if (!geodesic::bench::writeJson(args.json, info, records)) {
+      std::fprintf(stderr, "bench_geodesic: cannot write %s\n", args.json.c_str());
+      return 1;
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,34 @@
+# geodesic-path: command-line tool, mesh file -> vtkSurfaceGeodesicPath ->
+# polyline file. Built inside the top-level project (which has found VTK or
+# ParaView and built the module SurfaceGeodesics::FiltersGeodesic).
+add_executable(geodesic-path
+  geodesic-path.cxx
+  mesh_io.cxx
+  mesh_io.h)
+target_link_libraries(geodesic-path
+  PRIVATE
+    SurfaceGeodesics::FiltersGeodesic
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::FiltersCore
+    VTK::IOGeometry
+    VTK::IOLegacy
+    VTK::IOPLY
+    VTK::IOXML)
+vtk_module_autoinit(
+  TARGETS geodesic-path
+  MODULES SurfaceGeodesics::FiltersGeodesic VTK::FiltersCore VTK::IOGeometry VTK::IOLegacy
+          VTK::IOPLY VTK::IOXML)
+install(TARGETS geodesic-path RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+# The tool's tests: exit codes, messages, and the same path as the filter
+# (run by the Python that has VTK, which also drives the filter directly).
+if (BUILD_TESTING)
+  add_test(NAME cli.geodesic-path
+    COMMAND "${SURFACEGEODESICS_PYTHON_EXECUTABLE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/test_geodesic_path.py"
+            "$<TARGET_FILE:geodesic-path>")
+  set_tests_properties(cli.geodesic-path PROPERTIES
+    LABELS "cli"
+    ENVIRONMENT "PYTHONPATH=${SURFACEGEODESICS_PYTHONPATH};SURFACEGEODESICS_DATA_DIR=${CMAKE_SOURCE_DIR}/Data;SURFACEGEODESICS_TEST_OUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/test-output;SURFACEGEODESICS_SHARED_DATA_DIR=${SURFACEGEODESICS_SHARED_DATA_DIR}")
+endif ()

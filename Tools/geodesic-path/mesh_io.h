@@ -1,0 +1,73 @@
+// Mesh and path files for the geodesic-path command-line tool: the VTK reader
+// chosen by extension (.vtp .vtk .stl .obj .ply), the writer of the path
+// (.vtp .vtk), and VTK error/warning messages turned into plain text.
+#ifndef geodesic_path_mesh_io_h
+#define geodesic_path_mesh_io_h
+
+#include <vtkOutputWindow.h>
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+class vtkPolyData;
+
+namespace geodesic_path
+{
+
+// The process-wide VTK output window of the tool: collects VTK's error and
+// warning messages (of readers, XML parsers, the filter, ...) as one clean
+// line each, so that the tool prints them in its own format instead of VTK's
+// multi-line log records.
+class MessageCollector : public vtkOutputWindow
+{
+public:
+  static MessageCollector* New();
+  vtkTypeMacro(MessageCollector, vtkOutputWindow);
+
+  // Makes a collector the output window and silences VTK's stderr logger.
+  static MessageCollector* Install();
+
+  void DisplayText(const char* text) override;
+  void DisplayErrorText(const char* text) override;
+  void DisplayWarningText(const char* text) override;
+  void DisplayGenericWarningText(const char* text) override;
+  void DisplayDebugText(const char*) override {}
+
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+};
+
+// A surface read from a file, as the last stage of an updated pipeline
+// (reader, and for split .obj files a point merger).
+struct MeshSource
+{
+  vtkSmartPointer<vtkAlgorithm> Output;
+  // For .obj files whose vertices VTK's reader splits per face corner (when
+  // the file has texture coordinates or normals): the merged point id of each
+  // `v` line of the file, and back. Empty when the reader keeps the file's
+  // vertex order.
+  std::vector<vtkIdType> FileToMesh;
+  std::vector<vtkIdType> MeshToFile;
+};
+
+// True when `path` ends with one of the readable extensions.
+bool IsMeshExtension(const std::string& extension);
+
+// Lower-case extension of `path` with its dot (".vtp"), or "".
+std::string Extension(const std::string& path);
+
+// Reads `path`; on failure returns false with a one-line reason in `error`.
+bool ReadMesh(const std::string& path, MeshSource& mesh, std::string& error);
+
+// Rewrites the vertex ids of a path (ElementVertices, and ElementId of points
+// on a vertex) from merged mesh ids to the file's vertex indices.
+void MapVertexIdsToFile(vtkPolyData* path, const std::vector<vtkIdType>& meshToFile);
+
+// Writes `path` as .vtp (XML) or .vtk (legacy), chosen by extension.
+bool WritePath(vtkPolyData* path, const std::string& fileName, std::string& error);
+
+} // namespace geodesic_path
+
+#endif
