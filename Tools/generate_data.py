@@ -105,7 +105,8 @@ def plane():
     spacing = 2.0 / (n - 1)
     rng = random.Random(20240611)
     # Up to a quarter of the spacing: every quad stays convex, no flipped face.
-    jitter = lambda i, j: ((rng.random() - 0.5) * 0.5 * spacing, (rng.random() - 0.5) * 0.5 * spacing)
+    def jitter(i, j):
+        return ((rng.random() - 0.5) * 0.5 * spacing, (rng.random() - 0.5) * 0.5 * spacing)
     return height_field(n, n, -1.0, 1.0, -1.0, 1.0, lambda x, y: 0.0, jitter)
 
 

@@ -6,7 +6,8 @@
 The surface is drawn light grey and smooth-shaded, the path as a thick
 coloured tube, its first and last points as spheres (green start, blue end),
 and the lengths from the path's field data (written by vtkSurfaceGeodesicPath)
-as a caption. Needs nothing but ParaView: no plugin is loaded.
+as a caption; --compare adds a second path (e.g. the initial edge path) as a
+thin dark tube. Needs nothing but ParaView: no plugin is loaded.
 """
 
 import argparse
@@ -24,6 +25,8 @@ def parse_arguments():
     parser.add_argument("mesh", help="surface mesh (.vtp .vtk .stl .obj .ply)")
     parser.add_argument("path", help="path polyline written by geodesic-path (.vtp)")
     parser.add_argument("png", help="output picture")
+    parser.add_argument("--compare", metavar="PATH2",
+                        help="a second path (e.g. from geodesic-path --initial), drawn thin and dark")
     parser.add_argument("--size", type=int, nargs=2, default=[1024, 768], metavar=("W", "H"))
     parser.add_argument("--view", choices=["oblique", "top"], default="oblique",
                         help="camera direction (default: oblique, from the front above)")
@@ -40,9 +43,11 @@ def main():
     args = parse_arguments()
     mesh = OpenDataFile(args.mesh)
     path = OpenDataFile(args.path)
-    if mesh is None or path is None:
-        sys.stderr.write("render_path.py: cannot open %s\n" % (args.mesh if mesh is None else args.path))
-        return 1
+    other = OpenDataFile(args.compare) if args.compare else None
+    for name, source in ((args.mesh, mesh), (args.path, path), (args.compare, other)):
+        if name and source is None:
+            sys.stderr.write("render_path.py: cannot open %s\n" % name)
+            return 1
     path_data = servermanager.Fetch(path)
     if path_data is None or path_data.GetNumberOfPoints() < 2:
         sys.stderr.write("render_path.py: %s holds no path (fewer than two points)\n" % args.path)
@@ -53,7 +58,7 @@ def main():
     surface.UpdatePipeline()
     bounds = surface.GetDataInformation().GetBounds()
     diagonal = math.sqrt(sum((bounds[2 * i + 1] - bounds[2 * i]) ** 2 for i in range(3)))
-    radius = 0.004 * diagonal
+    radius = 0.003 * diagonal
 
     view = GetActiveViewOrCreate("RenderView")
     view.ViewSize = list(args.size)
@@ -66,7 +71,7 @@ def main():
     surface_display.ColorArrayName = ['POINTS', '']  # solid colour
     surface_display.DiffuseColor = [0.82, 0.82, 0.80]
     surface_display.AmbientColor = [0.82, 0.82, 0.80]
-    surface_display.Specular = 0.15
+    surface_display.Specular = 0.0
 
     tube = Tube(Input=path)
     tube.Radius = radius
@@ -77,6 +82,15 @@ def main():
     tube_display.DiffuseColor = [0.85, 0.15, 0.10]
     tube_display.AmbientColor = [0.85, 0.15, 0.10]
     tube_display.Specular = 0.3
+
+    if other is not None:
+        other_tube = Tube(Input=other)
+        other_tube.Radius = 0.55 * radius
+        other_tube.NumberofSides = 12
+        other_display = Show(other_tube, view)
+        other_display.ColorArrayName = ['POINTS', '']  # solid colour
+        other_display.DiffuseColor = [0.15, 0.15, 0.15]
+        other_display.AmbientColor = [0.15, 0.15, 0.15]
 
     ends = [(path_data.GetPoint(0), [0.10, 0.65, 0.20]),
             (path_data.GetPoint(path_data.GetNumberOfPoints() - 1), [0.15, 0.30, 0.85])]
@@ -92,9 +106,10 @@ def main():
     initial = field_value(path_data, "InitialPathLength")
     caption = args.title
     if caption is None and length is not None:
-        caption = "geodesic length %.6g" % length
+        caption = "geodesic path (red): length %.6g" % length
         if initial is not None:
-            caption += "   (shortest edge path %.6g)" % initial
+            caption += "      shortest edge path%s: length %.6g" % (
+                " (black)" if other is not None else "", initial)
     if caption:
         text_display = Show(Text(Text=caption), view)
         text_display.Color = [0.1, 0.1, 0.1]
@@ -117,4 +132,9 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # sys.exit() after rendering makes pvbatch fail with GLXBadContext at
+    # exit under Xvfb: exit explicitly only on errors (they come before any
+    # view exists) and let pvbatch finish normally otherwise.
+    status = main()
+    if status:
+        sys.exit(status)

@@ -114,6 +114,21 @@ TEST(ClosestPointOnTriangle, SliversSatisfyOptimality) {
   }
 }
 
+TEST(ClosestPointOnTriangle, ScaleInvariant) {
+  // Squared areas of such triangles underflow or overflow in double.
+  Random rng(13);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Vec3 a = randomPoint(rng, -1, 1), b = randomPoint(rng, -1, 1);
+    const Vec3 c = randomPoint(rng, -1, 1);
+    const Vec3 p = randomPoint(rng, -2, 2);
+    const auto w = closestPointOnTriangle(p, a, b, c);
+    for (double s : {1e-150, 1e150}) {
+      const auto ws = closestPointOnTriangle(p * s, a * s, b * s, c * s);
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(ws[k], w[k], 1e-9) << "scale " << s;
+    }
+  }
+}
+
 TEST(ClosestPointOnTriangle, DegenerateTrianglesGiveFiniteAnswers) {
   const Vec3 a{0, 0, 0}, b{2, 0, 0};
   const Vec3 p{1.5, 1, 0.5};
@@ -145,7 +160,10 @@ double bruteForce(const TriangleMesh& mesh, const Vec3& x) {
   return best;
 }
 
-void expectLocatorMatchesBruteForce(const MeshArrays& arrays, double lo, double hi) {
+// `tol`: on distances against brute force; `surfaceTol`: for queries sampled
+// on the surface (their coordinates are rounded too). Absolute, mesh units.
+void expectLocatorMatchesBruteForce(const MeshArrays& arrays, double lo, double hi,
+                                    double tol = 1e-12, double surfaceTol = 1e-15) {
   TriangleMesh mesh;
   ASSERT_TRUE(TriangleMesh::build(arrays.points, arrays.triangles, mesh).ok());
   ClosestPointLocator locator(mesh);
@@ -166,10 +184,10 @@ void expectLocatorMatchesBruteForce(const MeshArrays& arrays, double lo, double 
     const auto& v = mesh.faceVertices(p.id);
     const Vec3 onFace = pointOf(p.coords, mesh.position(v[0]), mesh.position(v[1]),
                                 mesh.position(v[2]));
-    EXPECT_NEAR(distance(x, onFace), d, 1e-15);
-    EXPECT_NEAR(d, bruteForce(mesh, x), 1e-12) << "query " << q;
+    EXPECT_NEAR(distance(x, onFace), d, surfaceTol);
+    EXPECT_NEAR(d, bruteForce(mesh, x), tol) << "query " << q;
     if (q % 4 == 0) {
-      EXPECT_LT(d, 1e-15);
+      EXPECT_LT(d, surfaceTol);
     }
   }
 }
@@ -182,6 +200,22 @@ TEST(ClosestPointLocator, MatchesBruteForceOnPerturbedPlane) {
   const MeshArrays plane =
       testing::perturbed(testing::planeWithRandomInteriorVertices(30, 3), 0.01, 5);
   expectLocatorMatchesBruteForce(plane, -0.3, 1.3);
+}
+
+MeshArrays scaled(MeshArrays m, double s, double offset) {
+  for (double& x : m.points) x = x * s + offset;
+  return m;
+}
+
+TEST(ClosestPointLocator, MatchesBruteForceAtExtremeScales) {
+  // Beyond single-precision range (boxes are normalized to the mesh).
+  const MeshArrays sphere = testing::icosphere(2);
+  expectLocatorMatchesBruteForce(scaled(sphere, 1e-72, 0), -1.5e-72, 1.5e-72, 1e-84, 1e-87);
+  expectLocatorMatchesBruteForce(scaled(sphere, 1e72, 0), -1.5e72, 1.5e72, 1e60, 1e57);
+  // Millimetre features a thousand kilometres from the origin, where a
+  // coordinate's rounding is 1.2e-10.
+  const double off = 1e6;
+  expectLocatorMatchesBruteForce(scaled(sphere, 1e-3, off), off - 2e-3, off + 2e-3, 1e-12, 1e-9);
 }
 
 TEST(ClosestPointLocator, FarQuery) {

@@ -283,6 +283,12 @@ Outcome runCase(unsigned master, long index, bool verbose) {
     std::printf("status %d '%s', %zu points, length %.17g, initial %.17g, passes %d, shortest %d\n",
                 int(r.status.code), r.status.message.c_str(), r.points.size(), r.length,
                 r.initialLength, r.iterations, int(r.locallyShortest));
+    const char* kinds[] = {"vertex", "edge", "face"};
+    for (const PathPoint& p : r.points) {
+      std::printf("  %s %d (%.17g, %.17g, %.17g) at (%.17g, %.17g, %.17g)\n",
+                  kinds[int(p.where.kind)], p.where.id, p.where.coords[0], p.where.coords[1],
+                  p.where.coords[2], p.position.x, p.position.y, p.position.z);
+    }
   }
   const std::string broken = testing::checkResult(mesh, stops, options.closedLoop, r);
   if (!broken.empty()) return fail(broken);

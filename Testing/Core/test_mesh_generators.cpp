@@ -53,7 +53,9 @@ double signedVolume(const MeshArrays& m) {
 void expectClosedAndOriented(const MeshArrays& m) {
   std::map<std::pair<std::int64_t, std::int64_t>, int> directed;
   for (int f = 0; f < m.numFaces(); ++f)
-    for (int k = 0; k < 3; ++k) ++directed[{m.triangles[3 * f + k], m.triangles[3 * f + (k + 1) % 3]}];
+    for (int k = 0; k < 3; ++k) {
+      ++directed[{m.triangles[3 * f + k], m.triangles[3 * f + (k + 1) % 3]}];
+    }
   for (const auto& [edge, count] : directed) {
     ASSERT_EQ(count, 1) << edge.first << "-" << edge.second;
     ASSERT_EQ(directed.count({edge.second, edge.first}), 1u) << edge.first << "-" << edge.second;
@@ -118,7 +120,9 @@ TEST(TestMeshes, CylinderShapeAndDistances) {
   const MeshArrays m = testing::cylinder(r, height, nA, nH);
   ASSERT_EQ(m.numVertices(), nA * (nH + 1));
   ASSERT_EQ(m.numFaces(), 2 * nA * nH);
-  for (int v = 0; v < m.numVertices(); ++v) EXPECT_NEAR(std::hypot(m.point(v).x, m.point(v).y), r, 1e-15);
+  for (int v = 0; v < m.numVertices(); ++v) {
+    EXPECT_NEAR(std::hypot(m.point(v).x, m.point(v).y), r, 1e-15);
+  }
   for (int f = 0; f < m.numFaces(); ++f) {
     const auto c = corners(m, f);
     const Vec3 centre = (c[0] + c[1] + c[2]) / 3;
@@ -167,7 +171,8 @@ TEST(TestMeshes, ConeIsAPyramidWithExactDistances) {
   for (int f = 0; f < m.numFaces(); ++f) {
     const auto c = corners(m, f);
     const Vec3 centre = (c[0] + c[1] + c[2]) / 3;
-    const int j = static_cast<int>(std::floor(std::atan2(centre.y, centre.x) / (2 * kPi / nA) + nA)) % nA;
+    const double turns = std::atan2(centre.y, centre.x) / (2 * kPi);
+    const int j = static_cast<int>(std::floor(turns * nA + nA)) % nA;
     const Vec3 n = cross(m.point(j) - apex, m.point((j + 1) % nA) - apex);
     for (const Vec3& p : c) EXPECT_NEAR(dot(n / norm(n), p - apex), 0, 1e-15) << "face " << f;
     EXPECT_GT(dot(faceNormal(m, f), n), 0) << "face " << f;  // outward
@@ -177,7 +182,8 @@ TEST(TestMeshes, ConeIsAPyramidWithExactDistances) {
   using testing::coneDistance;
   const Vec3 v0 = m.point(0), v1 = m.point(1), vLast = m.point(nA - 1);
   // Along a generator, and along a base edge.
-  EXPECT_NEAR(coneDistance(r, height, nA, v1, m.point(2 * nA + 1)), distance(v1, m.point(2 * nA + 1)), 1e-15);
+  const Vec3 up2 = m.point(2 * nA + 1);  // two rings above v1
+  EXPECT_NEAR(coneDistance(r, height, nA, v1, up2), distance(v1, up2), 1e-15);
   EXPECT_NEAR(coneDistance(r, height, nA, v0, v1), distance(v0, v1), 1e-15);
   // Same face, and across the generator of vertex 0 (the seam).
   const Vec3 a = lerp(lerp(v0, v1, 0.25), apex, 0.3), b = lerp(lerp(v0, v1, 0.8), apex, 0.7);

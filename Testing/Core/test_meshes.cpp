@@ -121,7 +121,8 @@ double cylinderDistance(double radius, int nAround, const Vec3& a, const Vec3& b
     const double t = std::clamp(dot(q - v0, chord) / norm2(chord), 0.0, 1.0);
     return (j + t) * norm(chord);
   };
-  const double perimeter = nAround <= 0 ? 2 * kPi * radius : nAround * 2 * radius * std::sin(kPi / nAround);
+  const double perimeter =
+      nAround <= 0 ? 2 * kPi * radius : nAround * 2 * radius * std::sin(kPi / nAround);
   double ds = std::fabs(arc(a) - arc(b));
   ds = std::min(ds, perimeter - ds);
   const double dz = a.z - b.z;
@@ -146,7 +147,9 @@ MeshArrays cone(double radius, double height, int nAround, int nHeight) {
       addTriangle(m, id(i, j), id(i + 1, j + 1), id(i + 1, j));
     }
   }
-  for (int j = 0; j < nAround; ++j) addTriangle(m, id(nHeight - 1, j), id(nHeight - 1, j + 1), apex);
+  for (int j = 0; j < nAround; ++j) {
+    addTriangle(m, id(nHeight - 1, j), id(nHeight - 1, j + 1), apex);
+  }
   return m;
 }
 

@@ -120,16 +120,27 @@ length = data.GetFieldData().GetArray("GeodesicLength").GetValue(0)
 print("Waypoints input: GeodesicLength %.12f, %d cells" % (length, data.GetNumberOfCells()))
 check(data.GetNumberOfCells() == 2, "one polyline per leg")
 mid = data.GetPoint(data.GetCell(0).GetPointIds().GetId(data.GetCell(0).GetNumberOfPoints() - 1))
-mid_norm = math.sqrt(sum(x * x for x in mid))
-check(0.99 * radius < mid_norm <= radius + 1e-12, "middle waypoint projected onto the surface")
-direction = [x / mid_norm for x in mid]
-gc = (math.acos(sum(x * y for x, y in zip(on_sphere(10, 0, 1), direction)))
-      + math.acos(sum(x * y for x, y in zip(direction, on_sphere(10, 90, 1))))) * radius
+# The middle waypoint is the closest surface point to the line's midpoint
+# (vtkCellLocator on the same sphere mesh, built by `source` above).
+from vtkmodules.vtkCommonCore import reference
+from vtkmodules.vtkCommonDataModel import vtkCellLocator
+
+source.Update()
+locator = vtkCellLocator()
+locator.SetDataSet(source.GetOutput())
+locator.BuildLocator()
+midpoint = servermanager.Fetch(line).GetPoint(1)  # as the filter sees it (float points)
+closest = [0.0, 0.0, 0.0]
+locator.FindClosestPoint(midpoint, closest, reference(0), reference(0), reference(0.0))
+check(all(abs(m - c) < 1e-9 for m, c in zip(mid, closest)),
+      "middle waypoint %s is the surface point closest to the line's midpoint %s" % (mid, closest))
+# Each leg is at most the great circle between its ends' radial projections,
+# up to the mesh: within 1%.
+unit = [[x / math.sqrt(sum(y * y for y in p)) for x in p]
+        for p in (on_sphere(10, 0, 1), mid, on_sphere(10, 90, 1))]
+gc = sum(math.acos(max(-1.0, min(1.0, sum(x * y for x, y in zip(unit[i], unit[i + 1])))))
+         for i in range(2)) * radius
 check(abs(length - gc) < 0.01 * gc, "legs follow great circles: %r vs %r" % (length, gc))
-midpoint = [0.5 * (x + y) for x, y in zip(on_sphere(10, 0, radius), on_sphere(10, 90, radius))]
-midpoint_norm = math.sqrt(sum(x * x for x in midpoint))
-check(all(abs(d - m / midpoint_norm) < 0.01 for d, m in zip(direction, midpoint)),
-      "middle waypoint is the surface point nearest the line's midpoint: %s" % direction)
 
 if failures:
     print("%d check(s) failed" % len(failures))

@@ -4,6 +4,10 @@ set(surfacegeodesics_python_tests
   TestFilterPipeline
   TestFilterErrors
   TestConsistency)
+# The README's Python example (written with the README).
+if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/TestReadmeExample.py")
+  list(APPEND surfacegeodesics_python_tests TestReadmeExample)
+endif ()
 foreach (test IN LISTS surfacegeodesics_python_tests)
   add_test(NAME python.${test}
     COMMAND "${SURFACEGEODESICS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py")

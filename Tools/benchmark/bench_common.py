@@ -17,8 +17,9 @@ import time
 import numpy as np
 
 
-def parse_args(description, methods=None):
-    p = argparse.ArgumentParser(description=description)
+def parse_args(description, methods=None, extra=None):
+    p = argparse.ArgumentParser(description=description,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--mesh", required=True, help="OBJ file")
     p.add_argument("--pairs", required=True, help="CSV with source,target (and mesh) columns")
     p.add_argument("--mesh-name", help="mesh label; rows of --pairs with another mesh are skipped"
@@ -29,6 +30,8 @@ def parse_args(description, methods=None):
     p.add_argument("--cache", help="directory for .npz copies of parsed meshes")
     if methods:
         p.add_argument("--method", required=True, choices=methods)
+    if extra:
+        extra(p)
     args = p.parse_args()
     if not args.mesh_name:
         args.mesh_name = os.path.basename(args.mesh)

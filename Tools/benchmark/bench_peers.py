@@ -73,14 +73,30 @@ MODULES = {"flipout": ["potpourri3d"], "meshlib": ["meshlib.mrmeshpy", "meshlib.
 WARMUP = {"flipout": True, "meshlib": True, "mmp": False}
 
 
+def extra_arguments(p):
+    p.add_argument("--as-reference", action="store_true",
+                   help="record the run as the exact reference of --mesh-name (method "
+                   "'exact-reference'), e.g. MMP on the mesh a subdivided one was made from")
+    p.add_argument("--skip", metavar="REASON",
+                   help="do not run: record every pair as skipped, with this reason")
+
+
 def main():
-    args = bc.parse_args(__doc__, methods=sorted(SETUPS))
+    args = bc.parse_args(__doc__, methods=sorted(SETUPS), extra=extra_arguments)
     pairs = bc.read_pairs(args.pairs, args.mesh_name)
+    method = "exact-reference" if args.as_reference else args.method
+    if args.skip:
+        rec = bc.Recorder(args, method, 0, 0)
+        rec.data["skipped"] = len(pairs)
+        rec.data["note"] = args.skip
+        rec.finish()
+        print("%s on %s: skipped: %s" % (method, args.mesh_name, args.skip))
+        return
     t0 = time.perf_counter()
     points, faces = bc.load_obj(args.mesh, args.cache)
     load_s = time.perf_counter() - t0
     points, faces, old_to_new = bc.compact(points, faces)
-    rec = bc.Recorder(args, args.method, len(points), len(faces))
+    rec = bc.Recorder(args, method, len(points), len(faces))
     rec.data["load_s"] = load_s
     for module in MODULES[args.method]:  # import time is not setup time
         importlib.import_module(module)
@@ -95,13 +111,16 @@ def main():
             raise ValueError("vertex %d or %d is not used by any triangle" % (s, t))
         return solve_new(a, b)
 
-    if WARMUP[args.method]:
-        solve(*pairs[0])
+    if WARMUP[args.method]:  # first-call costs (lazy caches) are not per-path costs
+        try:
+            solve(*pairs[0])
+        except Exception:
+            pass  # recorded as a failed path by the timed run
     rec.run(pairs, solve)
     done = [p for p in rec.data["pairs"] if p["ok"]]
     times = [p["time_ms"] for p in done]
     print("%s on %s: %d paths, median %.3f ms, setup %.3f s%s" % (
-        args.method, args.mesh_name, len(done), np.median(times) if times else float("nan"),
+        method, args.mesh_name, len(done), np.median(times) if times else float("nan"),
         rec.data["setup_s"], ("; " + rec.data["note"]) if rec.data["note"] else ""))
 
 

@@ -241,7 +241,8 @@ class ObjVertexIds(unittest.TestCase):
             # use) are then not in the order of the `v` lines.
             for j in reversed(range(n - 1)):
                 for i in reversed(range(n - 1)):
-                    a, b, c, d = j * n + i + 1, j * n + i + 2, (j + 1) * n + i + 2, (j + 1) * n + i + 1
+                    a, b = j * n + i + 1, j * n + i + 2  # 1-based `v` indices
+                    c, d = b + n, a + n
                     for face in ((a, b, c), (a, c, d)):
                         f.write("vt 0.5 0.5\nvt 0.5 0.5\nvt 0.5 0.5\n")
                         f.write("f" + "".join(" %d/%d" % (v, corner + k + 1)

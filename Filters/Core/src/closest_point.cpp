@@ -15,17 +15,59 @@ constexpr int kLeafSize = 4;
 // Deep enough for any tree over fewer than 2^31 faces (median splits halve).
 constexpr int kMaxStack = 96;
 
-// Single-precision box bounds that still contain the double-precision box.
+// Padding of the normalized boxes: covers the rounding of the normalization
+// itself, so that pruning stays conservative.
+constexpr double kBoxPad = 1e-12;
+
+// Single-precision bounds that still contain the double-precision value (a
+// cast out of float range would be undefined, hence the clamp).
+constexpr float kInfF = std::numeric_limits<float>::infinity();
+float toFloat(double x) {
+  const double m = std::numeric_limits<float>::max();
+  return static_cast<float>(x > m ? m : (x < -m ? -m : x));
+}
 float roundDown(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+  const float f = toFloat(x);
+  return static_cast<double>(f) > x ? std::nextafter(f, -kInfF) : f;
 }
 float roundUp(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+  const float f = toFloat(x);
+  return static_cast<double>(f) < x ? std::nextafter(f, kInfF) : f;
 }
 
-double clamp01(double t) { return t < 0 ? 0 : (t > 1 ? 1 : t); }
+// Also maps NaN (from overflowing input) to 0.
+double clamp01(double t) { return t > 0 ? (t < 1 ? t : 1) : 0; }
+
+// A double-precision bounding box, grown point by point.
+struct Box {
+  double lo[3] = {kInf, kInf, kInf};
+  double hi[3] = {-kInf, -kInf, -kInf};
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+
+  void add(const Vec3& p) {
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  }
+  // Halves first: no overflow even for coordinates near the double range.
+  double centre(int k) const { return 0.5 * lo[k] + 0.5 * hi[k]; }
+  double halfExtent(int k) const { return 0.5 * hi[k] - 0.5 * lo[k]; }
+};
+
+// Squared distance from x to a node's box (0 inside), both in normalized
+// coordinates, returned in mesh units.
+template <class NodeT>
+double boxDistance2(const NodeT& node, const Vec3& x, double scale) {
+  double d2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double v = x[k];
+    const double gap = v < node.lo[k] ? node.lo[k] - v : (v > node.hi[k] ? v - node.hi[k] : 0.0);
+    const double d = gap * scale;  // scaled before squaring: 0 stays 0
+    d2 += d * d;
+  }
+  return d2;
+}
 
 // Weights of the point of segment [a, b] closest to p: (1 - t, t).
 double segmentParameter(const Vec3& p, const Vec3& a, const Vec3& b) {
@@ -89,8 +131,17 @@ bool ericson(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
 
 std::array<double, 3> closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b,
                                              const Vec3& c) {
-  const double area2 = norm2(cross(b - a, c - a));
   const double longest2 = std::max({norm2(b - a), norm2(c - a), norm2(c - b)});
+  // The weights do not depend on scale. Far from unit scale the squared area
+  // below would underflow or overflow, so rescale first.
+  if (!(longest2 >= 1e-140 && longest2 <= 1e140)) {
+    double s = 0;
+    for (const Vec3& e : {b - a, c - a})
+      for (int k = 0; k < 3; ++k) s = std::max(s, std::fabs(e[k]));
+    if (s == 0) return {{1, 0, 0}};  // a single point
+    if (std::isfinite(s)) return closestPointOnTriangle((p - a) / s, {}, (b - a) / s, (c - a) / s);
+  }
+  const double area2 = norm2(cross(b - a, c - a));
   // A sliver (height below 1e-4 times its longest edge) makes the region
   // tests ill conditioned, and a zero-area triangle has no face region at
   // all: its closest point is then the best of the region answer (if any) and
@@ -131,7 +182,7 @@ struct ClosestPointLocator::Node {
 
 // Only the split key is needed while partitioning: a small item keeps the
 // O(n log n) part (selection at every level) cache friendly. Single precision
-// is enough to choose a split; the node boxes themselves are exact.
+// is enough to choose a split; the node boxes are exact, then rounded out.
 struct ClosestPointLocator::BuildItem {
   float centre[3];
   int face;
@@ -140,17 +191,19 @@ struct ClosestPointLocator::BuildItem {
 ClosestPointLocator::ClosestPointLocator(const TriangleMesh& mesh) : mesh_(mesh) {
   const int n = mesh.numFaces();
   if (n <= 0) return;
+  Box all;
+  for (int f = 0; f < n; ++f)
+    for (int v : mesh.faceVertices(f)) all.add(mesh.position(v));
+  origin_ = {all.centre(0), all.centre(1), all.centre(2)};
+  scale_ = std::max({all.halfExtent(0), all.halfExtent(1), all.halfExtent(2)});
+  if (!(scale_ > 0) || !std::isfinite(scale_)) scale_ = 1;
+
   std::vector<BuildItem> items(static_cast<std::size_t>(n));
   for (int f = 0; f < n; ++f) {
-    const auto& fv = mesh.faceVertices(f);
-    const Vec3 p[3] = {mesh.position(fv[0]), mesh.position(fv[1]), mesh.position(fv[2])};
-    BuildItem& item = items[f];
-    item.face = f;
-    for (int k = 0; k < 3; ++k) {
-      const double lo = std::min({p[0][k], p[1][k], p[2][k]});
-      const double hi = std::max({p[0][k], p[1][k], p[2][k]});
-      item.centre[k] = static_cast<float>(0.5 * lo + 0.5 * hi);
-    }
+    Box box;
+    for (int v : mesh.faceVertices(f)) box.add(mesh.position(v));
+    items[f].face = f;
+    for (int k = 0; k < 3; ++k) items[f].centre[k] = toFloat((box.centre(k) - origin_[k]) / scale_);
   }
   // Median splits give leaves of at least two faces, so fewer than n nodes;
   // reserving up front keeps every node in one allocation.
@@ -166,27 +219,16 @@ int ClosestPointLocator::buildNode(std::vector<BuildItem>& items, int begin, int
   nodes_.emplace_back();
   Node node;
   if (end - begin <= kLeafSize) {
-    double lo[3], hi[3];
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::numeric_limits<double>::infinity();
-      hi[k] = -std::numeric_limits<double>::infinity();
-    }
+    Box box;
     node.start = static_cast<int>(faceOrder_.size());
     node.count = end - begin;
     for (int i = begin; i < end; ++i) {
-      const int f = items[i].face;
-      faceOrder_.push_back(f);
-      for (int v : mesh_.faceVertices(f)) {
-        const Vec3& p = mesh_.position(v);
-        for (int k = 0; k < 3; ++k) {
-          lo[k] = std::min(lo[k], p[k]);
-          hi[k] = std::max(hi[k], p[k]);
-        }
-      }
+      faceOrder_.push_back(items[i].face);
+      for (int v : mesh_.faceVertices(items[i].face)) box.add(mesh_.position(v));
     }
     for (int k = 0; k < 3; ++k) {
-      node.lo[k] = roundDown(lo[k]);
-      node.hi[k] = roundUp(hi[k]);
+      node.lo[k] = roundDown((box.lo[k] - origin_[k]) / scale_ - kBoxPad);
+      node.hi[k] = roundUp((box.hi[k] - origin_[k]) / scale_ + kBoxPad);
     }
     nodes_[index] = node;
     return index;
@@ -222,28 +264,13 @@ int ClosestPointLocator::buildNode(std::vector<BuildItem>& items, int begin, int
   return index;
 }
 
-namespace {
-
-// Squared distance from x to the node's box (0 inside).
-template <class NodeT>
-double boxDistance2(const NodeT& node, const Vec3& x) {
-  double d2 = 0;
-  for (int k = 0; k < 3; ++k) {
-    const double v = x[k];
-    const double d = v < node.lo[k] ? node.lo[k] - v : (v > node.hi[k] ? v - node.hi[k] : 0.0);
-    d2 += d * d;
-  }
-  return d2;
-}
-
-}  // namespace
-
 bool ClosestPointLocator::closestPoint(const Vec3& x, SurfacePoint& point,
                                        double* distance) const {
   if (nodes_.empty() || !isFinite(x)) return false;
   double best = std::numeric_limits<double>::infinity();
   int bestFace = TriangleMesh::kNone;
   std::array<double, 3> bestWeights{{1, 0, 0}};
+  const Vec3 xn = (x - origin_) / scale_;
 
   // Depth-first, nearer child first, pruning boxes farther than the best
   // face found so far. Equal distances are not pruned so that ties resolve
@@ -251,8 +278,13 @@ bool ClosestPointLocator::closestPoint(const Vec3& x, SurfacePoint& point,
   int stackNode[kMaxStack];
   double stackDist[kMaxStack];
   int top = 0;
-  stackNode[top] = 0;
-  stackDist[top++] = boxDistance2(nodes_[0], x);
+  auto push = [&](int node, double d2) {
+    if (d2 <= best) {
+      stackNode[top] = node;
+      stackDist[top++] = d2;
+    }
+  };
+  push(0, boxDistance2(nodes_[0], xn, scale_));
   while (top > 0) {
     --top;
     if (stackDist[top] > best) continue;
@@ -261,8 +293,7 @@ bool ClosestPointLocator::closestPoint(const Vec3& x, SurfacePoint& point,
       for (int i = node.start; i < node.start + node.count; ++i) {
         const int f = faceOrder_[i];
         const auto& fv = mesh_.faceVertices(f);
-        const Vec3& a = mesh_.position(fv[0]);
-        const Vec3& b = mesh_.position(fv[1]);
+        const Vec3 &a = mesh_.position(fv[0]), &b = mesh_.position(fv[1]);
         const Vec3& c = mesh_.position(fv[2]);
         const std::array<double, 3> w = closestPointOnTriangle(x, a, b, c);
         const double d2 = squaredDistance(x, a, b, c, w);
@@ -275,22 +306,16 @@ bool ClosestPointLocator::closestPoint(const Vec3& x, SurfacePoint& point,
       }
       continue;
     }
-    const int near0 = stackNode[top] + 1, far0 = node.start;
-    double dNear = boxDistance2(nodes_[near0], x), dFar = boxDistance2(nodes_[far0], x);
-    int nearChild = near0, farChild = far0;
+    int nearChild = stackNode[top] + 1, farChild = node.start;
+    double dNear = boxDistance2(nodes_[nearChild], xn, scale_);
+    double dFar = boxDistance2(nodes_[farChild], xn, scale_);
     if (dFar < dNear) {
       std::swap(dNear, dFar);
       std::swap(nearChild, farChild);
     }
     // Pushed last, the nearer child is searched first.
-    if (dFar <= best) {
-      stackNode[top] = farChild;
-      stackDist[top++] = dFar;
-    }
-    if (dNear <= best) {
-      stackNode[top] = nearChild;
-      stackDist[top++] = dNear;
-    }
+    push(farChild, dFar);
+    push(nearChild, dNear);
   }
   if (bestFace == TriangleMesh::kNone) return false;
   point = SurfacePoint::inFace(bestFace, bestWeights[0], bestWeights[1], bestWeights[2]);

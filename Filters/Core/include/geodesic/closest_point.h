@@ -35,6 +35,10 @@ class ClosestPointLocator {
   std::vector<Node> nodes_;
   // Face ids, grouped so that each leaf owns a contiguous range.
   std::vector<int> faceOrder_;
+  // Node boxes are stored as (x - origin_) / scale_: the mesh's bounding box
+  // maps to [-1, 1]^3, so single precision is relative to the mesh size.
+  Vec3 origin_;
+  double scale_ = 1;
   // Builds the subtree over items[begin, end) and returns its node index.
   int buildNode(std::vector<BuildItem>& items, int begin, int end);
 };

@@ -1,0 +1,286 @@
+"""Builds the benchmark table from the result JSON files of one run and
+prints it; with --write, also writes BENCHMARKS.md (table, machine, date,
+command, notes). Needs the standard library only.
+
+Reference lengths, per pair: the `exact` column of the reference CSV (MMP)
+for the meshes it covers; else a `reference-<mesh>.json` of the run (MMP on
+the unsubdivided mesh: midpoint subdivision leaves the surface, hence every
+geodesic distance between original vertices, unchanged); else the shortest
+length any surface-path method found, and the table says so.
+"""
+
+import argparse
+import csv
+import glob
+import json
+import math
+import os
+import platform
+import subprocess
+
+METHODS = [
+    ("ours", "ours (SurfaceGeodesics)"),
+    ("meshlib", "MeshLib computeGeodesicPath"),
+    ("flipout", "potpourri3d FlipOut"),
+    ("vtk-dijkstra", "VTK Dijkstra (edges)"),
+    ("paraview-fmm", "ParaView GeodesicMeasurement (FMM)"),
+    ("mmp", "pygeodesic exact MMP"),
+]
+# Methods whose result is a path on the surface, so never shorter than the
+# exact length: candidates for the "best found" reference.
+SURFACE_PATHS = {"ours", "meshlib", "flipout", "vtk-dijkstra", "mmp"}
+WITHIN = 1e-6
+
+
+def percentile(values, q):
+    v = sorted(values)
+    if not v:
+        return float("nan")
+    rank = q / 100.0 * (len(v) - 1)
+    lo = int(math.floor(rank))
+    hi = min(lo + 1, len(v) - 1)
+    return v[lo] + (rank - lo) * (v[hi] - v[lo])
+
+
+def load_results(directory):
+    runs = {}
+    for path in sorted(glob.glob(os.path.join(directory, "*.json"))):
+        with open(path) as f:
+            data = json.load(f)
+        runs[(data["mesh"], data["method"])] = data
+    return runs
+
+
+def load_reference_csv(path):
+    ref = {}
+    if path and os.path.exists(path):
+        with open(path, newline="") as f:
+            for row in csv.DictReader(f):
+                ref[(row["mesh"], int(row["source"]), int(row["target"]))] = float(row["exact"])
+    return ref
+
+
+def references(mesh, runs, ref_csv):
+    """(source, target) -> (length, kind) with kind 'exact' or 'best'."""
+    out = {}
+    pairs = set()
+    for (m, method), data in runs.items():
+        if m == mesh:
+            pairs.update((p["source"], p["target"]) for p in data["pairs"])
+    coarse = runs.get((mesh, "exact-reference"))
+    coarse_len = {(p["source"], p["target"]): p["length"] for p in coarse["pairs"]
+                  if p["ok"]} if coarse else {}
+    for key in pairs:
+        if (mesh,) + key in ref_csv:
+            out[key] = (ref_csv[(mesh,) + key], "exact")
+        elif key in coarse_len:
+            out[key] = (coarse_len[key], "exact")
+        else:
+            found = [p["length"] for (m, method), d in runs.items()
+                     if m == mesh and method in SURFACE_PATHS for p in d["pairs"]
+                     if p["ok"] and (p["source"], p["target"]) == key]
+            if found:
+                out[key] = (min(found), "best")
+    return out
+
+
+def method_stats(data, refs):
+    ok = [p for p in data["pairs"] if p["ok"] and p["time_ms"] is not None]
+    times = [p["time_ms"] for p in ok]
+    excess = [(p["length"] - refs[(p["source"], p["target"])][0]) /
+              refs[(p["source"], p["target"])][0]
+              for p in ok if (p["source"], p["target"]) in refs]
+    return {
+        "done": len(ok), "total": len(data["pairs"]) + data.get("skipped", 0),
+        "failed": len(data["pairs"]) - len(ok),
+        "median": percentile(times, 50), "p90": percentile(times, 90),
+        "setup": data.get("setup_s"),
+        "excess_median": percentile(excess, 50) if excess else float("nan"),
+        "excess_worst": max(excess) if excess else float("nan"),
+        "excess_mean": sum(excess) / len(excess) if excess else float("nan"),
+        "within": (sum(abs(e) <= WITHIN for e in excess) / len(excess)) if excess else float("nan"),
+        "note": data.get("note", ""),
+    }
+
+
+def fmt(x, spec):
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "-"
+    return format(x, spec)
+
+
+def fmt_excess(x):
+    if x is None or math.isnan(x):
+        return "-"
+    if abs(x) < 1e-12:
+        return "0"
+    return "%.2e" % x
+
+
+def build_tables(runs, ref_csv, mesh_order):
+    lines = []
+    notes = []
+    summary = {}
+    header = ("| mesh | method | paths | median ms | p90 ms | median / ours | setup s "
+              "| excess median | excess worst | within 1e-6 |")
+    lines += [header, "|" + "---|" * 10]
+    for mesh in mesh_order:
+        refs = references(mesh, runs, ref_csv)
+        if not refs and not any(m == mesh for m, _ in runs):
+            continue
+        kinds = {k for _, k in refs.values()}
+        n_best = sum(k == "best" for _, k in refs.values())
+        ours = runs.get((mesh, "ours"))
+        ours_median = method_stats(ours, refs)["median"] if ours else float("nan")
+        tris = max((d["triangles"] for (m, _), d in runs.items() if m == mesh), default=0)
+        label = "%s (%s tri)" % (mesh.replace(".obj", ""), "{:,}".format(tris))
+        if n_best:
+            label += " [%d of %d pairs vs best found]" % (n_best, len(refs))
+            notes.append("%s: %d of %d pairs have no exact length; their excess is relative to "
+                         "the shortest path found by any surface-path method." %
+                         (mesh, n_best, len(refs)))
+        for method, name in METHODS:
+            data = runs.get((mesh, method))
+            if data is None:
+                continue
+            s = method_stats(data, refs)
+            summary[(mesh, method)] = s
+            if s["done"] == 0:
+                lines.append("| %s | %s | 0/%d | skipped | | | | | | |" % (label, name, s["total"]))
+                if s["note"]:
+                    notes.append("%s, %s: %s" % (mesh, name, s["note"]))
+                continue
+            paths = "%d/%d" % (s["done"], s["total"])
+            if s["failed"]:
+                paths += " (%d failed)" % s["failed"]
+            ratio = s["median"] / ours_median if ours_median and not math.isnan(ours_median) else None
+            lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                label, name, paths, fmt(s["median"], ".3g"), fmt(s["p90"], ".3g"),
+                fmt(ratio, ".3g"), fmt(s["setup"], ".3g"), fmt_excess(s["excess_median"]),
+                fmt_excess(s["excess_worst"]), fmt(100 * s["within"], ".0f") + "%"
+                if not math.isnan(s["within"]) else "-"))
+            if s["note"]:
+                notes.append("%s, %s: %s" % (mesh, name, s["note"]))
+        if kinds == {"exact"} and mesh not in {m for m, _, _ in ref_csv} and \
+                (mesh, "exact-reference") in runs:
+            notes.append("%s: exact lengths from MMP (pygeodesic) on the unsubdivided mesh; "
+                         "midpoint subdivision keeps the surface, so the geodesic distance "
+                         "between original vertices is the same (MMP there took a median %.0f ms "
+                         "per path on the coarse mesh)." % (
+                             mesh, method_stats(runs[(mesh, "exact-reference")], refs)["median"]))
+    return lines, notes, summary
+
+
+def ours_table(runs, mesh_order):
+    lines = ["| mesh | triangles | topology build s | s per 1M triangles | topology bytes/triangle "
+             "| peak RSS MB |", "|---|---|---|---|---|---|"]
+    for mesh in mesh_order:
+        d = runs.get((mesh, "ours"))
+        if not d:
+            continue
+        tris = d["triangles"]
+        lines.append("| %s | {:,} | %.3f | %.3f | %.0f | %.0f |".format(tris) % (
+            mesh.replace(".obj", ""), d["setup_s"], d["setup_s"] * 1e6 / tris,
+            d["memory_bytes"] / tris, d["peak_rss_bytes"] / 1e6))
+    return lines
+
+
+def targets(summary, runs, big_mesh, mesh_order):
+    out = []
+    ours = summary.get((big_mesh, "ours"))
+    ml = summary.get((big_mesh, "meshlib"))
+    fo = summary.get((big_mesh, "flipout"))
+
+    def verdict(ok):
+        return "met" if ok else "MISSED"
+    if ours and ml:
+        out.append("- At least as fast as MeshLib on %s: ours %.3g ms vs MeshLib %.3g ms median "
+                   "per path: %s (ours/MeshLib = %.2f)." % (
+                       big_mesh, ours["median"], ml["median"],
+                       verdict(ours["median"] <= ml["median"]), ours["median"] / ml["median"]))
+    if ours and fo:
+        out.append("- At least 5x faster than FlipOut on %s: FlipOut/ours = %.2f: %s." % (
+            big_mesh, fo["median"] / ours["median"], verdict(fo["median"] >= 5 * ours["median"])))
+    worst_build = max(((d["setup_s"] * 1e6 / d["triangles"], m) for (m, meth), d in runs.items()
+                       if meth == "ours" and d["triangles"] >= 100000), default=None)
+    if worst_build:
+        out.append("- Topology build under 1 s per 1M triangles: worst %.3f s per 1M (%s): %s." % (
+            worst_build[0], worst_build[1], verdict(worst_build[0] < 1)))
+    worst_mem = max(((d["memory_bytes"] / d["triangles"], m) for (m, meth), d in runs.items()
+                     if meth == "ours"), default=None)
+    if worst_mem:
+        out.append("- Topology memory under 300 bytes per triangle: worst %.0f (%s): %s." % (
+            worst_mem[0], worst_mem[1], verdict(worst_mem[0] < 300)))
+    for mesh in mesh_order:
+        o, f = summary.get((mesh, "ours")), summary.get((mesh, "flipout"))
+        if not o or not f or f["done"] == 0:
+            continue
+        ok = o["within"] >= f["within"] and o["excess_mean"] <= f["excess_mean"] + 1e-12
+        out.append("- Accuracy at least FlipOut's on %s: within 1e-6 %.0f%% vs %.0f%%, mean "
+                   "excess %s vs %s: %s." % (mesh, 100 * o["within"], 100 * f["within"],
+                                             fmt_excess(o["excess_mean"]),
+                                             fmt_excess(f["excess_mean"]), verdict(ok)))
+    return out
+
+
+def machine():
+    def sh(cmd):
+        try:
+            return subprocess.run(cmd, shell=True, capture_output=True, text=True).stdout.strip()
+        except OSError:
+            return ""
+    model = sh("lscpu | sed -n 's/^Model name: *//p'") or platform.processor()
+    cores = os.cpu_count()
+    mem = sh("awk '/MemTotal/ {printf \"%.1f GiB\", $2/1048576}' /proc/meminfo")
+    osname = sh(". /etc/os-release && echo $PRETTY_NAME")
+    return "%s, %s cores, %s RAM, %s" % (model, cores, mem, osname)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("--results", required=True)
+    p.add_argument("--reference-csv")
+    p.add_argument("--meshes", required=True, help="comma-separated mesh labels, table order")
+    p.add_argument("--big-mesh", default="bunny-1M", help="mesh of the speed targets")
+    p.add_argument("--write", help="BENCHMARKS.md to write")
+    p.add_argument("--command", default="")
+    p.add_argument("--date", default="")
+    p.add_argument("--extra-note", action="append", default=[])
+    args = p.parse_args()
+    runs = load_results(args.results)
+    ref_csv = load_reference_csv(args.reference_csv)
+    order = args.meshes.split(",")
+    table, notes, summary = build_tables(runs, ref_csv, order)
+    ours = ours_table(runs, order)
+    goals = targets(summary, runs, args.big_mesh, order)
+    text = "\n".join(table) + "\n"
+    print(text)
+    print("\n".join(ours))
+    print("\nTargets (issue 7):\n" + "\n".join(goals))
+    for n in notes:
+        print("note: " + n)
+    if args.write:
+        md = ["# Benchmarks", "",
+              "Geodesic paths between the same vertex pairs on the same meshes, all methods "
+              "measured in one run of `Tools/run-benchmarks.sh`.", "",
+              "- Machine: %s." % machine(),
+              "- Date: %s." % args.date,
+              "- Command: `%s`" % args.command, ""]
+        md += ["## Per path (after setup)", "",
+               "Times are per path in milliseconds (median and 90th percentile over the pairs); "
+               "`median / ours` is the method's median over ours (above 1: ours is faster). "
+               "`setup s` is the one-off cost before the first path (our topology build, "
+               "MeshLib's mesh, FlipOut's solver, MMP's mesh, VTK's adjacency). Excess is "
+               "(length - exact) / exact; `within 1e-6` is the fraction of pairs whose "
+               "|excess| <= 1e-6.", ""]
+        md += table + [""]
+        md += ["## Our topology", ""] + ours + [""]
+        md += ["## Targets of issue 7", ""] + goals + [""]
+        md += ["## Notes", ""] + ["- " + n for n in notes + args.extra_note] + [""]
+        with open(args.write, "w") as f:
+            f.write("\n".join(md))
+        print("wrote " + args.write)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,207 @@
+#!/usr/bin/env bash
+# Benchmarks SurfaceGeodesics against the peers a user would pick instead
+# (issue 7), on the same meshes and vertex pairs in one run, and prints one
+# table (also written to BENCHMARKS.md at the top of the repository):
+#   ours            Tools/benchmark/bench_geodesic (C++, the VTK-free core)
+#   meshlib         MeshLib computeGeodesicPath         (PyPI, in a venv)
+#   flipout         potpourri3d EdgeFlipGeodesicSolver  (PyPI, in a venv)
+#   mmp             pygeodesic exact MMP                (PyPI, in a venv)
+#   vtk-dijkstra    vtkDijkstraGraphGeodesicPath        (/usr/bin/python3, ParaView's VTK)
+#   paraview-fmm    ParaView's GeodesicMeasurement plugin (pvpython)
+# Meshes: spot, stanford-bunny, nefertiti (pairs and exact lengths from
+# reference/exact-vertex-pairs.csv) and the bunny midpoint-subdivided to
+# 1.1M and 4.4M triangles (random far-apart pairs between original vertices,
+# fixed seeds; exact lengths from MMP on the original bunny, which is the same
+# surface). Not part of the test run. Takes about 30 minutes on 2 cores.
+#
+# Environment overrides:
+#   BENCH_BUILD_DIR   where bench/, bench-venv/, bench-meshes/, bench-results/ go
+#                     (default <repo>/build)
+#   BENCH_DATA_DIR    shared data (meshes/, reference/) (default <repo>/../shared/data)
+#   BENCH_MESH_DIR    directory of the original OBJ meshes (default $BENCH_DATA_DIR/meshes)
+#   BENCH_BUDGET      seconds per method and mesh; pairs left then are skipped (default 300)
+#   BENCH_METHODS     comma-separated subset of the methods above (default all); results
+#                     of the other methods from an earlier run are kept, so
+#                     BENCH_METHODS=ours re-measures only the C++ part
+#   BENCH_MESHES      comma-separated subset of spot,stanford-bunny,nefertiti,bunny-1M,bunny-4M
+#   BENCH_BIG_PAIRS   random pairs on the subdivided meshes (default 20)
+#   BENCH_CORE_DIR    Filters/Core directory to build the C++ benchmark against
+#   BENCH_JOBS        build parallelism (default 2)
+#   BENCH_WRITE_MD    1 (default): write BENCHMARKS.md; 0: only print
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+bench_src="$root/Tools/benchmark"
+build="${BENCH_BUILD_DIR:-$root/build}"
+data="${BENCH_DATA_DIR:-$root/../shared/data}"
+mesh_dir="${BENCH_MESH_DIR:-$data/meshes}"
+ref_csv="$data/reference/exact-vertex-pairs.csv"
+budget="${BENCH_BUDGET:-300}"
+methods="${BENCH_METHODS:-ours,meshlib,flipout,vtk-dijkstra,paraview-fmm,mmp}"
+meshes="${BENCH_MESHES:-spot,stanford-bunny,nefertiti,bunny-1M,bunny-4M}"
+big_pairs="${BENCH_BIG_PAIRS:-20}"
+jobs="${BENCH_JOBS:-2}"
+venv="$build/bench-venv"
+bin="$build/bench"
+cache="$build/bench-meshes"
+results="$build/bench-results"
+logs="$results/logs"
+pip_specs="potpourri3d==1.4.0 meshlib==3.1.4.* pygeodesic==0.1.11 numpy"
+started="$(date -u '+%Y-%m-%d %H:%M UTC')"
+load_start="$(cut -d' ' -f1-3 /proc/loadavg)"
+t_start=$SECONDS
+
+command_line="Tools/run-benchmarks.sh"
+for v in BENCH_BUILD_DIR BENCH_DATA_DIR BENCH_MESH_DIR BENCH_BUDGET BENCH_METHODS BENCH_MESHES \
+         BENCH_BIG_PAIRS BENCH_CORE_DIR; do
+  if [ -n "${!v:-}" ]; then command_line="$v=${!v} $command_line"; fi
+done
+
+log() { echo "== [$(date '+%H:%M:%S')] $*"; }
+want() { [[ ",$methods," == *",$1,"* ]]; }
+
+for f in "$ref_csv" "$mesh_dir/spot.obj" "$mesh_dir/stanford-bunny.obj" "$mesh_dir/nefertiti.obj"; do
+  if [ ! -f "$f" ]; then
+    echo "run-benchmarks: $f is missing (set BENCH_DATA_DIR or BENCH_MESH_DIR)" >&2
+    exit 1
+  fi
+done
+mkdir -p "$build" "$cache" "$results" "$logs"
+
+# 1. The Python peers in their own virtual environment: the system Python
+#    (python3-venv installed when missing) or any CPython >= 3.9 on PATH.
+if want meshlib || want flipout || want mmp; then
+  if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c \
+      "import potpourri3d, meshlib.mrmeshpy, pygeodesic.geodesic, numpy" 2>/dev/null; then
+    log "creating $venv"
+    base_python=""
+    if /usr/bin/python3 -c "import ensurepip, venv" 2>/dev/null; then
+      base_python=/usr/bin/python3
+    elif command -v apt-get >/dev/null && [ "$(id -u)" = 0 ]; then
+      apt-get install -y python3-venv >/dev/null || { apt-get update >/dev/null &&
+        apt-get install -y python3-venv >/dev/null; }
+      base_python=/usr/bin/python3
+    elif command -v python3 >/dev/null && python3 -c \
+        "import sys, venv, ensurepip; sys.exit(sys.version_info < (3, 9))" 2>/dev/null; then
+      base_python="$(command -v python3)"
+    else
+      echo "run-benchmarks: need python3 -m venv (apt-get install python3-venv)" >&2
+      exit 1
+    fi
+    rm -rf "$venv"
+    "$base_python" -m venv "$venv"
+    "$venv/bin/python" -m pip install --quiet --upgrade pip
+    # shellcheck disable=SC2086
+    "$venv/bin/python" -m pip install --quiet $pip_specs
+  fi
+  "$venv/bin/python" -m pip list 2>/dev/null | grep -iE "^(potpourri3d|meshlib|pygeodesic|numpy) "
+fi
+
+# 2. The C++ benchmark (standalone project: the core only, no VTK/ParaView).
+log "building $bin"
+core_arg=()
+if [ -n "${BENCH_CORE_DIR:-}" ]; then core_arg=(-DSURFACEGEODESICS_CORE_DIR="$BENCH_CORE_DIR"); fi
+cmake -S "$bench_src" -B "$bin" -DCMAKE_BUILD_TYPE=Release "${core_arg[@]}" >"$logs/cmake.log"
+cmake --build "$bin" -j "$jobs" >"$logs/build.log" || { tail -30 "$logs/build.log"; exit 1; }
+
+# 3. Subdivided meshes (cached): midpoint 1 -> 4, original vertex ids kept.
+bunny="$mesh_dir/stanford-bunny.obj"
+bunny_points="$(grep -c '^v ' "$bunny")"
+if [[ ",$meshes," == *",bunny-"* ]]; then
+  if [ ! -s "$cache/bunny-1M.obj" ] || [ "$bunny" -nt "$cache/bunny-1M.obj" ]; then
+    "$bin/subdivide_mesh" "$bunny" "$cache/bunny-1M.obj" 2
+  fi
+  if [[ ",$meshes," == *",bunny-4M,"* ]] && { [ ! -s "$cache/bunny-4M.obj" ] ||
+      [ "$cache/bunny-1M.obj" -nt "$cache/bunny-4M.obj" ]; }; then
+    "$bin/subdivide_mesh" "$cache/bunny-1M.obj" "$cache/bunny-4M.obj" 1
+  fi
+fi
+
+# Runs one method on one mesh; a failure or timeout is logged, not fatal
+# (the table shows what was measured).
+run() {
+  local method="$1" mesh="$2" file="$3" pairs="$4"
+  shift 4
+  local out="$results/$mesh--$method.json"
+  rm -f "$out"
+  log "$method on $mesh"
+  local status=0
+  timeout --kill-after=30 $((budget + 600)) "$@" --mesh "$file" --mesh-name "$label" \
+    --pairs "$pairs" --out "$out" --cache "$cache" --budget "$budget" \
+    >"$logs/$mesh--$method.log" 2>&1 || status=$?
+  tail -1 "$logs/$mesh--$method.log"
+  if [ "$status" -ne 0 ]; then
+    echo "   $method on $mesh FAILED (exit $status), see $logs/$mesh--$method.log"
+  fi
+}
+
+seed=7
+for mesh in ${meshes//,/ }; do
+  case "$mesh" in
+    spot|stanford-bunny|nefertiti)
+      file="$mesh_dir/$mesh.obj"; label="$mesh.obj"; pairs="$ref_csv" ;;
+    bunny-1M|bunny-4M)
+      file="$cache/$mesh.obj"; label="$mesh"; pairs="$cache/pairs-$mesh.csv" ;;
+    *) echo "run-benchmarks: unknown mesh '$mesh'" >&2; exit 1 ;;
+  esac
+  seed=$((seed + 1))
+  if want ours; then
+    out="$results/$mesh--ours.json"
+    log "ours on $mesh"
+    pair_args=(--pairs "$pairs")
+    if [[ "$mesh" == bunny-* ]]; then
+      # Far-apart pairs between vertices of the original bunny (ids below
+      # its point count), whose exact distances MMP gives on the original.
+      pair_args=(--random "$big_pairs" --seed "$seed" --vertex-limit "$bunny_points"
+                 --write-pairs "$pairs")
+    fi
+    "$bin/bench_geodesic" --mesh "$file" --mesh-name "$label" "${pair_args[@]}" \
+      --json "$out" >"$logs/$mesh--ours.log" 2>&1 ||
+      { tail -5 "$logs/$mesh--ours.log"; exit 1; }
+    grep -E "^(load|topology|paths)" "$logs/$mesh--ours.log" | sed 's/^/   /'
+  fi
+  if [ ! -f "$pairs" ]; then
+    echo "run-benchmarks: $pairs is missing: run with the 'ours' method first" >&2
+    exit 1
+  fi
+  if want meshlib; then run meshlib "$mesh" "$file" "$pairs" \
+    "$venv/bin/python" "$bench_src/bench_peers.py" --method meshlib; fi
+  if want flipout; then run flipout "$mesh" "$file" "$pairs" \
+    "$venv/bin/python" "$bench_src/bench_peers.py" --method flipout; fi
+  if want vtk-dijkstra; then run vtk-dijkstra "$mesh" "$file" "$pairs" \
+    /usr/bin/python3 "$bench_src/bench_vtk_dijkstra.py"; fi
+  if want paraview-fmm; then run paraview-fmm "$mesh" "$file" "$pairs" \
+    pvpython "$bench_src/bench_paraview_fmm.py"; fi
+  if want mmp; then
+    if [[ "$mesh" == bunny-* ]]; then
+      # MMP on millions of triangles takes minutes per path (and its
+      # memory grows with the wavefront): skipped; the exact reference comes
+      # from MMP on the original bunny, the same surface.
+      run mmp "$mesh" "$file" "$pairs" "$venv/bin/python" "$bench_src/bench_peers.py" \
+        --method mmp --skip "skipped on the subdivided mesh (minutes per path); exact lengths \
+from MMP on the original bunny instead"
+      run exact-reference "$mesh" "$bunny" "$pairs" "$venv/bin/python" \
+        "$bench_src/bench_peers.py" --method mmp --as-reference
+    else
+      run mmp "$mesh" "$file" "$pairs" "$venv/bin/python" "$bench_src/bench_peers.py" --method mmp
+    fi
+  fi
+done
+
+# 4. The table.
+labels=""
+for mesh in ${meshes//,/ }; do
+  case "$mesh" in bunny-*) l="$mesh" ;; *) l="$mesh.obj" ;; esac
+  labels="${labels:+$labels,}$l"
+done
+elapsed=$(( (SECONDS - t_start) / 60 ))
+load_end="$(cut -d' ' -f1-3 /proc/loadavg)"
+write_args=()
+if [ "${BENCH_WRITE_MD:-1}" = 1 ]; then write_args=(--write "$root/BENCHMARKS.md"); fi
+/usr/bin/python3 "$bench_src/make_table.py" --results "$results" --reference-csv "$ref_csv" \
+  --meshes "$labels" --command "$command_line" --date "$started" "${write_args[@]}" \
+  --extra-note "Methods run one after another on a 2-core machine that other jobs may share \
+(load average $load_start at the start, $load_end at the end; this run took $elapsed min): \
+the times are single-threaded wall-clock times and can be noisy." \
+  --extra-note "Time budget $budget s per method and mesh; pairs left when it is spent are \
+skipped (the paths column says how many were done)."
