@@ -10,7 +10,7 @@ The output is deterministic: fixed seeds (Python's random.Random, whose
 random() sequence is stable across Python versions), no timestamps, so a
 rerun gives the same bytes and a changed mesh shows up as a reviewed diff.
 
-Meshes (points in double precision, 32-bit ids, zlib-compressed inline base64):
+Meshes (points in double precision, zlib-compressed inline base64):
   sphere.vtp          vtkSphereSource, 48 x 24: curved, closed.
   plane.vtp           flat square, interior vertices jittered: developable.
   cylinder.vtp        open tube (a prism): developable, two boundary loops.
@@ -239,7 +239,6 @@ def write(poly, path):
     # reparse-deferral backport) makes VTK 9.2's reader reject appended data
     # beyond a few kilobytes (VTK issue 19258); inline data is plain XML.
     writer.SetDataModeToBinary()
-    writer.SetIdTypeToInt32()
     writer.SetCompressorTypeToZLib()
     if not writer.Write():
         raise RuntimeError(f"could not write {path}")

@@ -5,7 +5,7 @@
 #     tool geodesic-path (-j2);
 #  3. computes the geodesic path on Data/terrain.vtp between vertex 8085
 #     (x, y = 0.5, 8.0) and vertex 3630 (9.5, 3.5), prints its length and
-#     writes build/demo/path.vtp, plus the shortest edge path it starts from
+#     writes build/demo/path.vtp, plus the shortest edge path (for comparison)
 #     as build/demo/edge_path.vtp;
 #  4. renders mesh and paths to build/demo/path.png (pvbatch under Xvfb).
 #

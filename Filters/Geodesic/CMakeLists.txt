@@ -1,13 +1,16 @@
 # The VTK module SurfaceGeodesics::FiltersGeodesic: vtkSurfaceGeodesicPath,
 # a vtkPolyDataAlgorithm over the VTK-free core (SurfaceGeodesics::Core).
 set(classes
+  vtkGeodesicPathComparison
   vtkSurfaceGeodesicPath)
 
 # Internal helpers: not wrapped, not installed, keep core types out of the
 # wrapped header.
 set(private_sources
+  vtkGeodesicPathComparisonGeometry.cxx
   vtkSurfaceGeodesicConversion.cxx)
 set(private_headers
+  vtkGeodesicPathComparisonGeometry.h
   vtkSurfaceGeodesicConversion.h)
 
 vtk_module_add_module(SurfaceGeodesics::FiltersGeodesic

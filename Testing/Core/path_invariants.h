@@ -222,7 +222,8 @@ inline std::vector<double> sideAngles(const TriangleMesh& mesh, const SurfacePoi
 // shortest: at every interior edge point, sliding the point along its edge
 // does not shorten the path (checked by a golden-section search of the convex
 // two-segment length); at every interior vertex that is not a waypoint, the
-// angle on each connected side is at least pi - angleTolerance.
+// angle on each connected side is at least pi - angleTolerance, unless
+// cutting that corner would save less than 1e-10 of the two segments.
 inline std::string checkLocallyShortest(const TriangleMesh& mesh, const GeodesicResult& r,
                                         double angleTolerance = 1e-6) {
   std::ostringstream msg;
@@ -249,14 +250,23 @@ inline std::string checkLocallyShortest(const TriangleMesh& mesh, const Geodesic
       }
       const double best = std::min({f(lo), f(hi), f(0), f(1)});
       const double current = f(w.edgeT());
-      if (current - best > 1e-11 * current) {
+      // Lengths are computed from coordinates: an absolute rounding floor.
+      if (current - best > 1e-11 * current + 1e-14 * (1 + norm(r.points[i].position))) {
         msg << "point " << i << " on edge " << w.id << " at t = " << w.edgeT()
             << " can slide: length " << current << " -> " << best;
         return msg.str();
       }
     } else if (w.kind == SurfacePoint::Kind::Vertex) {
+      const Vec3 a = r.points[i].position;
+      const double l0 = distance(p, a), l1 = distance(a, q);
       for (double angle : sideAngles(mesh, r.points[i - 1].where, w.id, r.points[i + 1].where)) {
-        if (angle < M_PI - angleTolerance) {
+        // What cutting the corner in the unfolded wedge would save: a vertex
+        // whose neighbour is a rounding distance away cannot shorten the path,
+        // whatever its angle.
+        const double gain =
+            l0 + l1 - std::sqrt(std::max(0.0, l0 * l0 + l1 * l1 - 2 * l0 * l1 * std::cos(angle)));
+        if (angle < M_PI - angleTolerance &&
+            gain > 1e-10 * (l0 + l1) + 1e-14 * (1 + norm(a))) {
           msg << "point " << i << " at vertex " << w.id << " has an angle of " << angle
               << " < pi on one side";
           return msg.str();

@@ -23,7 +23,7 @@ README = os.path.join(HERE, "..", "..", "README.md")
 
 class ReadmeExample(unittest.TestCase):
     def test_readme_shows_the_example(self):
-        with open(README) as f:
+        with open(README, encoding="utf-8") as f:
             readme = f.read()
         with open(EXAMPLE) as f:
             example = f.read()

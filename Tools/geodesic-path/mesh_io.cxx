@@ -3,6 +3,7 @@
 
 #include <vtkCleanPolyData.h>
 #include <vtkDataArray.h>
+#include <vtkErrorCode.h>
 #include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
@@ -296,7 +297,11 @@ void MapVertexIdsToFile(vtkPolyData* path, const std::vector<vtkIdType>& meshToF
 bool WritePath(vtkPolyData* path, const std::string& fileName, std::string& error)
 {
   const std::string extension = Extension(fileName);
-  int ok = 0;
+  auto* messages = MessageCollector::SafeDownCast(vtkOutputWindow::GetInstance());
+  const std::size_t errorsBefore = messages ? messages->Errors.size() : 0;
+  // Write() returns 1 even when the file cannot be opened: check the error
+  // code and the messages too.
+  bool ok = false;
   if (extension == ".vtp")
   {
     vtkNew<vtkXMLPolyDataWriter> writer;
@@ -305,7 +310,7 @@ bool WritePath(vtkPolyData* path, const std::string& fileName, std::string& erro
     // Inline base64: Debian 12's expat makes VTK 9.2's XML reader reject
     // appended data beyond a few kilobytes (VTK issue 19258).
     writer->SetDataModeToBinary();
-    ok = writer->Write();
+    ok = writer->Write() == 1 && writer->GetErrorCode() == vtkErrorCode::NoError;
   }
   else if (extension == ".vtk")
   {
@@ -313,21 +318,21 @@ bool WritePath(vtkPolyData* path, const std::string& fileName, std::string& erro
     writer->SetFileName(fileName.c_str());
     writer->SetInputData(path);
     writer->SetFileTypeToBinary();
-    ok = writer->Write();
+    ok = writer->Write() == 1 && writer->GetErrorCode() == vtkErrorCode::NoError;
   }
   else
   {
     error = "cannot write '" + fileName + "': use a .vtp or .vtk file name";
     return false;
   }
-  if (!ok)
+  const bool reported = messages && messages->Errors.size() > errorsBefore;
+  if (!ok || reported)
   {
     error = "cannot write '" + fileName + "'";
-    auto* messages = MessageCollector::SafeDownCast(vtkOutputWindow::GetInstance());
-    if (messages && !messages->Errors.empty())
+    if (reported)
     {
-      error += ": " + messages->Errors.back();
-      messages->Errors.pop_back();
+      error += ": " + messages->Errors[errorsBefore];
+      messages->Errors.resize(errorsBefore); // reported here, once
     }
     return false;
   }

@@ -52,7 +52,7 @@ struct MeshSource
   std::vector<vtkIdType> MeshToFile;
 };
 
-// True when `path` ends with one of the readable extensions.
+// True when `extension` (as returned by Extension()) is one the tool reads.
 bool IsMeshExtension(const std::string& extension);
 
 // Lower-case extension of `path` with its dot (".vtp"), or "".

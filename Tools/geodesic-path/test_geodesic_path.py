@@ -132,6 +132,33 @@ class Failures(unittest.TestCase):
         self.assertIn("cannot read a surface from", stderr)
         self.assertEqual(len(stderr.strip().splitlines()), 1, stderr)  # one clean line
 
+    def test_unwritable_output(self):
+        sphere = os.path.join(DATA, "sphere.vtp")
+        for name in ("path.vtp", "path.vtk"):
+            with self.subTest(name=name):
+                code, stdout, stderr = run(sphere, "--ids", 0, 5, "-o", out("no-such-dir/" + name))
+                self.assertEqual(code, 4)
+                self.assertIn("cannot write", stderr)
+                self.assertEqual(stdout, "")
+
+    def test_legacy_file_without_polydata(self):
+        name = out("grid.vtk")
+        with open(name, "w") as f:
+            f.write("# vtk DataFile Version 3.0\ngrid\nASCII\nDATASET STRUCTURED_POINTS\n"
+                    "DIMENSIONS 2 2 1\nORIGIN 0 0 0\nSPACING 1 1 1\n")
+        code, _, stderr = run(name, "--ids", 0, 1)
+        self.assertEqual(code, 3)
+        self.assertIn("not a legacy VTK file holding POLYDATA", stderr)
+
+    def test_mesh_without_faces(self):
+        # A path file is a valid .vtp, but it has no faces to walk on.
+        path_file = out("just_a_polyline.vtp")
+        code, _, stderr = run(os.path.join(DATA, "sphere.vtp"), "--ids", 0, 5, "-o", path_file)
+        self.assertEqual(code, 0, stderr)
+        code, _, stderr = run(path_file, "--ids", 0, 2)
+        self.assertEqual(code, 1)
+        self.assertIn("polygons", stderr)
+
     def test_id_out_of_range_writes_empty_output(self):
         sphere = os.path.join(DATA, "sphere.vtp")
         count = read_vtp(sphere).GetNumberOfPoints()
@@ -224,6 +251,33 @@ class Paths(unittest.TestCase):
                 self.assertEqual(code, 0, stderr)
                 # .stl, .ply and .obj store single-precision coordinates.
                 self.assertAlmostEqual(summary(stdout)[0], reference, delta=1e-5 * reference)
+
+
+class ReadmeExamples(unittest.TestCase):
+    """The README's `$ build/bin/geodesic-path ...` lines print what the README says."""
+
+    def test_readme_command_lines(self):
+        root = os.path.dirname(os.path.abspath(DATA))
+        with open(os.path.join(root, "README.md"), encoding="utf-8") as f:
+            lines = f.read().splitlines()
+        examples = [(i, line[2:].split()) for i, line in enumerate(lines)
+                    if line.startswith("$ build/bin/geodesic-path ")]
+        self.assertGreaterEqual(len(examples), 2)
+        for i, command in examples:
+            with self.subTest(command=" ".join(command)):
+                args = [os.path.join(root, a) if a.startswith("Data/") else a for a in command[1:]]
+                result = subprocess.run([TOOL, *args], cwd=out(""), capture_output=True, text=True,
+                                        timeout=120)
+                shown = lines[i + 1]
+                if SUMMARY.match(shown):
+                    self.assertEqual(result.returncode, 0, result.stderr)
+                    got, want = summary(result.stdout), summary(shown)
+                    for a, b in zip(got[:2], want[:2]):
+                        self.assertAlmostEqual(a, b, delta=1e-9 * b)
+                    self.assertEqual(got[2:], want[2:])
+                else:
+                    self.assertNotEqual(result.returncode, 0)
+                    self.assertEqual(result.stderr.strip(), shown)
 
 
 class ObjVertexIds(unittest.TestCase):

@@ -75,6 +75,30 @@ double EdgePathSearch::acrossLink(int f, int corner, int& edge, int& vertex,
   return mesh_.edgeVertices(edge)[0] == a ? t : 1 - t;
 }
 
+std::size_t EdgePathSearch::memoryBytes() const {
+  return dist_.capacity() * sizeof(double) + targetCost_.capacity() * sizeof(double) +
+         (parent_.capacity() + parentVia_.capacity() + acrossVertex_.capacity()) * sizeof(int) +
+         (stamp_.capacity() + closedStamp_.capacity()) * sizeof(std::uint32_t) +
+         acrossLength_.capacity() * sizeof(float) + heap_.capacity() * sizeof(HeapEntry);
+}
+
+void EdgePathSearch::buildAcrossLinks() {
+  const int n = mesh_.incidentEnd(mesh_.numVertices() - 1);
+  acrossVertex_.assign(n, TriangleMesh::kNone);
+  acrossLength_.assign(n, 0.0f);
+  for (int v = 0; v < mesh_.numVertices(); ++v) {
+    for (int i = mesh_.incidentBegin(v); i < mesh_.incidentEnd(v); ++i) {
+      const int f = mesh_.incidentFace(i);
+      int edge, w;
+      double length;
+      if (acrossLink(f, mesh_.cornerOf(f, v), edge, w, length) >= 0) {
+        acrossVertex_[i] = w;
+        acrossLength_[i] = static_cast<float>(length);
+      }
+    }
+  }
+}
+
 Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoint& target,
                                     std::vector<SurfacePoint>& path, double& length,
                                     bool acrossFaces) {
@@ -92,6 +116,7 @@ Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoi
                          "the two end points lie on different connected components of the "
                          "mesh; no path joins them (pick both on the same piece of surface)");
   }
+  if (acrossFaces && acrossVertex_.empty()) buildAcrossLinks();
   if (++generation_ == 0) {  // wrapped: reset the stamps once every 2^32 queries
     std::fill(stamp_.begin(), stamp_.end(), 0);
     std::fill(closedStamp_.begin(), closedStamp_.end(), 0);
@@ -155,17 +180,15 @@ Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoi
     }
     if (!acrossFaces) continue;
     for (int i = mesh_.incidentBegin(u); i < mesh_.incidentEnd(u); ++i) {
-      const int f = mesh_.incidentFace(i);
-      int edge, w;
-      double linkLength;
-      if (acrossLink(f, mesh_.cornerOf(f, u), edge, w, linkLength) < 0) continue;
+      const int w = acrossVertex_[i];
+      if (w == TriangleMesh::kNone) continue;
       touch(w);
       if (closedStamp_[w] == generation_) continue;
-      const double dw = du + linkLength;
+      const double dw = du + acrossLength_[i];
       if (dw < dist_[w]) {
         dist_[w] = dw;
         parent_[w] = u;
-        parentVia_[w] = f;  // the face on u's side; the edge is found again below
+        parentVia_[w] = mesh_.incidentFace(i);  // the face on u's side
         heap_.push_back({dw + heuristic(w), w});
         std::push_heap(heap_.begin(), heap_.end());
       }

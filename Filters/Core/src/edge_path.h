@@ -31,6 +31,9 @@ class EdgePathSearch {
   Status shortestPath(const SurfacePoint& source, const SurfacePoint& target,
                       std::vector<SurfacePoint>& path, double& length, bool acrossFaces = false);
 
+  // Heap memory held by the search (per-vertex arrays and cross links).
+  std::size_t memoryBytes() const;
+
   // Number of vertices settled by the last search (for benchmarks).
   int settledVertices() const { return settled_; }
 
@@ -51,6 +54,11 @@ class EdgePathSearch {
   // vertex at `corner` of face f over the opposite edge, or a negative value
   // when the unfolded line misses the edge; `length` receives its length.
   double acrossLink(int f, int corner, int& edge, int& vertex, double& length) const;
+  // The links across faces, one per vertex-face incidence (aligned with
+  // TriangleMesh::incidentFace), built on the first query that needs them.
+  void buildAcrossLinks();
+  std::vector<int> acrossVertex_;    // kNone where the unfolded line misses the edge
+  std::vector<float> acrossLength_;  // search weight only; lengths are recomputed
   std::vector<std::uint32_t> stamp_;
   std::vector<std::uint32_t> closedStamp_;
   std::vector<double> targetCost_;

@@ -22,6 +22,11 @@ GeodesicSolver::GeodesicSolver(const TriangleMesh& mesh)
 
 GeodesicSolver::~GeodesicSolver() = default;
 
+std::size_t GeodesicSolver::memoryBytes() const {
+  return work_->search.memoryBytes() + (work_->leg.capacity() + work_->otherLeg.capacity()) *
+                                           sizeof(SurfacePoint);
+}
+
 Status GeodesicSolver::validate(const SurfacePoint& p) const {
   std::ostringstream msg;
   switch (p.kind) {

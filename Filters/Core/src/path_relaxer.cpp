@@ -1,5 +1,7 @@
 #include "path_relaxer.h"
 
+#include <algorithm>
+
 namespace geodesic {
 namespace {
 
@@ -24,18 +26,21 @@ int otherSpoke(const TriangleMesh& mesh, int f, int apex, int spoke) {
 }
 
 // Drops repeated points and runs along one edge (two consecutive points on
-// the same edge: the one between is bypassed within the edge's faces).
-void removeDegenerate(std::vector<SurfacePoint>& path) {
+// the same edge: the one between is bypassed within the edge's faces). The
+// stamp of a merged point is the newer one.
+void removeDegenerate(std::vector<PathRelaxer::Node>& path) {
   std::size_t out = 0;
   for (std::size_t i = 0; i < path.size(); ++i) {
-    const SurfacePoint& p = path[i];
-    if (out > 0 && samePoint(path[out - 1], p)) {
-      if (i + 1 == path.size()) path[out - 1] = p;  // keep the fixed last point
+    const PathRelaxer::Node& p = path[i];
+    if (out > 0 && samePoint(path[out - 1].point, p.point)) {
+      path[out - 1].stamp = std::max(path[out - 1].stamp, p.stamp);
+      if (i + 1 == path.size()) path[out - 1].point = p.point;  // keep the fixed last point
       continue;
     }
-    if (out > 1 && p.kind == SurfacePoint::Kind::Edge &&
-        path[out - 1].kind == SurfacePoint::Kind::Edge && path[out - 1].id == p.id) {
-      path[out - 1] = p;  // the earlier point is interior (out - 1 >= 1)
+    if (out > 1 && p.point.kind == SurfacePoint::Kind::Edge &&
+        path[out - 1].point.kind == SurfacePoint::Kind::Edge &&
+        path[out - 1].point.id == p.point.id) {
+      path[out - 1] = {p.point, std::max(path[out - 1].stamp, p.stamp)};  // out - 1 is interior
       continue;
     }
     path[out++] = p;
@@ -167,93 +172,127 @@ bool PathRelaxer::bypassVertex(const SurfacePoint& prev, int apex, const Surface
   return true;
 }
 
-bool PathRelaxer::straightenRuns(std::vector<SurfacePoint>& path) {
+double PathRelaxer::runLength(const SurfacePoint& from, const SurfacePoint* interior,
+                              std::size_t count, const SurfacePoint& to) const {
+  double total = 0;
+  Vec3 last = positionOf(mesh_, from);
+  for (std::size_t r = 0; r < count; ++r) {
+    const Vec3 x = positionOf(mesh_, interior[r]);
+    total += distance(last, x);
+    last = x;
+  }
+  return total + distance(last, positionOf(mesh_, to));
+}
+
+void PathRelaxer::straightenRuns(std::vector<Node>& path, int since, int stamp) {
   scratch_.clear();
   scratch_.push_back(path[0]);
   const std::size_t n = path.size();
-  bool changed = false;
   for (std::size_t i = 0; i + 1 < n;) {
     std::size_t j = i + 1;
-    while (j + 1 < n && path[j].kind == SurfacePoint::Kind::Edge) ++j;
-    if (j > i + 1) {
+    bool moved = path[i].stamp >= since;
+    while (j + 1 < n && path[j].point.kind == SurfacePoint::Kind::Edge) {
+      moved = moved || path[j].stamp >= since;
+      ++j;
+    }
+    moved = moved || path[j].stamp >= since;
+    // A run none of whose points moved since it was last straightened is straight.
+    if (j > i + 1 && moved) {
       runEdges_.clear();
-      for (std::size_t r = i + 1; r < j; ++r) runEdges_.push_back(path[r].id);
+      runPoints_.clear();
+      for (std::size_t r = i + 1; r < j; ++r) {
+        runEdges_.push_back(path[r].point.id);
+        runPoints_.push_back(path[r].point);
+      }
       bool accepted = false;
-      if (sleeve_.straighten(path[i], runEdges_, path[j], runOut_)) {
-        double before = 0, after = 0;
-        Vec3 last = positionOf(mesh_, path[i]);
-        for (std::size_t r = i + 1; r <= j; ++r) {
-          const Vec3 x = positionOf(mesh_, path[r]);
-          before += distance(last, x);
-          last = x;
-        }
-        last = positionOf(mesh_, path[i]);
-        for (const SurfacePoint& q : runOut_) {
-          const Vec3 x = positionOf(mesh_, q);
-          after += distance(last, x);
-          last = x;
-        }
-        after += distance(last, positionOf(mesh_, path[j]));
+      if (sleeve_.straighten(path[i].point, runEdges_, path[j].point, runOut_)) {
+        const double before =
+            runLength(path[i].point, runPoints_.data(), runPoints_.size(), path[j].point);
+        const double after =
+            runLength(path[i].point, runOut_.data(), runOut_.size(), path[j].point);
         accepted = after <= before;  // never lengthen, even by rounding
       }
+      if (accepted && runOut_.size() == runPoints_.size() &&
+          std::equal(runOut_.begin(), runOut_.end(), runPoints_.begin(), samePoint)) {
+        accepted = false;  // unchanged: keep the old stamps
+      }
       if (accepted) {
-        scratch_.insert(scratch_.end(), runOut_.begin(), runOut_.end());
-        changed = true;
+        for (const SurfacePoint& q : runOut_) scratch_.push_back({q, stamp});
       } else {
         scratch_.insert(scratch_.end(), path.begin() + i + 1, path.begin() + j);
       }
+    } else {
+      scratch_.insert(scratch_.end(), path.begin() + i + 1, path.begin() + j);
     }
     scratch_.push_back(path[j]);
     i = j;
   }
   path.swap(scratch_);
-  return changed;
 }
 
-RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& path, int maxPasses,
+RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& points, int maxPasses,
                                     double lengthTolerance, const FanOptions& fanOptions,
                                     const std::function<bool(int)>& progress) {
   fanOptions_ = fanOptions;
   RelaxationReport report;
-  removeDegenerate(path);
-  double previous = length(mesh_, path);
-  std::vector<SurfacePoint> next, replacement;
+  // Stamps: the pass in which a point last appeared or moved. A vertex whose
+  // neighbours and itself did not change since it passed the test passes it
+  // again, so each pass only revisits what the previous one changed.
+  nodes_.clear();
+  for (const SurfacePoint& p : points) nodes_.push_back({p, 0});
+  removeDegenerate(nodes_);
+  double previous = length(mesh_, points);
+  std::vector<SurfacePoint> replacement;
   for (int pass = 1; pass <= maxPasses; ++pass) {
     report.passes = pass;
-    straightenRuns(path);
-    removeDegenerate(path);
+    // Pass p revisits what pass p - 1 changed (everything in pass 1).
+    const int since = pass - 1;
+    straightenRuns(nodes_, since, pass);
+    removeDegenerate(nodes_);
     bool bypassed = false;
-    next.clear();
-    next.push_back(path[0]);
-    for (std::size_t i = 1; i + 1 < path.size(); ++i) {
-      const SurfacePoint& p = path[i];
-      if (p.kind == SurfacePoint::Kind::Vertex &&
-          bypassVertex(next.back(), p.id, path[i + 1], replacement)) {
-        next.insert(next.end(), replacement.begin(), replacement.end());
+    next_.clear();
+    next_.push_back(nodes_[0]);
+    for (std::size_t i = 1; i + 1 < nodes_.size(); ++i) {
+      const Node& p = nodes_[i];
+      const bool changed =
+          next_.back().stamp >= since || p.stamp >= since || nodes_[i + 1].stamp >= since;
+      if (changed && p.point.kind == SurfacePoint::Kind::Vertex &&
+          bypassVertex(next_.back().point, p.point.id, nodes_[i + 1].point, replacement)) {
+        // The neighbours now belong to a new run (even when the replacement is
+        // empty), so they count as changed too.
+        next_.back().stamp = pass;
+        nodes_[i + 1].stamp = pass;
+        for (const SurfacePoint& q : replacement) next_.push_back({q, pass});
         bypassed = true;
       } else {
-        next.push_back(p);
+        next_.push_back(p);
       }
     }
-    next.push_back(path.back());
-    path.swap(next);
-    removeDegenerate(path);
+    next_.push_back(nodes_.back());
+    nodes_.swap(next_);
+    removeDegenerate(nodes_);
     if (!bypassed) {
       report.converged = true;
       break;
     }
-    const double current = length(mesh_, path);
-    if (lengthTolerance > 0 && previous - current < lengthTolerance * current) break;
-    previous = current;
+    if (lengthTolerance > 0) {
+      points.clear();
+      for (const Node& node : nodes_) points.push_back(node.point);
+      const double current = length(mesh_, points);
+      if (previous - current < lengthTolerance * current) break;
+      previous = current;
+    }
     if (progress && !progress(pass)) {
       report.cancelled = true;
       break;
     }
   }
   if (!report.converged) {  // the last pass bypassed vertices: straighten once more
-    straightenRuns(path);
-    removeDegenerate(path);
+    straightenRuns(nodes_, report.passes, report.passes + 1);
+    removeDegenerate(nodes_);
   }
+  points.clear();
+  for (const Node& node : nodes_) points.push_back(node.point);
   return report;
 }
 

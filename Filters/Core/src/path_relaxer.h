@@ -52,12 +52,26 @@ class PathRelaxer {
   // vertex stays.
   bool bypassVertex(const SurfacePoint& prev, int apex, const SurfacePoint& next,
                     std::vector<SurfacePoint>& replacement);
-  bool straightenRuns(std::vector<SurfacePoint>& path);
+
+ public:
+  // A path point and the pass in which it last appeared or moved.
+  struct Node {
+    SurfacePoint point;
+    int stamp;
+  };
+
+ private:
+  // Straightens the runs holding a point stamped `since` or later; the new
+  // points get `stamp`.
+  void straightenRuns(std::vector<Node>& path, int since, int stamp);
+  double runLength(const SurfacePoint& from, const SurfacePoint* interior, std::size_t count,
+                   const SurfacePoint& to) const;
 
   const TriangleMesh& mesh_;
   SleeveStraightener sleeve_;
   FanOptions fanOptions_;
-  std::vector<SurfacePoint> scratch_, runOut_;
+  std::vector<Node> nodes_, next_, scratch_;
+  std::vector<SurfacePoint> runPoints_, runOut_;
   std::vector<int> runEdges_, spokes_[2];
   FanProblem fan_;
 };

@@ -11,6 +11,6 @@ on Debian, ``pvpython``, ``pvbatch``) once this package's directory is on
 # of its base classes must be loaded before the compiled module.
 from vtkmodules import vtkCommonCore, vtkCommonDataModel, vtkCommonExecutionModel  # noqa: F401
 
-from .SurfaceGeodesicsFilters import vtkSurfaceGeodesicPath
+from .SurfaceGeodesicsFilters import vtkGeodesicPathComparison, vtkSurfaceGeodesicPath
 
-__all__ = ["vtkSurfaceGeodesicPath"]
+__all__ = ["vtkGeodesicPathComparison", "vtkSurfaceGeodesicPath"]

@@ -31,7 +31,7 @@ namespace geodesic {
 inline FanOptions relaxationFanOptions() {
   FanOptions o;
   o.bisectionIterations = 40;
-  o.maxCoordinateSweeps = 10;
+  o.maxCoordinateSweeps = 0;
   o.gradientEpsilon = 1e-9;
   return o;
 }
@@ -97,6 +97,9 @@ class GeodesicSolver {
 
   // Closest surface point to x (simplified to vertex/edge/face kind).
   Status projectToSurface(const Vec3& x, SurfacePoint& point, double* distance = nullptr);
+
+  // Heap memory of the solver's own workspace (not counting the mesh).
+  std::size_t memoryBytes() const;
 
   // Validates a surface point supplied by a caller (ids in range, weights finite).
   Status validate(const SurfacePoint& point) const;
