@@ -48,51 +48,54 @@ TEST(Developable, PlaneWithRandomInteriorVerticesGivesEuclideanDistance) {
   }
 }
 
+// Angle between the axial half-planes through a and c (surfaces of revolution about z).
+double aroundAngle(const Vec3& a, const Vec3& c) {
+  return std::fabs(std::remainder(std::atan2(a.y, a.x) - std::atan2(c.y, c.x), 2 * M_PI));
+}
+
+// Relaxes `count` random face-point pairs accepted by `usable` and compares
+// each length with `exact`.
+template <class Usable, class Exact>
+void expectExactOnRandomPairs(const TriangleMesh& mesh, unsigned seed, int count, Usable usable,
+                              Exact exact) {
+  GeodesicSolver solver(mesh);
+  Random random(seed);
+  for (int tested = 0; tested < count;) {
+    const SurfacePoint p = randomFacePoint(mesh, random);
+    const SurfacePoint q = randomFacePoint(mesh, random);
+    const Vec3 a = positionOf(mesh, p), c = positionOf(mesh, q);
+    if (!usable(a, c)) continue;
+    ++tested;
+    const GeodesicResult r = solver.computePath({p, q});
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    EXPECT_NEAR(r.length / exact(a, c), 1.0, 1e-9) << "trial " << tested;
+    EXPECT_TRUE(r.locallyShortest);
+  }
+}
+
 TEST(Developable, CylinderGivesTheUnrolledStraightLine) {
   const double radius = 1.0, height = 3.0;
   const int nAround = 40;
   Built b(testing::cylinder(radius, height, nAround, 24, true));
-  GeodesicSolver solver(b.mesh);
-  Random random(11);
-  int tested = 0;
-  while (tested < 40) {
-    const SurfacePoint p = randomFacePoint(b.mesh, random);
-    const SurfacePoint q = randomFacePoint(b.mesh, random);
-    const Vec3 a = positionOf(b.mesh, p), c = positionOf(b.mesh, q);
-    // Far from antipodal, so that the shorter way around is unambiguous.
-    const double dTheta = std::fabs(std::remainder(std::atan2(a.y, a.x) - std::atan2(c.y, c.x),
-                                                   2 * M_PI));
-    if (dTheta > 0.75 * M_PI) continue;
-    ++tested;
-    const GeodesicResult r = solver.computePath({p, q});
-    ASSERT_TRUE(r.status.ok()) << r.status.message;
-    const double exact = testing::cylinderDistance(radius, nAround, a, c);
-    EXPECT_NEAR(r.length / exact, 1.0, 1e-9) << "trial " << tested;
-    EXPECT_TRUE(r.locallyShortest);
-  }
+  // Far from antipodal, so that the shorter way around is unambiguous.
+  expectExactOnRandomPairs(
+      b.mesh, 11, 40, [](const Vec3& a, const Vec3& c) { return aroundAngle(a, c) <= 0.75 * M_PI; },
+      [&](const Vec3& a, const Vec3& c) { return testing::cylinderDistance(radius, nAround, a, c); });
 }
 
 TEST(Developable, ConeGivesTheUnrolledStraightLine) {
   const double radius = 1.0, height = 1.5;
   const int nAround = 36;
   Built b(testing::cone(radius, height, nAround, 12));
-  GeodesicSolver solver(b.mesh);
-  Random random(5);
-  int tested = 0;
-  while (tested < 30) {
-    const SurfacePoint p = randomFacePoint(b.mesh, random);
-    const SurfacePoint q = randomFacePoint(b.mesh, random);
-    const Vec3 a = positionOf(b.mesh, p), c = positionOf(b.mesh, q);
-    const double dTheta = std::fabs(std::remainder(std::atan2(a.y, a.x) - std::atan2(c.y, c.x),
-                                                   2 * M_PI));
-    if (dTheta > 0.5 * M_PI || a.z > 1.2 || c.z > 1.2) continue;  // one way round the apex
-    ++tested;
-    const GeodesicResult r = solver.computePath({p, q});
-    ASSERT_TRUE(r.status.ok()) << r.status.message;
-    const double exact = testing::coneDistance(radius, height, nAround, a, c);
-    EXPECT_NEAR(r.length / exact, 1.0, 1e-9) << "trial " << tested;
-    EXPECT_TRUE(r.locallyShortest);
-  }
+  // One way round the apex, away from it.
+  expectExactOnRandomPairs(
+      b.mesh, 5, 30,
+      [](const Vec3& a, const Vec3& c) {
+        return aroundAngle(a, c) <= 0.5 * M_PI && a.z <= 1.2 && c.z <= 1.2;
+      },
+      [&](const Vec3& a, const Vec3& c) {
+        return testing::coneDistance(radius, height, nAround, a, c);
+      });
 }
 
 TEST(Developable, UnitCubeAcrossAnEdgeUnfolds) {
