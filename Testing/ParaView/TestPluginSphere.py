@@ -101,12 +101,23 @@ print("poles: GeodesicLength %.12f" % length)
 check(length <= math.pi * radius + 1e-9 and length > 0.998 * math.pi * radius,
       "pole to pole is about pi r: %r" % length)
 
-# Waypoint ids (a repeatable property) take precedence over the vertex pair.
+# Back from the south pole. Pole to pole has many local geodesics (one
+# between each pair of meridians, and slanted ones that cross meridians), whose
+# lengths differ in the 9th digit: the way back need not be the way there.
+path.StartVertex = 1
+path.EndVertex = 0
+path.UpdatePipeline()
+back = servermanager.Fetch(path).GetFieldData().GetArray("GeodesicLength").GetValue(0)
+check(abs(back - length) < 1e-8 * length, "back from the south pole: %r" % back)
+
+# Waypoint ids (a repeatable property) take precedence over the vertex pair;
+# each leg is relaxed as on its own.
 path.WaypointIds = [0, 1, 0]
 path.UpdatePipeline()
 data = servermanager.Fetch(path)
 round_trip = data.GetFieldData().GetArray("GeodesicLength").GetValue(0)
-check(abs(round_trip - 2 * length) < 1e-9, "pole, pole, pole is twice pole to pole: %r" % round_trip)
+check(abs(round_trip - (length + back)) < 1e-12,
+      "pole, pole, pole is there and back: %r" % round_trip)
 path.WaypointIds = []
 
 # The optional Waypoints input: a Line whose 3 points are the waypoints
