@@ -48,7 +48,7 @@ if (SURFACEGEODESICS_BUILD_PLUGIN)
 else ()
   find_package(VTK REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersGeneral
-    FiltersSources IOXML IOGeometry IOLegacy IOPLY Python WrappingPythonCore)
+    FiltersSources IOXML IOGeometry IOLegacy IOPLY ParallelCore Python WrappingPythonCore)
   if (NOT VTK_PYTHON_VERSION)
     message(FATAL_ERROR "The VTK at ${VTK_DIR} was built without Python.")
   endif ()
@@ -131,3 +131,5 @@ endif ()
 if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Tools/geodesic-path/CMakeLists.txt")
   add_subdirectory(Tools/geodesic-path)
 endif ()
+# Regression check of a path against a baseline polyline (vtkGeodesicPathComparison).
+add_subdirectory(Tools/geodesic-compare)

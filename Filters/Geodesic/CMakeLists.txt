@@ -8,10 +8,12 @@ set(classes
 # wrapped header.
 set(private_sources
   vtkGeodesicPathComparisonGeometry.cxx
-  vtkSurfaceGeodesicConversion.cxx)
+  vtkSurfaceGeodesicConversion.cxx
+  vtkSurfaceGeodesicGather.cxx)
 set(private_headers
   vtkGeodesicPathComparisonGeometry.h
-  vtkSurfaceGeodesicConversion.h)
+  vtkSurfaceGeodesicConversion.h
+  vtkSurfaceGeodesicGather.h)
 
 vtk_module_add_module(SurfaceGeodesics::FiltersGeodesic
   CLASSES         ${classes}

@@ -138,10 +138,24 @@ Closest DistanceToPath(const Point& x, const Path& path)
   {
     const Point& a = path.Points[s[0]];
     const Point& b = path.Points[s[1]];
-    const double t = ClosestParameter(x, a, b);
-    const Point c = { a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]),
-      a[2] + t * (b[2] - a[2]) };
-    const double d = Distance(x, c);
+    double t = ClosestParameter(x, a, b);
+    // The ends exactly (a + (b - a) need not round to b), and the midpoint:
+    // never closer than the segment, but exact, so that identical polylines
+    // are 0 apart rather than a rounding error apart.
+    const Point m = { 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]) };
+    double d = t <= 0.0 ? Distance(x, a) : (t >= 1.0 ? Distance(x, b) : -1.0);
+    if (d < 0.0)
+    {
+      const Point c = { a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]),
+        a[2] + t * (b[2] - a[2]) };
+      d = Distance(x, c);
+    }
+    const double dm = Distance(x, m);
+    if (dm <= d)
+    {
+      d = dm;
+      t = 0.5;
+    }
     if (d < best.Distance)
     {
       best.Distance = d;

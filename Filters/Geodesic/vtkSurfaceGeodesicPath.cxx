@@ -1,11 +1,13 @@
 #include "vtkSurfaceGeodesicPath.h"
 
 #include "vtkSurfaceGeodesicConversion.h"
+#include "vtkSurfaceGeodesicGather.h"
 
 #include "vtkDataObject.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
@@ -48,6 +50,7 @@ struct vtkSurfaceGeodesicPath::vtkInternals
   const vtkPolyData* Input = nullptr;  // compared, never dereferenced
   vtkMTimeType InputMTime = 0;
   std::string BuildError; // why the cached input has no usable topology
+  vtksurfacegeodesics::SurfaceGatherer Gatherer; // parallel runs only
 
   // Rebuilds the topology if the input changed; returns true if it did.
   bool Update(vtkPolyData* input, std::vector<std::string>& warnings)
@@ -315,12 +318,31 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
     output->Initialize();
     return 1;
   };
+  vtkInternals& internals = *this->Internals;
+  // In parallel (ParaView under MPI) the surface arrives split across the
+  // ranks, and a geodesic may cross any piece boundary: every rank sends its
+  // piece (and its Waypoints points) to rank 0, which computes the path on
+  // the whole surface; the other ranks output an empty polydata.
+  vtkSmartPointer<vtkPoints> gatheredWaypoints;
+  if (vtkMultiProcessController* controller =
+        vtksurfacegeodesics::SurfaceGatherer::GetController(outputVector->GetInformationObject(0)))
+  {
+    input = internals.Gatherer.GatherSurface(controller, input);
+    if (this->GetNumberOfInputConnections(1) > 0)
+    {
+      gatheredWaypoints = vtksurfacegeodesics::SurfaceGatherer::GatherPoints(
+        controller, vtkPointSet::GetData(inputVector[1], 0));
+    }
+    if (controller->GetLocalProcessId() != 0)
+    {
+      return 1;
+    }
+  }
   if (!input)
   {
     return fail("No input surface: connect a vtkPolyData to input port 0.");
   }
 
-  vtkInternals& internals = *this->Internals;
   std::vector<std::string> warnings;
   if (internals.Update(input, warnings))
   {
@@ -341,19 +363,20 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   std::string error;
   std::string source;
   bool ok = true;
-  vtkPointSet* waypointInput = this->GetNumberOfInputConnections(1) > 0
-    ? vtkPointSet::GetData(inputVector[1], 0)
-    : nullptr;
   if (this->GetNumberOfInputConnections(1) > 0)
   {
     this->EndpointSource = 1;
     source = "the Waypoints input (port 1)";
-    if (!waypointInput || waypointInput->GetNumberOfPoints() == 0)
+    vtkPointSet* waypointInput = vtkPointSet::GetData(inputVector[1], 0);
+    vtkPoints* points = gatheredWaypoints ? gatheredWaypoints.Get()
+      : waypointInput                     ? waypointInput->GetPoints()
+                                          : nullptr;
+    if (!points || points->GetNumberOfPoints() == 0)
     {
       return fail("The Waypoints input (port 1) has no points: give it at least two, or "
                   "disconnect it to use the other endpoint settings.");
     }
-    ok = internals.AddPoints(waypointInput->GetPoints(), "Waypoints input", waypoints, error);
+    ok = internals.AddPoints(points, "Waypoints input", waypoints, error);
   }
   else if (internals.Waypoints && internals.Waypoints->GetNumberOfPoints() > 0)
   {

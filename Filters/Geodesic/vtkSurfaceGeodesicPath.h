@@ -43,6 +43,21 @@
  * options change; a new input modification time rebuilds it
  * (GetTopologyBuildCount() counts the builds).
  *
+ * Parallel. When the pipeline asks each rank of the global
+ * vtkMultiProcessController (more than one process) for its own piece, as
+ * ParaView does in pvbatch or pvserver under MPI, the surface arrives split
+ * across the ranks. The filter then gathers every rank's piece (and the
+ * points of input port 1) to rank 0, merges the points the pieces share (by
+ * global point ids, else vtkOriginalPointIds, else equal coordinates) so
+ * that the path can cross piece boundaries, computes the path there and
+ * outputs it on rank 0; the other ranks output an empty polydata. Vertex ids
+ * (StartVertex, EndVertex, WaypointIds) and the output's ElementId and
+ * ElementVertices then refer to the gathered surface, whose point ids are
+ * those of the original surface only when the pieces carry ids that number
+ * its points 0..N-1 (as D3's global ids do); coordinates are the robust way
+ * to give endpoints in parallel. A serial Update() on one rank of an MPI
+ * program (one piece requested) does not communicate.
+ *
  * On bad input (no surface, an id out of range, a non-finite coordinate,
  * waypoints on different connected components, ...) the filter reports the
  * problem with vtkErrorMacro and produces an empty but valid output; the

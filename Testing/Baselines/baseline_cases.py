@@ -10,6 +10,7 @@ Needs `surfacegeodesics` on PYTHONPATH (the build's site-packages).
 """
 import json
 import os
+import re
 
 from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand, vtkIdList, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkPolyData
@@ -80,7 +81,10 @@ def read_polydata(path):
     errors = []
 
     def on_error(caller, event, text=None):
-        errors.append(text)
+        # "ERROR: In file.cxx, line N\nvtkClass (0x...): message" -> "vtkClass: message"
+        lines = [l for l in (text or "").strip().splitlines() if not l.startswith("ERROR: In ")]
+        line = lines[0] if lines else ""
+        errors.append(re.sub(r" \(0x[0-9a-f]+\)", "", line).split(" for request:")[0])
     on_error.CallDataType = VTK_STRING
     reader.AddObserver(vtkCommand.ErrorEvent, on_error)
     reader.GetExecutive().AddObserver(vtkCommand.ErrorEvent, on_error)
@@ -89,7 +93,7 @@ def read_polydata(path):
     if errors or reader.GetErrorCode() != 0:
         raise ReadError("cannot read %s: %s (a .vtp in appended mode cannot be read by VTK 9.2 "
                         "on Debian 12: write it with SetDataModeToBinary())"
-                        % (path, " ".join(e.strip() for e in errors) or "read error"))
+                        % (path, "; ".join(errors) or "read error"))
     data = vtkPolyData()
     data.DeepCopy(reader.GetOutput())
     return data

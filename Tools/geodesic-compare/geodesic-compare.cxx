@@ -3,16 +3,18 @@
 // Hausdorff distance, the arrays of vtkSurfaceGeodesicPath). Prints the
 // comparison's one-paragraph report; the exit status says pass or fail.
 #include <vtkAlgorithm.h>
-#include <vtkCallbackCommand.h>
-#include <vtkCommand.h>
-#include <vtkExecutive.h>
 #include <vtkGeodesicPathComparison.h>
+#include <vtkLogger.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <iostream>
@@ -79,15 +81,46 @@ bool EndsWith(const std::string& s, const std::string& suffix)
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-void CollectError(vtkObject*, unsigned long, void* clientData, void* callData)
+// Collects VTK's messages (of the readers and of their XML parser) instead
+// of printing them, so that a read failure is reported once, cleanly.
+class MessageCollector : public vtkOutputWindow
 {
-  std::string text = callData ? static_cast<const char*>(callData) : "";
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+public:
+  static MessageCollector* New();
+  vtkTypeMacro(MessageCollector, vtkOutputWindow);
+  void DisplayText(const char* text) override { this->Messages.push_back(Clean(text)); }
+  std::vector<std::string> Messages;
+
+private:
+  // "ERROR: In file.cxx, line 12\nvtkXMLPolyDataReader (0x5555): message\n"
+  // -> "vtkXMLPolyDataReader: message".
+  static std::string Clean(const char* text)
   {
-    text.pop_back();
+    std::string m = text ? text : "";
+    if (m.find(": In ") != std::string::npos && m.find('\n') != std::string::npos)
+    {
+      m = m.substr(m.find('\n') + 1);
+    }
+    const std::size_t address = m.find(" (0x");
+    const std::size_t close = m.find("): ");
+    if (address != std::string::npos && close != std::string::npos && address < close)
+    {
+      m = m.substr(0, address) + ": " + m.substr(close + 3);
+    }
+    const std::size_t request = m.find(" for request: vtkInformation");
+    if (request != std::string::npos)
+    {
+      m = m.substr(0, request); // not the dump of the pipeline request
+    }
+    while (!m.empty() && std::isspace(static_cast<unsigned char>(m.back())))
+    {
+      m.pop_back();
+    }
+    std::replace(m.begin(), m.end(), '\n', ' ');
+    return m;
   }
-  static_cast<std::vector<std::string>*>(clientData)->push_back(text);
-}
+};
+vtkStandardNewMacro(MessageCollector);
 
 // Reads a .vtp or .vtk polydata; on failure returns null and sets `error`.
 vtkSmartPointer<vtkPolyData> Read(const std::string& path, std::string& error)
@@ -116,14 +149,14 @@ vtkSmartPointer<vtkPolyData> Read(const std::string& path, std::string& error)
     error = path + ": unknown extension (use .vtp or .vtk)";
     return nullptr;
   }
-  // Collect the reader's errors (observers also keep VTK from printing them).
-  std::vector<std::string> errors;
-  vtkNew<vtkCallbackCommand> callback;
-  callback->SetCallback(CollectError);
-  callback->SetClientData(&errors);
-  reader->AddObserver(vtkCommand::ErrorEvent, callback);
-  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, callback);
+  auto* collector = MessageCollector::SafeDownCast(vtkOutputWindow::GetInstance());
+  const std::size_t before = collector ? collector->Messages.size() : 0;
   reader->Update();
+  std::vector<std::string> errors;
+  if (collector)
+  {
+    errors.assign(collector->Messages.begin() + before, collector->Messages.end());
+  }
   auto* data = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!errors.empty() || reader->GetErrorCode() != 0 || !data)
   {
@@ -224,6 +257,9 @@ int main(int argc, char* argv[])
     return Usage("needs two files, RESULT and BASELINE (got " + std::to_string(files.size()) + ")");
   }
 
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  vtkNew<MessageCollector> collector;
+  vtkOutputWindow::SetInstance(collector);
   std::string error;
   auto result = Read(files[0], error);
   auto baseline = result ? Read(files[1], error) : nullptr;
