@@ -7,6 +7,7 @@ add_executable(geodesic_core_tests
   test_seed_examples.cpp
   test_solver.cpp
   test_triangle_mesh.cpp
+  test_mesh_generators.cpp
   test_meshes.cpp
 )
 target_link_libraries(geodesic_core_tests PRIVATE SurfaceGeodesics::Core GTest::gtest GTest::gtest_main)

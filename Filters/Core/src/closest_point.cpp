@@ -235,17 +235,20 @@ int ClosestPointLocator::buildNode(std::vector<BuildItem>& items, int begin, int
   }
   // Split the centres (not the boxes) on their longest axis, so that large
   // faces do not force a poor axis; the median keeps the tree balanced.
-  float clo[3], chi[3];
-  for (int k = 0; k < 3; ++k) clo[k] = chi[k] = items[begin].centre[k];
+  // Scalars rather than arrays keep this hot loop in registers.
+  float x0 = items[begin].centre[0], y0 = items[begin].centre[1], z0 = items[begin].centre[2];
+  float x1 = x0, y1 = y0, z1 = z0;
   for (int i = begin + 1; i < end; ++i) {
-    for (int k = 0; k < 3; ++k) {
-      clo[k] = std::min(clo[k], items[i].centre[k]);
-      chi[k] = std::max(chi[k], items[i].centre[k]);
-    }
+    const float* c = items[i].centre;
+    x0 = std::min(x0, c[0]);
+    x1 = std::max(x1, c[0]);
+    y0 = std::min(y0, c[1]);
+    y1 = std::max(y1, c[1]);
+    z0 = std::min(z0, c[2]);
+    z1 = std::max(z1, c[2]);
   }
-  int axis = 0;
-  for (int k = 1; k < 3; ++k)
-    if (chi[k] - clo[k] > chi[axis] - clo[axis]) axis = k;
+  const float ex = x1 - x0, ey = y1 - y0, ez = z1 - z0;
+  const int axis = ex >= ey && ex >= ez ? 0 : (ey >= ez ? 1 : 2);
   const int mid = begin + (end - begin) / 2;
   std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
                    [axis](const BuildItem& u, const BuildItem& v) {

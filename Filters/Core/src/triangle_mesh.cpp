@@ -2,6 +2,7 @@
 #include "geodesic/triangle_mesh.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -19,10 +20,14 @@ int findRoot(std::vector<int>& parent, int v) {
 }
 
 bool isDegenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const double longest = std::max({norm2(b - a), norm2(c - b), norm2(a - c)});
-  // Twice the area against the squared longest edge: the sine of the largest
-  // angle's supplement. Below this the triangle has no usable shape.
-  return !(norm(cross(b - a, c - a)) > 1e-12 * longest);
+  // Scaled by the longest edge first, so that tiny or huge coordinates
+  // neither underflow nor overflow the products below.
+  const double longest = std::max({norm(b - a), norm(c - b), norm(a - c)});
+  if (!(longest > 0) || !std::isfinite(longest)) return true;
+  const Vec3 u = (b - a) / longest, v = (c - a) / longest;
+  // Twice the area over the squared longest edge: below this the triangle
+  // has no usable shape.
+  return !(norm(cross(u, v)) > 1e-12);
 }
 
 }  // namespace

@@ -29,7 +29,7 @@ class ClosestPointLocator {
   // Tree nodes in depth-first order: an inner node's first child is the next
   // node, so only the second child's index is stored.
   struct Node;
-  // A face's bounding box and id while the tree is built (scratch only).
+  // A face's box centre (the split key) and id while the tree is built.
   struct BuildItem;
   const TriangleMesh& mesh_;
   std::vector<Node> nodes_;
