@@ -13,17 +13,24 @@
         runs straight through faces instead of zig-zagging along edges.
         The endpoints are, in order of precedence: the points of the optional
         Waypoints input; else the Waypoint Ids, if any are given; else the
-        Start Point and End Point, when Use Coordinates is on (place them with
-        the handles; press P to put the active handle on the surface under the
-        mouse); else the Start Vertex and End Vertex. Coordinates are projected to the closest point
-        of the surface. Polygons and triangle strips form the surface (other
-        polygons are triangulated on the fly); vertex and line cells are
-        ignored. The output is one polyline with the point arrays ArcLength,
-        ElementType (0 vertex, 1 edge, 2 face), ElementId, ElementVertices and
+        Start Point and End Point, when Use Coordinates is on (the default:
+        drag their handles in the render view, or press P to put the active
+        handle on the surface under the mouse); else the Start Vertex and End
+        Vertex. Coordinates are projected to the closest point of the surface
+        (on a face or an edge, not snapped to a vertex). By default the path
+        runs between the corners of the input's bounds, so Apply shows a path
+        at once. Polygons and triangle strips form the surface (polygons are
+        triangulated on the fly); vertex and line cells are ignored. The
+        output is one polyline with the point arrays ArcLength, ElementType (0
+        vertex, 1 edge, 2 face), ElementId, ElementVertices and
         ParametricCoordinates, and the field data GeodesicLength,
         InitialPathLength, Iterations and LocallyShortest. The mesh topology
         is built once per input, so moving an endpoint only re-runs the path
-        query.
+        query. In parallel (pvserver or pvbatch under MPI) the pieces of the
+        surface are gathered to the first rank, which computes the path on
+        the whole surface; point ids then refer to the gathered surface (the
+        original ids when the pieces carry global point ids), so give the
+        endpoints as coordinates there.
       </Documentation>
 
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
@@ -60,17 +67,6 @@
         </Hints>
       </InputProperty>
 
-      <IntVectorProperty name="UseCoordinates" command="SetUseCoordinates"
-                         number_of_elements="1" default_values="1">
-        <BooleanDomain name="bool" />
-        <Documentation>
-          When on, the path runs from Start Point to End Point (coordinates,
-          projected to the surface); when off, from Start Vertex to End Vertex
-          (point ids). Waypoint Ids and the Waypoints input, when given, take
-          precedence over both.
-        </Documentation>
-      </IntVectorProperty>
-
       <DoubleVectorProperty name="StartPoint" command="SetStartPoint"
                             number_of_elements="3" default_values="0 0 0">
         <BoundsDomain name="range" mode="normal" default_mode="min">
@@ -79,12 +75,39 @@
           </RequiredProperties>
         </BoundsDomain>
         <Documentation>
-          Start of the path. It is projected to the closest point of the
-          surface (on a face or an edge, not snapped to a vertex). The default,
-          the lower corner of the input's bounds, and the End Point default,
-          the upper corner, give two far-apart surface points on any input.
+          Start of the path (used when Use Coordinates is on). It is projected
+          to the closest point of the surface (on a face or an edge, not
+          snapped to a vertex). Drag its handle, or press P over the surface
+          (Ctrl+P: the closest mesh point). The default, the lower corner of
+          the input's bounds, and the End Point default, the upper corner,
+          give two far-apart surface points on any input.
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="EndPoint" command="SetEndPoint"
+                            number_of_elements="3" default_values="1 1 1">
+        <BoundsDomain name="range" mode="normal" default_mode="max">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>
+          End of the path (used when Use Coordinates is on), projected to the
+          closest point of the surface like Start Point (default: the upper
+          corner of the input's bounds).
+        </Documentation>
+      </DoubleVectorProperty>
+      <!-- The handle widgets. The panel places a group where its first
+           property is in this file, and Input (the first of all) goes to the
+           last group that names it: End Point is declared before Start Point
+           so that the panel shows Start Point, End Point, then the rest. -->
+      <PropertyGroup label="End Point" panel_widget="InteractiveHandle">
+        <Property function="WorldPosition" name="EndPoint" />
+        <Property function="Input" name="Input" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="UseCoordinates" value="1" />
+        </Hints>
+      </PropertyGroup>
       <PropertyGroup label="Start Point" panel_widget="InteractiveHandle">
         <Property function="WorldPosition" name="StartPoint" />
         <Property function="Input" name="Input" />
@@ -94,32 +117,23 @@
         </Hints>
       </PropertyGroup>
 
-      <DoubleVectorProperty name="EndPoint" command="SetEndPoint"
-                            number_of_elements="3" default_values="1 1 1">
-        <BoundsDomain name="range" mode="normal" default_mode="max">
-          <RequiredProperties>
-            <Property name="Input" function="Input" />
-          </RequiredProperties>
-        </BoundsDomain>
+      <IntVectorProperty name="UseCoordinates" command="SetUseCoordinates"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
         <Documentation>
-          End of the path, projected to the closest point of the surface
-          (default: the upper corner of the input's bounds).
+          When on (the default), the path runs from Start Point to End Point
+          (coordinates, projected to the surface); when off, from Start Vertex
+          to End Vertex (point ids of the input). Waypoint Ids and the
+          Waypoints input, when given, take precedence over both.
         </Documentation>
-      </DoubleVectorProperty>
-      <PropertyGroup label="End Point" panel_widget="InteractiveHandle">
-        <Property function="WorldPosition" name="EndPoint" />
-        <Property function="Input" name="Input" />
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="UseCoordinates" value="1" />
-        </Hints>
-      </PropertyGroup>
+      </IntVectorProperty>
 
       <IdTypeVectorProperty name="StartVertex" command="SetStartVertex"
                             number_of_elements="1" default_values="0">
         <Documentation>
-          Point id where the path starts, used when Use Coordinates is off and
-          no Waypoint Ids are given.
+          Point id of the input where the path starts, used when Use
+          Coordinates is off and no Waypoint Ids are given. The point must
+          belong to a polygon.
         </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
@@ -129,8 +143,8 @@
       <IdTypeVectorProperty name="EndVertex" command="SetEndVertex"
                             number_of_elements="1" default_values="1">
         <Documentation>
-          Point id where the path ends, used when Use Coordinates is off and
-          no Waypoint Ids are given.
+          Point id of the input where the path ends, used when Use Coordinates
+          is off and no Waypoint Ids are given.
         </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
@@ -152,7 +166,8 @@
                          number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>
-          Close the path: after the last waypoint, return to the first.
+          Close the path: after the last waypoint, return to the first (a loop
+          through all the waypoints).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="OutputInitialPath" command="SetOutputInitialPath"

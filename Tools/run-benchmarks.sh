@@ -25,7 +25,9 @@
 #                     BENCH_METHODS=ours re-measures only the C++ part
 #   BENCH_MESHES      comma-separated subset of spot,stanford-bunny,nefertiti,bunny-1M,bunny-4M
 #   BENCH_BIG_PAIRS   random pairs on the subdivided meshes (default 20)
-#   BENCH_CORE_DIR    Filters/Core directory to build the C++ benchmark against
+#   BENCH_CORE_REV    git revision whose Filters/Core is measured (exported with git
+#                     archive into the build directory; default: the work tree's Filters/Core)
+#   BENCH_CORE_DIR    or a Filters/Core directory to build the C++ benchmark against
 #   BENCH_JOBS        build parallelism (default 2)
 #   BENCH_WRITE_MD    1 (default): write BENCHMARKS.md; 0: only print
 set -euo pipefail
@@ -53,7 +55,7 @@ t_start=$SECONDS
 
 command_line="Tools/run-benchmarks.sh"
 for v in BENCH_BUILD_DIR BENCH_DATA_DIR BENCH_MESH_DIR BENCH_BUDGET BENCH_METHODS BENCH_MESHES \
-         BENCH_BIG_PAIRS BENCH_CORE_DIR; do
+         BENCH_BIG_PAIRS BENCH_CORE_REV BENCH_CORE_DIR; do
   if [ -n "${!v:-}" ]; then command_line="$v=${!v} $command_line"; fi
 done
 
@@ -100,7 +102,24 @@ fi
 # 2. The C++ benchmark (standalone project: the core only, no VTK/ParaView).
 log "building $bin"
 core_arg=()
-if [ -n "${BENCH_CORE_DIR:-}" ]; then core_arg=(-DSURFACEGEODESICS_CORE_DIR="$BENCH_CORE_DIR"); fi
+head_rev="$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+if [ -n "${BENCH_CORE_REV:-}" ]; then
+  rev="$(git -C "$root" rev-parse --short "$BENCH_CORE_REV")"
+  core_copy="$build/bench-core-$rev"
+  if [ ! -d "$core_copy/Filters/Core" ]; then
+    mkdir -p "$core_copy"
+    git -C "$root" archive "$rev" Filters/Core | tar -x -C "$core_copy"
+  fi
+  core_arg=(-DSURFACEGEODESICS_CORE_DIR="$core_copy/Filters/Core")
+  core_note="Filters/Core of commit $rev"
+elif [ -n "${BENCH_CORE_DIR:-}" ]; then
+  core_arg=(-DSURFACEGEODESICS_CORE_DIR="$BENCH_CORE_DIR")
+  core_note="Filters/Core from $BENCH_CORE_DIR"
+elif [ -n "$(git -C "$root" status --porcelain Filters/Core 2>/dev/null)" ]; then
+  core_note="Filters/Core of the work tree: commit $head_rev plus uncommitted changes"
+else
+  core_note="Filters/Core of commit $head_rev"
+fi
 cmake -S "$bench_src" -B "$bin" -DCMAKE_BUILD_TYPE=Release "${core_arg[@]}" >"$logs/cmake.log"
 cmake --build "$bin" -j "$jobs" >"$logs/build.log" || { tail -30 "$logs/build.log"; exit 1; }
 
@@ -188,7 +207,16 @@ from MMP on the original bunny instead"
   fi
 done
 
-# 4. The table.
+# 4. The table, with the versions measured.
+versions="$core_note, built by $(c++ --version | head -1) -O3 (CMake Release)"
+versions="$versions; ParaView $(pvpython --version 2>/dev/null | awk '{print $NF}' | tail -1)"
+versions="$versions with VTK $(/usr/bin/python3 -c \
+  'import vtkmodules.vtkCommonCore as c; print(c.vtkVersion.GetVTKVersion())' 2>/dev/null)"
+if [ -x "$venv/bin/python" ]; then
+  versions="$versions; $("$venv/bin/python" -m pip list 2>/dev/null |
+    awk 'tolower($1) ~ /^(potpourri3d|meshlib|pygeodesic|numpy)$/ {printf "%s%s %s", s, $1, $2; s=", "}')"
+  versions="$versions (Python $("$venv/bin/python" -c 'import platform; print(platform.python_version())'))"
+fi
 labels=""
 for mesh in ${meshes//,/ }; do
   case "$mesh" in bunny-*) l="$mesh" ;; *) l="$mesh.obj" ;; esac
@@ -200,6 +228,7 @@ write_args=()
 if [ "${BENCH_WRITE_MD:-1}" = 1 ]; then write_args=(--write "$root/BENCHMARKS.md"); fi
 /usr/bin/python3 "$bench_src/make_table.py" --results "$results" --reference-csv "$ref_csv" \
   --meshes "$labels" --command "$command_line" --date "$started" "${write_args[@]}" \
+  --extra-note "Versions: $versions." \
   --extra-note "Methods run one after another on a 2-core machine that other jobs may share \
 (load average $load_start at the start, $load_end at the end; this run took $elapsed min): \
 the times are single-threaded wall-clock times and can be noisy." \

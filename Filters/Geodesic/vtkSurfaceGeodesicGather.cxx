@@ -165,16 +165,18 @@ vtkSmartPointer<vtkPolyData> MergePieces(const std::vector<vtkPolyData*>& pieces
   for (std::size_t p = 0; p < pieces.size(); ++p)
   {
     vtkPolyData* piece = pieces[p];
-    vtkIdTypeArray* key =
-      useIds ? vtkIdTypeArray::SafeDownCast(piece->GetPointData()->GetArray(KeyArrayName)) : nullptr;
+    vtkIdTypeArray* key = useIds
+      ? vtkIdTypeArray::SafeDownCast(piece->GetPointData()->GetArray(KeyArrayName))
+      : nullptr;
     localToSlot[p].resize(piece->GetNumberOfPoints());
     for (vtkIdType i = 0; i < piece->GetNumberOfPoints(); ++i)
     {
       std::array<double, 3> x;
       piece->GetPoint(i, x.data());
       const vtkIdType next = static_cast<vtkIdType>(slotPoint.size());
-      const vtkIdType slot = key ? idSlot.emplace(key->GetValue(i), next).first->second
-                                 : coordinateSlot.emplace(MakeCoordinateKey(x.data()), next).first->second;
+      const vtkIdType slot = key
+        ? idSlot.emplace(key->GetValue(i), next).first->second
+        : coordinateSlot.emplace(MakeCoordinateKey(x.data()), next).first->second;
       if (slot == next)
       {
         slotPoint.push_back(x);
@@ -287,7 +289,6 @@ vtkPolyData* SurfaceGatherer::GatherSurface(
   controller->Gather(&kind, kinds.data(), 1, 0);
   std::vector<vtkSmartPointer<vtkDataObject>> received;
   controller->Gather(send, received, 0);
-  ++this->NumberOfGathers;
   if (rank != 0)
   {
     this->Whole = nullptr;

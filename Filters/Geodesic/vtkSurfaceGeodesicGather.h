@@ -49,17 +49,15 @@ public:
   static vtkSmartPointer<vtkPoints> GatherPoints(
     vtkMultiProcessController* controller, vtkPointSet* piece);
 
-  // How the last gather merged the points ("global point ids",
-  // "vtkOriginalPointIds" or "coordinates") and how many gathers ran.
+  // How the last gather merged the points, on rank 0: "global point ids",
+  // "vtkOriginalPointIds" or "coordinates".
   const std::string& GetMergeKey() const { return this->MergeKey; }
-  int GetNumberOfGathers() const { return this->NumberOfGathers; }
 
 private:
   vtkSmartPointer<vtkPolyData> Whole; // rank 0 only
   const vtkPolyData* Piece = nullptr; // compared, never dereferenced
   vtkMTimeType PieceMTime = 0;
   std::string MergeKey;
-  int NumberOfGathers = 0;
 };
 
 } // namespace vtksurfacegeodesics

@@ -337,6 +337,9 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
     {
       return 1;
     }
+    vtkDebugMacro(<< "Gathered " << controller->GetNumberOfProcesses() << " pieces: "
+                  << (input ? input->GetNumberOfPoints() : 0) << " points, merged by "
+                  << internals.Gatherer.GetMergeKey() << ".");
   }
   if (!input)
   {

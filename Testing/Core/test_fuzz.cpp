@@ -302,7 +302,9 @@ Outcome runCase(unsigned master, long index, bool verbose) {
   }
   for (std::size_t i = 0; !unused && i + 1 < ring.size(); ++i) {
     const SurfacePoint a = simplify(mesh, ring[i]), b = simplify(mesh, ring[i + 1]);
-    if (distance(positionOf(mesh, a), positionOf(mesh, b)) == 0) same = true;
+    // Coincident points are the same point only within a common face (the
+    // copies of an unwelded point are not).
+    same |= distance(positionOf(mesh, a), positionOf(mesh, b)) == 0 && shareFace(mesh, a, b);
     const int va = a.kind == SurfacePoint::Kind::Vertex
                        ? a.id
                        : (a.kind == SurfacePoint::Kind::Edge ? mesh.edgeVertices(a.id)[0]
@@ -321,6 +323,7 @@ Outcome runCase(unsigned master, long index, bool verbose) {
     return out;
   }
   if (unused) return fail("a point off the surface was accepted");
+  if (same) return fail("a leg from a point to itself was accepted");
   if (apart) return fail("a path joined two components");
   const int legs = static_cast<int>(ring.size()) - 1;
   if (r.iterations > 2 * legs * options.maxIterations) return fail("iteration cap exceeded");

@@ -30,6 +30,24 @@ METHODS = [
 # exact length: candidates for the "best found" reference.
 SURFACE_PATHS = {"ours", "meshlib", "flipout", "vtk-dijkstra", "mmp"}
 WITHIN = 1e-6
+METHOD_NOTES = [
+    "ours: `GeodesicSolver::computePath` with default options (relaxation from both the "
+    "edge path and the across-face start path, the shorter kept), vertex to vertex; setup is "
+    "`TriangleMesh::build`. One untimed warm-up path first (as for MeshLib and FlipOut).",
+    "MeshLib: `computeGeodesicPath(mesh, start, end, GeodesicPathApprox.DijkstraAStar)` with "
+    "its default of at most 100 reduction iterations; MeshLib stores float32 coordinates.",
+    "FlipOut: potpourri3d `EdgeFlipGeodesicSolver(V, F).find_geodesic_path(a, b)` with its "
+    "defaults (run to convergence).",
+    "VTK Dijkstra: `vtkDijkstraGraphGeodesicPath` with StopWhenEndReached on (same path, "
+    "faster); setup is its adjacency build. Length summed in double over the path's vertices.",
+    "ParaView FMM: the GeodesicMeasurement plugin's \"Geodesic Measurement\" filter "
+    "(vtkGeodesicsBetweenPoints: fast marching from one end, path traced back through the "
+    "distance field), its TotalLength; the filter rebuilds its fast-marching mesh on every "
+    "run, so its time per path includes that setup.",
+    "MMP: pygeodesic `PyGeodesicAlgorithmExact(points, faces).geodesicDistance(a, b)`.",
+    "Python peers get the mesh without its unreferenced points (the bunny has 1,113), with the "
+    "vertex ids mapped; times are of the library call only, from Python.",
+]
 
 
 def percentile(values, q):
@@ -276,7 +294,7 @@ def main():
         md += table + [""]
         md += ["## Our topology", ""] + ours + [""]
         md += ["## Targets of issue 7", ""] + goals + [""]
-        md += ["## Notes", ""] + ["- " + n for n in notes + args.extra_note] + [""]
+        md += ["## Notes", ""] + ["- " + n for n in notes + METHOD_NOTES + args.extra_note] + [""]
         with open(args.write, "w") as f:
             f.write("\n".join(md))
         print("wrote " + args.write)

@@ -19,12 +19,7 @@ int anyVertexOf(const TriangleMesh& mesh, const SurfacePoint& p) {
 
 EdgePathSearch::EdgePathSearch(const TriangleMesh& mesh)
     : mesh_(mesh),
-      dist_(mesh.numVertices()),
-      parent_(mesh.numVertices()),
-      parentVia_(mesh.numVertices()),
-      stamp_(mesh.numVertices(), 0),
-      closedStamp_(mesh.numVertices(), 0),
-      targetCost_(mesh.numVertices()) {}
+      state_(mesh.numVertices(), VertexState{0, 0, 0, TriangleMesh::kNone, TriangleMesh::kNone, 0, 0}) {}
 
 void EdgePathSearch::links(const SurfacePoint& p, std::vector<Link>& out) const {
   out.clear();
@@ -76,9 +71,7 @@ double EdgePathSearch::acrossLink(int f, int corner, int& edge, int& vertex,
 }
 
 std::size_t EdgePathSearch::memoryBytes() const {
-  return dist_.capacity() * sizeof(double) + targetCost_.capacity() * sizeof(double) +
-         (parent_.capacity() + parentVia_.capacity() + acrossVertex_.capacity()) * sizeof(int) +
-         (stamp_.capacity() + closedStamp_.capacity()) * sizeof(std::uint32_t) +
+  return state_.capacity() * sizeof(VertexState) + acrossVertex_.capacity() * sizeof(int) +
          acrossLength_.capacity() * sizeof(float) + heap_.capacity() * sizeof(HeapEntry);
 }
 
@@ -86,15 +79,27 @@ void EdgePathSearch::buildAcrossLinks() {
   const int n = mesh_.incidentEnd(mesh_.numVertices() - 1);
   acrossVertex_.assign(n, TriangleMesh::kNone);
   acrossLength_.assign(n, 0.0f);
-  for (int v = 0; v < mesh_.numVertices(); ++v) {
-    for (int i = mesh_.incidentBegin(v); i < mesh_.incidentEnd(v); ++i) {
-      const int f = mesh_.incidentFace(i);
+  // Slot of the incidence (v, f) in v's list of faces.
+  auto slot = [&](int v, int f) {
+    int i = mesh_.incidentBegin(v);
+    while (mesh_.incidentFace(i) != f) ++i;
+    return i;
+  };
+  // A link joins the two corners opposite an interior edge, in both
+  // directions: compute it once per edge, from the face with the lower id.
+  for (int f = 0; f < mesh_.numFaces(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int g = mesh_.faceAcross(f, k);
+      if (g == TriangleMesh::kNone || g < f) continue;
+      const int corner = (k + 2) % 3;  // opposite edge k
       int edge, w;
       double length;
-      if (acrossLink(f, mesh_.cornerOf(f, v), edge, w, length) >= 0) {
-        acrossVertex_[i] = w;
-        acrossLength_[i] = static_cast<float>(length);
-      }
+      if (acrossLink(f, corner, edge, w, length) < 0) continue;
+      const int c = mesh_.faceVertices(f)[corner];
+      const int i = slot(c, f), j = slot(w, g);
+      acrossVertex_[i] = w;
+      acrossVertex_[j] = c;
+      acrossLength_[i] = acrossLength_[j] = static_cast<float>(length);
     }
   }
 }
@@ -118,36 +123,33 @@ Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoi
   }
   if (acrossFaces && acrossVertex_.empty()) buildAcrossLinks();
   if (++generation_ == 0) {  // wrapped: reset the stamps once every 2^32 queries
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    std::fill(closedStamp_.begin(), closedStamp_.end(), 0);
+    for (VertexState& st : state_) st.stamp = st.closed = 0;
     generation_ = 1;
   }
   links(source, sourceLinks_);
   links(target, targetLinks_);
-  // targetCost_ marks the vertices joined to the target, valid when the
-  // vertex is stamped; vertices seen only as target links start at infinity.
-  auto touch = [&](int v) {
-    if (!seen(v)) {
-      stamp_[v] = generation_;
-      dist_[v] = std::numeric_limits<double>::infinity();
-      targetCost_[v] = std::numeric_limits<double>::infinity();
-      parent_[v] = TriangleMesh::kNone;
-      parentVia_[v] = TriangleMesh::kNone;
+  // Vertices seen for the first time in this search start at infinity.
+  auto touch = [&](int v) -> VertexState& {
+    VertexState& st = state_[v];
+    if (st.stamp != generation_) {
+      st = {std::numeric_limits<double>::infinity(), distance(mesh_.position(v), targetPos),
+            std::numeric_limits<double>::infinity(), TriangleMesh::kNone, TriangleMesh::kNone,
+            generation_, 0};
     }
+    return st;
   };
-  for (const Link& l : targetLinks_) {
-    touch(l.vertex);
-    targetCost_[l.vertex] = l.cost;
-  }
+  for (const Link& l : targetLinks_) touch(l.vertex).targetCost = l.cost;
   heap_.clear();
-  auto heuristic = [&](int v) { return distance(mesh_.position(v), targetPos); };
+  auto push = [&](int v, VertexState& st, double d, int parent, int via) {
+    st.dist = d;
+    st.parent = parent;
+    st.via = via;
+    heap_.push_back({d + st.heuristic, v});
+    std::push_heap(heap_.begin(), heap_.end());
+  };
   for (const Link& l : sourceLinks_) {
-    touch(l.vertex);
-    if (l.cost < dist_[l.vertex]) {
-      dist_[l.vertex] = l.cost;
-      heap_.push_back({l.cost + heuristic(l.vertex), l.vertex});
-      std::push_heap(heap_.begin(), heap_.end());
-    }
+    VertexState& st = touch(l.vertex);
+    if (l.cost < st.dist) push(l.vertex, st, l.cost, TriangleMesh::kNone, TriangleMesh::kNone);
   }
   double best = std::numeric_limits<double>::infinity();
   int bestVertex = TriangleMesh::kNone;
@@ -157,41 +159,32 @@ Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoi
     heap_.pop_back();
     if (top.key >= best) break;
     const int u = top.vertex;
-    if (closedStamp_[u] == generation_) continue;
-    closedStamp_[u] = generation_;
+    VertexState& su = state_[u];
+    if (su.closed == generation_) continue;
+    su.closed = generation_;
     ++settled_;
-    const double du = dist_[u];
-    if (du + targetCost_[u] < best) {
-      best = du + targetCost_[u];
+    const double du = su.dist;
+    if (du + su.targetCost < best) {
+      best = du + su.targetCost;
       bestVertex = u;
     }
+    const Vec3 pu = mesh_.position(u);
     for (int i = mesh_.neighborBegin(u); i < mesh_.neighborEnd(u); ++i) {
       const int w = mesh_.neighbor(i);
-      touch(w);
-      if (closedStamp_[w] == generation_) continue;
-      const double dw = du + distance(mesh_.position(u), mesh_.position(w));
-      if (dw < dist_[w]) {
-        dist_[w] = dw;
-        parent_[w] = u;
-        parentVia_[w] = TriangleMesh::kNone;
-        heap_.push_back({dw + heuristic(w), w});
-        std::push_heap(heap_.begin(), heap_.end());
-      }
+      VertexState& sw = touch(w);
+      if (sw.closed == generation_) continue;
+      const double dw = du + distance(pu, mesh_.position(w));
+      if (dw < sw.dist) push(w, sw, dw, u, TriangleMesh::kNone);
     }
     if (!acrossFaces) continue;
     for (int i = mesh_.incidentBegin(u); i < mesh_.incidentEnd(u); ++i) {
       const int w = acrossVertex_[i];
       if (w == TriangleMesh::kNone) continue;
-      touch(w);
-      if (closedStamp_[w] == generation_) continue;
+      VertexState& sw = touch(w);
+      if (sw.closed == generation_) continue;
       const double dw = du + acrossLength_[i];
-      if (dw < dist_[w]) {
-        dist_[w] = dw;
-        parent_[w] = u;
-        parentVia_[w] = mesh_.incidentFace(i);  // the face on u's side
-        heap_.push_back({dw + heuristic(w), w});
-        std::push_heap(heap_.begin(), heap_.end());
-      }
+      // The face on u's side of the crossed edge.
+      if (dw < sw.dist) push(w, sw, dw, u, mesh_.incidentFace(i));
     }
   }
   if (bestVertex == TriangleMesh::kNone) {
@@ -200,14 +193,14 @@ Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoi
                          "or non-manifold edges)");
   }
   std::vector<int> vertices;
-  for (int v = bestVertex; v != TriangleMesh::kNone; v = parent_[v]) vertices.push_back(v);
+  for (int v = bestVertex; v != TriangleMesh::kNone; v = state_[v].parent) vertices.push_back(v);
   std::reverse(vertices.begin(), vertices.end());
   if (!(source.kind == SurfacePoint::Kind::Vertex && source.id == vertices.front())) {
     path.push_back(source);
   }
   for (std::size_t i = 0; i < vertices.size(); ++i) {
     const int v = vertices[i];
-    const int f = parentVia_[v];
+    const int f = state_[v].via;
     if (i > 0 && f != TriangleMesh::kNone) {
       int edge, w;
       double linkLength;

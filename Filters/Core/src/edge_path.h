@@ -44,12 +44,20 @@ class EdgePathSearch {
   };
   // Mesh vertices a surface point is virtually joined to, with segment lengths.
   void links(const SurfacePoint& p, std::vector<Link>& out) const;
-  bool seen(int v) const { return stamp_[v] == generation_; }
 
   const TriangleMesh& mesh_;
-  std::vector<double> dist_;
-  std::vector<int> parent_;
-  std::vector<int> parentVia_;  // edge crossed from the parent, or kNone
+  // Search state of one vertex, packed so that visiting a vertex touches one
+  // cache line (the search is memory-bound on large meshes).
+  struct VertexState {
+    double dist;        // tentative distance from the source
+    double heuristic;   // Euclidean distance to the target, computed once
+    double targetCost;  // length of the virtual link to the target, or infinity
+    int parent;         // previous vertex on the path, or kNone
+    int via;            // face crossed from the parent (across links), or kNone
+    std::uint32_t stamp;   // generation in which the fields above were set
+    std::uint32_t closed;  // generation in which the vertex was settled
+  };
+  std::vector<VertexState> state_;
   // Crossing parameter (along edgeVertices order) of the link from the
   // vertex at `corner` of face f over the opposite edge, or a negative value
   // when the unfolded line misses the edge; `length` receives its length.
@@ -59,9 +67,6 @@ class EdgePathSearch {
   void buildAcrossLinks();
   std::vector<int> acrossVertex_;    // kNone where the unfolded line misses the edge
   std::vector<float> acrossLength_;  // search weight only; lengths are recomputed
-  std::vector<std::uint32_t> stamp_;
-  std::vector<std::uint32_t> closedStamp_;
-  std::vector<double> targetCost_;
   std::uint32_t generation_ = 0;
   int settled_ = 0;
   struct HeapEntry {

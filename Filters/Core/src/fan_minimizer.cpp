@@ -47,6 +47,7 @@ namespace {
 using fan_detail::bisect;
 using fan_detail::coordinateSearch;
 using fan_detail::segmentDerivative;
+using fan_detail::subLength;
 using fan_detail::Sub;
 using fan_detail::Work;
 
@@ -217,8 +218,17 @@ double solve(Work& w, const Sub& s, const FanOptions& o, int& sweeps) {
                    s.b0, hasLeft ? w.dn[j - 1] : 0.0, s.s0, hasLeft ? w.sigma[j - 1] : 0.0};
     const Sub right{j + 1, s.hi, w.d[j], s.delta1, w.len[j], s.len1,
                     hasRight ? w.dn[j] : 0.0, s.b1, hasRight ? w.sigma[j] : 0.0, s.s1};
-    solve(w, left, o, sweeps);
-    solve(w, right, o, sweeps);
+    // The sub-fans restart from the path through A. With few (or no) coordinate sweeps, a
+    // sub-fan's result can be longer than the parameters that led here, which are then kept:
+    // otherwise the fan could end longer than the path through A that it was to shorten.
+    const std::vector<double> before(w.t, w.t + s.hi);
+    for (const Sub& sub : {left, right}) {
+      if (sub.lo >= sub.hi) continue;
+      solve(w, sub, o, sweeps);
+      if (subLength(w, sub, w.t) > subLength(w, sub, before.data())) {
+        std::copy(before.begin() + sub.lo, before.begin() + sub.hi, w.t + sub.lo);
+      }
+    }
     break;
   }
   return h;

@@ -77,6 +77,9 @@ inline double projected(double t, double g) {
 // L_{t_j} of eq. 56 at the parameters t.
 double partial(const Work& w, const Sub& s, const double* t, int j);
 
+// The sub-fan's part of L (eq. 55) at the parameters t (s must hold a spoke).
+double subLength(const Work& w, const Sub& s, const double* t);
+
 // Coordinate-direction search of the seed from the clamped start (with FanOptions'
 // acceleration); returns the sweeps used.
 int coordinateSearch(Work& w, const Sub& s, const FanOptions& o);

@@ -56,13 +56,16 @@ void search(Work& w, const Sub& s, int j) {
   }
 }
 
-// The sub-fan's part of L (eq. 55) at the parameters t.
+}  // namespace
+
 double subLength(const Work& w, const Sub& s, const double* t) {
   const int last = s.hi - 1;
   double length = norm(w.d[s.lo] * t[s.lo] - s.delta0) + norm(w.d[last] * t[last] - s.delta1);
   for (int j = s.lo; j < last; ++j) length += norm(w.d[j + 1] * t[j + 1] - w.d[j] * t[j]);
   return length;
 }
+
+namespace {
 
 double projectedNorm(const Sub& s, const double* t, const double* g) {
   double sum = 0;

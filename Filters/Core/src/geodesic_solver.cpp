@@ -28,6 +28,10 @@ std::size_t GeodesicSolver::memoryBytes() const {
 }
 
 Status GeodesicSolver::validate(const SurfacePoint& p) const {
+  if (mesh_.numFaces() == 0) {
+    return Status::error(StatusCode::InvalidEndpoint,
+                         "the mesh has no triangles (it is empty, or building it failed)");
+  }
   std::ostringstream msg;
   switch (p.kind) {
     case SurfacePoint::Kind::Vertex:
@@ -105,9 +109,12 @@ GeodesicResult GeodesicSolver::computePath(const std::vector<SurfacePoint>& wayp
   for (int legIndex = 0; legIndex < numLegs; ++legIndex) {
     const SurfacePoint& from = stops[legIndex];
     const SurfacePoint& to = stops[legIndex + 1];
-    if (distance(positionOf(mesh_, from), positionOf(mesh_, to)) <= 0) {
+    // Coincident positions are one point only within a common face: the two
+    // copies of a duplicated (unwelded) point lie on different sides of a seam.
+    if (distance(positionOf(mesh_, from), positionOf(mesh_, to)) <= 0 &&
+        shareFace(mesh_, from, to)) {
       std::ostringstream msg;
-      msg << "points " << legIndex << " and " << (legIndex + 1) % (numLegs + 1)
+      msg << "points " << legIndex << " and " << (legIndex + 1) % waypoints.size()
           << " are the same surface point: the path between them is empty; pick distinct points";
       return fail(Status::error(StatusCode::InvalidEndpoint, msg.str()));
     }

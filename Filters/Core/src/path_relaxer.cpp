@@ -25,22 +25,28 @@ int otherSpoke(const TriangleMesh& mesh, int f, int apex, int spoke) {
   return e1 == spoke ? e2 : e1;
 }
 
-// Drops repeated points and runs along one edge (two consecutive points on
-// the same edge: the one between is bypassed within the edge's faces). The
-// stamp of a merged point is the newer one.
-void removeDegenerate(std::vector<PathRelaxer::Node>& path) {
+// Drops repeated points and every interior edge point whose two neighbours
+// share a face: the straight segment inside that face is never longer. This
+// covers runs along one edge and "bounces" (a face entered and left through
+// the same point's edge, as left when a fan replacement ends at a vertex of
+// the next crossed edge), which the run straightening cannot unfold and the
+// vertex test never sees. The stamp of a merged point is the newer one, and
+// the neighbours of a dropped point inherit its stamp (they are joined anew).
+void removeDegenerate(const TriangleMesh& mesh, std::vector<PathRelaxer::Node>& path) {
   std::size_t out = 0;
   for (std::size_t i = 0; i < path.size(); ++i) {
-    const PathRelaxer::Node& p = path[i];
+    PathRelaxer::Node p = path[i];
+    // path[out - 1] is interior when out >= 2: the first point stays.
+    while (out > 1 && path[out - 1].point.kind == SurfacePoint::Kind::Edge &&
+           shareFace(mesh, path[out - 2].point, p.point)) {
+      const int stamp = std::max(path[out - 1].stamp, p.stamp);
+      --out;
+      path[out - 1].stamp = std::max(path[out - 1].stamp, stamp);
+      p.stamp = stamp;
+    }
     if (out > 0 && samePoint(path[out - 1].point, p.point)) {
       path[out - 1].stamp = std::max(path[out - 1].stamp, p.stamp);
       if (i + 1 == path.size()) path[out - 1].point = p.point;  // keep the fixed last point
-      continue;
-    }
-    if (out > 1 && p.point.kind == SurfacePoint::Kind::Edge &&
-        path[out - 1].point.kind == SurfacePoint::Kind::Edge &&
-        path[out - 1].point.id == p.point.id) {
-      path[out - 1] = {p.point, std::max(path[out - 1].stamp, p.stamp)};  // out - 1 is interior
       continue;
     }
     path[out++] = p;
@@ -240,7 +246,7 @@ RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& points, int maxPa
   // again, so each pass only revisits what the previous one changed.
   nodes_.clear();
   for (const SurfacePoint& p : points) nodes_.push_back({p, 0});
-  removeDegenerate(nodes_);
+  removeDegenerate(mesh_, nodes_);
   double previous = length(mesh_, points);
   std::vector<SurfacePoint> replacement;
   for (int pass = 1; pass <= maxPasses; ++pass) {
@@ -248,7 +254,7 @@ RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& points, int maxPa
     // Pass p revisits what pass p - 1 changed (everything in pass 1).
     const int since = pass - 1;
     straightenRuns(nodes_, since, pass);
-    removeDegenerate(nodes_);
+    removeDegenerate(mesh_, nodes_);
     bool bypassed = false;
     next_.clear();
     next_.push_back(nodes_[0]);
@@ -270,7 +276,7 @@ RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& points, int maxPa
     }
     next_.push_back(nodes_.back());
     nodes_.swap(next_);
-    removeDegenerate(nodes_);
+    removeDegenerate(mesh_, nodes_);
     if (!bypassed) {
       report.converged = true;
       break;
@@ -289,7 +295,7 @@ RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& points, int maxPa
   }
   if (!report.converged) {  // the last pass bypassed vertices: straighten once more
     straightenRuns(nodes_, report.passes, report.passes + 1);
-    removeDegenerate(nodes_);
+    removeDegenerate(mesh_, nodes_);
   }
   points.clear();
   for (const Node& node : nodes_) points.push_back(node.point);

@@ -7,6 +7,8 @@ namespace {
 
 constexpr int kStart = -2;  // instance ids of the run's end points
 constexpr int kEnd = -3;
+// Portal crossings this close to an end (relative to the portal) are at that vertex.
+constexpr double kSnap = 1e-12;
 
 // Face of edge e (other than `exclude`) whose closure holds p, or kNone.
 int faceOfEdgeHolding(const TriangleMesh& mesh, int e, const SurfacePoint& p, int exclude) {
@@ -52,7 +54,7 @@ bool SleeveStraightener::unfold(const SurfacePoint& s, const std::vector<int>& e
   const double cx = dot(c - a, b - a) / ab;
   pos[0] = {0, 0};
   pos[1] = {ab, 0};
-  pos[2] = {cx, std::sqrt(std::max(0.0, norm2(c - a) - cx * cx))};
+  pos[2] = {cx, norm(cross(c - a, b - a)) / ab};  // no cancellation on needles
   int nextInstance = 0;
   for (int j = 0; j < 3; ++j) {
     vid[j] = f0[j];
@@ -85,7 +87,9 @@ bool SleeveStraightener::unfold(const SurfacePoint& s, const std::vector<int>& e
     const double d = distance(U, V);
     const double ux = (pv.x - pu.x) / d, uy = (pv.y - pu.y) / d;
     const double along = dot(W - U, V - U) / d;
-    const double across = std::sqrt(std::max(0.0, norm2(W - U) - along * along));
+    // From the cross product: sqrt(|W - U|^2 - along^2) cancels on needle triangles and
+    // loses half the digits of the height.
+    const double across = norm(cross(W - U, V - U)) / d;
     // Side of the corner behind, relative to the directed line u -> v.
     const double behind = ux * (pos[jw].y - pu.y) - uy * (pos[jw].x - pu.x);
     // (uy, -ux) is the right-hand normal: go to the side opposite the corner behind.
@@ -187,8 +191,10 @@ bool SleeveStraightener::straighten(const SurfacePoint& s, const std::vector<int
       const double denom = w.x * d.y - w.y * d.x;
       const double numer = (c0.p.x - p.left.x) * d.y - (c0.p.y - p.left.y) * d.x;
       sParam = std::fabs(denom) > 0 ? numer / denom : 0.5;
-      if (!(sParam > 1e-15)) vertex = p.leftVertex;
-      else if (!(sParam < 1 - 1e-15)) vertex = p.rightVertex;
+      // Within rounding of a portal end (as in simplify()) the crossing is that vertex: it
+      // then meets the fan test instead of hiding between edge points a few ulps from it.
+      if (!(sParam > kSnap)) vertex = p.leftVertex;
+      else if (!(sParam < 1 - kSnap)) vertex = p.rightVertex;
     }
     SurfacePoint q;
     if (vertex != TriangleMesh::kNone) {

@@ -35,6 +35,12 @@ bool isDegenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
 Status TriangleMesh::build(const std::vector<double>& points,
                            const std::vector<std::int64_t>& triangles, TriangleMesh& mesh) {
   mesh = TriangleMesh();
+  // A failed build leaves the mesh empty, never half built: queries on it
+  // are then refused instead of reading arrays that were not filled.
+  auto fail = [&mesh](std::string message) {
+    mesh = TriangleMesh();
+    return Status::error(StatusCode::InvalidMesh, std::move(message));
+  };
   if (points.size() % 3 != 0 || triangles.size() % 3 != 0) {
     return Status::error(StatusCode::InvalidMesh,
                          "points and triangles must hold 3 values per entry");
@@ -65,13 +71,13 @@ Status TriangleMesh::build(const std::vector<double>& points,
         std::ostringstream msg;
         msg << "triangle " << t << " refers to point " << v << ", but the mesh has " << numPoints
             << " points (valid ids are 0.." << numPoints - 1 << ")";
-        return Status::error(StatusCode::InvalidMesh, msg.str());
+        return fail(msg.str());
       }
       if (!isFinite(mesh.positions_[v])) {
         std::ostringstream msg;
         msg << "point " << v << " (used by triangle " << t
             << ") has a NaN or infinite coordinate; clean the mesh first";
-        return Status::error(StatusCode::InvalidMesh, msg.str());
+        return fail(msg.str());
       }
       f[k] = static_cast<int>(v);
     }
@@ -85,8 +91,7 @@ Status TriangleMesh::build(const std::vector<double>& points,
   }
   const int numFaces = static_cast<int>(mesh.faces_.size());
   if (numFaces == 0) {
-    return Status::error(StatusCode::InvalidMesh,
-                         "every triangle of the mesh is degenerate (zero area)");
+    return fail("every triangle of the mesh is degenerate (zero area)");
   }
 
   // Half-edges bucketed by their smaller vertex (counting sort), then matched
