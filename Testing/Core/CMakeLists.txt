@@ -1,8 +1,11 @@
 # GoogleTest suite of the VTK-free core.
 add_executable(geodesic_core_tests
+  test_bad_input.cpp
   test_closest_point.cpp
   test_developable.cpp
   test_fan_minimizer.cpp
+  test_fuzz.cpp
+  test_hard_meshes.cpp
   test_real_meshes.cpp
   test_seed_examples.cpp
   test_solver.cpp

@@ -335,7 +335,25 @@ TEST(BadInput, NonManifoldEdgesArePassedOnlyAtTheirVertices) {
     EXPECT_NEAR(r.length, expected, 1e-12);
     EXPECT_TRUE(testing::passesThrough(r, best));
     for (const PathPoint& p : r.points) {
-      if (p.where.kind == SurfacePoint::Kind::Edge) EXPECT_FALSE(mesh.isCutEdge(p.where.id));
+      if (p.where.kind == SurfacePoint::Kind::Edge) {
+        EXPECT_FALSE(mesh.isCutEdge(p.where.id));
+      }
+    }
+  }
+  // A point on the spine (a vertex, or inside a spine edge) lies on every
+  // page: to any page the path is the straight segment. (Fuzzing found that
+  // only the first two faces of a non-manifold edge were taken, so the third
+  // page was reached around a spine vertex, "locally shortest".)
+  const int spine = mesh.findEdge(1, 2);
+  ASSERT_TRUE(mesh.isCutEdge(spine));
+  for (int page = 0; page < pages; ++page) {
+    SurfacePoint b;
+    ASSERT_TRUE(solver.projectToSurface(onPage(page, pages, 0.75, 0.1), b).ok());
+    for (const SurfacePoint& a : {SurfacePoint::atVertex(1), SurfacePoint::onEdge(spine, 0.5)}) {
+      const GeodesicResult r = solver.computePath({a, b});
+      SCOPED_TRACE(::testing::Message() << "page " << page << ", from kind " << int(a.kind));
+      expectValid(mesh, {a, b}, r);
+      EXPECT_NEAR(r.length, distance(positionOf(mesh, a), positionOf(mesh, b)), 1e-14);
     }
   }
   // Within one page the spine is just a boundary: the straight segment.
@@ -617,7 +635,9 @@ TEST(BadInput, FarProjectedCoordinatesFindTheClosestPoint) {
     ASSERT_TRUE(solver.projectToSurface(x, p, &d).ok());
     EXPECT_EQ(testing::checkPoint(mesh, p), "");
     EXPECT_TRUE(std::isfinite(d) || !std::isfinite(norm(x)));
-    if (std::isfinite(norm(x))) EXPECT_NEAR(d, norm(x), 1e-12 * norm(x));
+    if (std::isfinite(norm(x))) {
+      EXPECT_NEAR(d, norm(x), 1e-12 * norm(x));
+    }
     const std::vector<SurfacePoint> leg = {SurfacePoint::atVertex(12), p};
     const GeodesicResult far = solver.computePath(leg);
     if (far.status.ok()) expectValid(mesh, leg, far);

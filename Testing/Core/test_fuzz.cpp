@@ -10,7 +10,7 @@
 // index) alone, and a failing assertion prints both. Run one case with
 //   GEODESIC_FUZZ_CASE=<index> ./geodesic_core_tests --gtest_filter='Fuzz.*'
 // (it prints the case's mesh and query). GEODESIC_FUZZ_SEED changes the master
-// seed and GEODESIC_FUZZ_CASES the number of cases (default 2400).
+// seed and GEODESIC_FUZZ_CASES the number of cases (default 10000).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -346,7 +346,7 @@ Outcome runCase(unsigned master, long index, bool verbose) {
 TEST(Fuzz, RandomMeshesAndEndPointsKeepEveryInvariant) {
   const unsigned master = static_cast<unsigned>(envOr("GEODESIC_FUZZ_SEED", 20240607));
   const long only = envOr("GEODESIC_FUZZ_CASE", -1);
-  const long cases = only >= 0 ? 1 : envOr("GEODESIC_FUZZ_CASES", 2400);
+  const long cases = only >= 0 ? 1 : envOr("GEODESIC_FUZZ_CASES", 10000);
   int failures = 0, unconverged = 0;
   double slowest = 0;
   long slowestCase = -1;

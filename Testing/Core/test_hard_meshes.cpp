@@ -91,7 +91,9 @@ TEST(HardMeshes, EggCratePathThroughSaddleVertices) {
       ASSERT_EQ(sides.size(), 2u);
       EXPECT_NEAR(sides[0], sides[1], 1e-12);
       EXPECT_GE(sides[0], M_PI - 1e-12);
-      if (i % perPi == 0) EXPECT_GT(sides[0], M_PI + 0.05);
+      if (i % perPi == 0) {
+        EXPECT_GT(sides[0], M_PI + 0.05);
+      }
     }
   }
   // From edge points of the row: the same line, minus a quarter cell at each end.
@@ -228,7 +230,9 @@ TEST(HardMeshes, VeryLongPathOnAFineStrip) {
   EXPECT_GT(r.points.size(), 2000u);
   std::printf("[strip] %d faces, %zu path points, %d passes, %.3f s\n", mesh.numFaces(),
               r.points.size(), r.iterations, seconds);
-  if (!sanitized()) EXPECT_LT(seconds, 3.0);
+  if (!sanitized()) {
+    EXPECT_LT(seconds, 3.0);
+  }
 }
 
 TEST(HardMeshes, VeryLongHelixOnAFineCylinder) {
@@ -252,7 +256,9 @@ TEST(HardMeshes, VeryLongHelixOnAFineCylinder) {
   EXPECT_GT(r.points.size(), 2000u);
   std::printf("[cylinder] %d faces, %zu path points, %d passes, %.3f s\n", mesh.numFaces(),
               r.points.size(), r.iterations, seconds);
-  if (!sanitized()) EXPECT_LT(seconds, 3.0);
+  if (!sanitized()) {
+    EXPECT_LT(seconds, 3.0);
+  }
 }
 
 // A disc of n spokes of unit horizontal length around a centre at height
@@ -464,7 +470,9 @@ TEST(HardMeshes, FanClampedAtASpokeEndNeverEndsLongerThanItsRay) {
     EXPECT_TRUE(sol.shortened);
     EXPECT_LE(sol.length, fanLength(fan, rayEnd) + 1e-15);
     EXPECT_NEAR(sol.length, fanLength(fan, sol.t), 1e-15);
-    if (sweeps == 2000) EXPECT_LE(sol.length, sampled + 1e-12);
+    if (sweeps == 2000) {
+      EXPECT_LE(sol.length, sampled + 1e-12);
+    }
   }
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "edge_faces.h"
+
 namespace geodesic {
 
 int anyVertexOf(const TriangleMesh& mesh, const SurfacePoint& p) {
@@ -34,11 +36,11 @@ void EdgePathSearch::links(const SurfacePoint& p, std::vector<Link>& out) const 
     case SurfacePoint::Kind::Vertex:
       out.push_back({p.id, 0.0});
       break;
-    case SurfacePoint::Kind::Edge:
-      for (int f : mesh_.edgeFaces(p.id)) {
-        if (f == TriangleMesh::kNone) continue;
+    case SurfacePoint::Kind::Edge:  // all faces: a point inside a non-manifold edge is on every sheet
+      anyFaceOfEdge(mesh_, p.id, [&](int f) {
         for (int v : mesh_.faceVertices(f)) add(v);
-      }
+        return false;
+      });
       break;
     case SurfacePoint::Kind::Face:
       for (int v : mesh_.faceVertices(p.id)) add(v);

@@ -1,5 +1,7 @@
 #include "path_relaxer.h"
 
+#include "edge_faces.h"
+
 #include <algorithm>
 
 namespace geodesic {
@@ -80,13 +82,10 @@ bool PathRelaxer::locate(int apex, const SurfacePoint& p, Location& where) const
         where.spoke = p.id;
         return true;
       }
-      for (int f : mesh_.edgeFaces(p.id)) {
-        if (f != TriangleMesh::kNone && mesh_.cornerOf(f, apex) >= 0) {
-          where.face = f;
-          return true;
-        }
-      }
-      return false;
+      return anyFaceOfEdge(mesh_, p.id, [&](int f) {
+        where.face = f;
+        return mesh_.cornerOf(f, apex) >= 0;
+      });
     }
     case SurfacePoint::Kind::Face:
       where.face = p.id;
@@ -124,27 +123,26 @@ bool PathRelaxer::bypassVertex(const SurfacePoint& prev, int apex, const Surface
   if (shareFace(mesh_, prev, next)) {  // the one-triangle case
     return distance(p0, p1) < current - minGain;
   }
-  // The two sides: leave the neighbour's face (or either face of its spoke)
-  // through the spoke that does not hold it.
-  int starts[2][2], numStarts = 0;
+  // The sides: leave the neighbour's face (or each face of its spoke: three
+  // or more at a non-manifold spoke, one per sheet) through the spoke that
+  // does not hold it.
+  starts_.clear();
   if (from.onSpoke) {
-    for (int f : mesh_.edgeFaces(from.spoke)) {
-      if (f == TriangleMesh::kNone) continue;
-      starts[numStarts][0] = f;
-      starts[numStarts++][1] = otherSpoke(mesh_, f, apex, from.spoke);
-    }
+    anyFaceOfEdge(mesh_, from.spoke, [&](int f) {
+      starts_.push_back({f, otherSpoke(mesh_, f, apex, from.spoke)});
+      return false;
+    });
   } else {
     const int c = mesh_.cornerOf(from.face, apex);
-    starts[0][0] = starts[1][0] = from.face;
-    starts[0][1] = mesh_.faceEdge(from.face, c);
-    starts[1][1] = mesh_.faceEdge(from.face, (c + 2) % 3);
-    numStarts = 2;
+    starts_.push_back({from.face, mesh_.faceEdge(from.face, c)});
+    starts_.push_back({from.face, mesh_.faceEdge(from.face, (c + 2) % 3)});
   }
   double best = current - minGain;
-  int bestSide = -1;
+  int bestSide = -1;  // the slot of spokes_ and solutions holding the best side
   FanSolution solutions[2];
-  for (int side = 0; side < numStarts; ++side) {
-    if (!sweep(apex, starts[side][0], starts[side][1], to, spokes_[side])) continue;
+  for (const std::array<int, 2>& start : starts_) {
+    const int side = bestSide == 0 ? 1 : 0;  // a slot not holding the best side
+    if (!sweep(apex, start[0], start[1], to, spokes_[side])) continue;
     fan_.apex = a;
     fan_.p0 = p0;
     fan_.p1 = p1;

@@ -8,6 +8,7 @@
 // ends the relaxation: the path is then locally shortest.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -73,6 +74,7 @@ class PathRelaxer {
   std::vector<Node> nodes_, next_, scratch_;
   std::vector<SurfacePoint> runPoints_, runOut_;
   std::vector<int> runEdges_, spokes_[2];
+  std::vector<std::array<int, 2>> starts_;  // (face, exit spoke) of each side of a vertex
   FanProblem fan_;
 };
 

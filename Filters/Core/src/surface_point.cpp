@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "edge_faces.h"
+
 namespace geodesic {
 
 Vec3 positionOf(const TriangleMesh& mesh, const SurfacePoint& p) {
@@ -61,23 +63,6 @@ SurfacePoint simplify(const TriangleMesh& mesh, const SurfacePoint& p, double ep
   return p;
 }
 
-namespace {
-
-// Faces whose closure holds p, at most two, or the single face of a face point.
-// Vertices are handled by the callers (they have many faces).
-int facesOf(const TriangleMesh& mesh, const SurfacePoint& p, int out[2]) {
-  if (p.kind == SurfacePoint::Kind::Face) {
-    out[0] = p.id;
-    return 1;
-  }
-  const auto& ef = mesh.edgeFaces(p.id);
-  out[0] = ef[0];
-  out[1] = ef[1];
-  return ef[1] == TriangleMesh::kNone ? 1 : 2;
-}
-
-}  // namespace
-
 bool faceContains(const TriangleMesh& mesh, int f, const SurfacePoint& p) {
   switch (p.kind) {
     case SurfacePoint::Kind::Vertex:
@@ -106,15 +91,13 @@ bool shareFace(const TriangleMesh& mesh, const SurfacePoint& a, const SurfacePoi
   }
   const SurfacePoint& p = (a.kind == SurfacePoint::Kind::Vertex) ? b : a;
   const SurfacePoint& q = (a.kind == SurfacePoint::Kind::Vertex) ? a : b;
-  int faces[2];
-  const int n = facesOf(mesh, p, faces);
-  for (int i = 0; i < n; ++i) {
-    if (faceContains(mesh, faces[i], q)) {
-      if (face) *face = faces[i];
-      return true;
-    }
-  }
-  return false;
+  auto holdsQ = [&](int f) {
+    if (!faceContains(mesh, f, q)) return false;
+    if (face) *face = f;
+    return true;
+  };
+  if (p.kind == SurfacePoint::Kind::Face) return holdsQ(p.id);
+  return anyFaceOfEdge(mesh, p.id, holdsQ);  // every sheet of a non-manifold edge
 }
 
 std::array<double, 3> barycentricIn(const TriangleMesh& mesh, const SurfacePoint& p, int f) {
