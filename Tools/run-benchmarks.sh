@@ -193,12 +193,12 @@ for mesh in ${meshes//,/ }; do
     pvpython "$bench_src/bench_paraview_fmm.py"; fi
   if want mmp; then
     if [[ "$mesh" == bunny-* ]]; then
-      # MMP on millions of triangles takes minutes per path (and its
-      # memory grows with the wavefront): skipped; the exact reference comes
-      # from MMP on the original bunny, the same surface.
+      # MMP on millions of triangles: one trial pair on bunny-1M took 150 s and
+      # 4.2 GB (1.1 s on the original bunny, same length to 3e-16), so it is
+      # skipped here; the exact reference is MMP on the original bunny.
       run mmp "$mesh" "$file" "$pairs" "$venv/bin/python" "$bench_src/bench_peers.py" \
-        --method mmp --skip "skipped on the subdivided mesh (minutes per path); exact lengths \
-from MMP on the original bunny instead"
+        --method mmp --skip "skipped on the subdivided meshes: a trial pair on bunny-1M took \
+150 s and 4.2 GB peak memory (1.1 s on the original bunny, same length to 3e-16)"
       run exact-reference "$mesh" "$bunny" "$pairs" "$venv/bin/python" \
         "$bench_src/bench_peers.py" --method mmp --as-reference
     else

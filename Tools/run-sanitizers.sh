@@ -22,7 +22,8 @@ fi
 
 # halt_on_error is the default for ASan; leaks and stack-use-after-return
 # are checked too. UBSan prints a stack trace with each report.
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:abort_on_error=0}"
+asan_defaults=detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1
+export ASAN_OPTIONS="${ASAN_OPTIONS:-$asan_defaults}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 
 echo "== Sanitizer build (ASan + UBSan): $build"

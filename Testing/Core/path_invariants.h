@@ -89,7 +89,8 @@ inline std::string checkResult(const TriangleMesh& mesh, const std::vector<Surfa
     }
     if (i > 0) {
       if (!shareFace(mesh, r.points[i - 1].where, p.where)) {
-        msg << "points " << i - 1 << " and " << i << " share no face (the segment leaves the surface)";
+        msg << "points " << i - 1 << " and " << i
+            << " share no face (the segment leaves the surface)";
         return msg.str();
       }
       sum += distance(r.points[i - 1].position, p.position);
@@ -107,7 +108,8 @@ inline std::string checkResult(const TriangleMesh& mesh, const std::vector<Surfa
     return "the path does not end at the last waypoint";
   }
   double lowerBound = 0;
-  for (std::size_t leg = 0; leg < numLegs; ++leg) lowerBound += distance(stops[leg], stops[leg + 1]);
+  for (std::size_t leg = 0; leg < numLegs; ++leg)
+    lowerBound += distance(stops[leg], stops[leg + 1]);
   msg.precision(17);
   if (!std::isfinite(r.length) || std::fabs(r.length - sum) > 1e-12 * (1 + sum)) {
     msg << "length " << r.length << " is not the sum of the segments " << sum;
@@ -265,8 +267,7 @@ inline std::string checkLocallyShortest(const TriangleMesh& mesh, const Geodesic
         // whatever its angle.
         const double gain =
             l0 + l1 - std::sqrt(std::max(0.0, l0 * l0 + l1 * l1 - 2 * l0 * l1 * std::cos(angle)));
-        if (angle < M_PI - angleTolerance &&
-            gain > 1e-10 * (l0 + l1) + 1e-14 * (1 + norm(a))) {
+        if (angle < M_PI - angleTolerance && gain > 1e-10 * (l0 + l1) + 1e-14 * (1 + norm(a))) {
           msg << "point " << i << " at vertex " << w.id << " has an angle of " << angle
               << " < pi on one side";
           return msg.str();

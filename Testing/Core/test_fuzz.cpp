@@ -49,7 +49,8 @@ MeshArrays baseMesh(Random& rng, std::ostream& what) {
       const double r = rng.uniform(0.3, 2), h = rng.uniform(0.3, 3);
       const int around = 5 + below(rng, 20), rings = 1 + below(rng, 20);
       const bool open = rng.uniform() < 0.6;
-      what << "cylinder(" << r << ", " << h << ", " << around << ", " << rings << ", " << open << ")";
+      what << "cylinder(" << r << ", " << h << ", " << around << ", " << rings << ", " << open
+           << ")";
       return testing::cylinder(r, h, around, rings, open);
     }
     case 2: {
@@ -101,7 +102,7 @@ void mutate(MeshArrays& m, Random& rng, std::ostream& what) {
   const int f = below(rng, m.numFaces()), k = below(rng, 3);
   const int a = int(corner(m, f, k)), b = int(corner(m, f, (k + 1) % 3)),
             c = int(corner(m, f, (k + 2) % 3));
-  switch (below(rng, 10)) {
+  switch (below(rng, 11)) {
     case 0: {  // holes: delete random faces (faces, not points: points stay, unreferenced)
       const int count = 1 + below(rng, std::max(1, m.numFaces() / 8));
       for (int i = 0; i < count && m.numFaces() > 1; ++i) {
@@ -184,6 +185,12 @@ void mutate(MeshArrays& m, Random& rng, std::ostream& what) {
       what << " stray";
       break;
     }
+    case 8: {  // a face listed twice (same or opposite orientation): a two-sided flap
+      const bool flip = rng.uniform() < 0.5;
+      m.triangles.insert(m.triangles.end(), {a, flip ? c : b, flip ? b : c});
+      what << " twice(" << f << ")";
+      break;
+    }
     default: {
       const double amount = rng.uniform(0.01, 0.4) * h;
       m = testing::perturbed(m, amount, static_cast<unsigned>(rng.uniform() * 4294967295.0));
@@ -231,7 +238,8 @@ SurfacePoint randomPoint(const TriangleMesh& mesh, GeodesicSolver& solver, Rando
   const Vec3 pad = (hi - lo) * 0.25;
   lo -= pad;
   hi += pad;
-  const Vec3 x(rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y), rng.uniform(lo.z, hi.z));
+  // Braces: the three draws happen in order (a constructor's arguments would not).
+  const Vec3 x{rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y), rng.uniform(lo.z, hi.z)};
   SurfacePoint p;
   const Status s = solver.projectToSurface(x, p);
   what << " proj(" << x.x << "," << x.y << "," << x.z << ")";
@@ -259,7 +267,8 @@ Outcome runCase(unsigned master, long index, bool verbose) {
   const Status built = TriangleMesh::build(arrays.points, arrays.triangles, mesh);
   if (!built.ok()) {
     // Only possible refusal here: every face deleted or degenerate.
-    if (built.code != StatusCode::InvalidMesh || built.message.empty()) return fail("bad build status");
+    if (built.code != StatusCode::InvalidMesh || built.message.empty())
+      return fail("bad build status");
     return out;
   }
   GeodesicSolver solver(mesh);
@@ -270,10 +279,13 @@ Outcome runCase(unsigned master, long index, bool verbose) {
   GeodesicOptions options;
   options.closedLoop = rng.uniform() < 0.15;
   const double u = rng.uniform();
-  options.maxIterations = u < 0.15 ? 1 + below(rng, 5) : (u < 0.3 ? 50 : 1000);
+  options.maxIterations =
+      u < 0.02 ? -below(rng, 3) : (u < 0.15 ? 1 + below(rng, 5) : (u < 0.3 ? 50 : 1000));
   options.start = static_cast<StartPath>(below(rng, 3));
   options.relax = rng.uniform() < 0.95;
-  options.lengthTolerance = rng.uniform() < 0.1 ? 1e-6 : 0;
+  const double tol = rng.uniform();
+  options.lengthTolerance =
+      tol < 0.1 ? 1e-6 : (tol < 0.12 ? std::numeric_limits<double>::quiet_NaN() : 0);
   what << " | loop " << options.closedLoop << " cap " << options.maxIterations << " start "
        << int(options.start) << " relax " << options.relax << " tol " << options.lengthTolerance;
   if (verbose) std::printf("%s\n", what.str().c_str());
@@ -316,9 +328,8 @@ Outcome runCase(unsigned master, long index, bool verbose) {
     apart |= mesh.component(va) != mesh.component(vb);
   }
   if (!r.status.ok()) {
-    const bool explained =
-        (r.status.code == StatusCode::InvalidEndpoint && (unused || same)) ||
-        (r.status.code == StatusCode::Disconnected && apart && !unused);
+    const bool explained = (r.status.code == StatusCode::InvalidEndpoint && (unused || same)) ||
+                           (r.status.code == StatusCode::Disconnected && apart && !unused);
     if (!explained) return fail("unexplained refusal: " + r.status.message);
     return out;
   }
@@ -326,7 +337,8 @@ Outcome runCase(unsigned master, long index, bool verbose) {
   if (same) return fail("a leg from a point to itself was accepted");
   if (apart) return fail("a path joined two components");
   const int legs = static_cast<int>(ring.size()) - 1;
-  if (r.iterations > 2 * legs * options.maxIterations) return fail("iteration cap exceeded");
+  if (r.iterations > 2 * legs * std::max(0, options.maxIterations))
+    return fail("iteration cap exceeded");
   if (options.relax && r.locallyShortest) {
     const std::string notShortest = testing::checkLocallyShortest(mesh, r);
     if (!notShortest.empty()) return fail("claimed locally shortest, but " + notShortest);
@@ -355,7 +367,8 @@ TEST(Fuzz, RandomMeshesAndEndPointsKeepEveryInvariant) {
     const long index = only >= 0 ? only : n;
     const auto t0 = std::chrono::steady_clock::now();
     const Outcome o = runCase(master, index, only >= 0);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (seconds > slowest) {
       slowest = seconds;
       slowestCase = index;
@@ -371,7 +384,8 @@ TEST(Fuzz, RandomMeshesAndEndPointsKeepEveryInvariant) {
                     << " GEODESIC_FUZZ_CASE=" << index << "): " << o.failure;
     }
   }
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  const double total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   std::printf("[fuzz] %ld cases, seed %u, %.2f s; slowest case %ld took %.3f s\n", cases, master,
               total, slowestCase, slowest);
   // A case that takes this long is a hang in the making, not a slow machine.

@@ -11,30 +11,16 @@
 #include <cmath>
 
 #include "geodesic/geodesic_solver.h"
-#include "path_invariants.h"
-#include "test_meshes.h"
+#include "robustness_helpers.h"
 
 namespace geodesic {
 namespace {
 
+using testing::addPoint;
+using testing::addTriangle;
+using testing::expectValid;
 using testing::MeshArrays;
-
-void addPoint(MeshArrays& m, double x, double y, double z) {
-  m.points.insert(m.points.end(), {x, y, z});
-}
-
-void addTriangle(MeshArrays& m, std::int64_t a, std::int64_t b, std::int64_t c) {
-  m.triangles.insert(m.triangles.end(), {a, b, c});
-}
-
-// Asserts the invariants and, if the solver claims it, local optimality.
-void expectValid(const TriangleMesh& mesh, const std::vector<SurfacePoint>& stops,
-                 const GeodesicResult& r, bool closedLoop = false) {
-  ASSERT_TRUE(r.status.ok()) << r.status.message;
-  EXPECT_EQ(testing::checkResult(mesh, stops, closedLoop, r), "");
-  EXPECT_TRUE(r.locallyShortest) << r.notShortestReason;
-  EXPECT_EQ(testing::checkLocallyShortest(mesh, r), "");
-}
+using testing::unitSquare;
 
 // z = a sin x sin y over [0, 3 pi] x [-pi, pi], perPi cells per pi. The
 // diagonals mirror across y = 0, so (x, y, z) -> (x, -y, -z) maps the mesh to
@@ -87,7 +73,8 @@ TEST(HardMeshes, EggCratePathThroughSaddleVertices) {
     // vertices between them exactly pi: a tie that must not move the path).
     ASSERT_EQ(r.points.size(), static_cast<std::size_t>(nx + 1));
     for (int i = 1; i < nx; ++i) {
-      const auto sides = testing::sideAngles(mesh, r.points[i - 1].where, row(i), r.points[i + 1].where);
+      const auto sides =
+          testing::sideAngles(mesh, r.points[i - 1].where, row(i), r.points[i + 1].where);
       ASSERT_EQ(sides.size(), 2u);
       EXPECT_NEAR(sides[0], sides[1], 1e-12);
       EXPECT_GE(sides[0], M_PI - 1e-12);
@@ -168,15 +155,16 @@ TEST(HardMeshes, PathHugsAHoleBoundary) {
   }
 }
 
-bool sanitized() {
-#if defined(__SANITIZE_ADDRESS__)
-  return true;
+// Wall-clock limits hold for optimized builds only (not Debug, not sanitized).
+bool timed() {
+#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__)
+  return false;
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
-  return true;
-#endif
-#endif
   return false;
+#endif
+#endif
+  return true;
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
@@ -192,8 +180,10 @@ MeshArrays strip(int nx, int ny, unsigned seed) {
   for (int j = 0; j <= ny; ++j) {
     for (int i = 0; i <= nx; ++i) {
       const bool interior = i > 0 && i < nx && j > 0 && j < ny;
-      addPoint(m, (i + (interior ? rng.uniform(-0.2, 0.2) : 0)) * h,
-               (j + (interior ? rng.uniform(-0.2, 0.2) : 0)) * h, 0);
+      // Separate statements: the order of evaluating arguments is unspecified.
+      const double x = (i + (interior ? rng.uniform(-0.2, 0.2) : 0)) * h;
+      const double y = (j + (interior ? rng.uniform(-0.2, 0.2) : 0)) * h;
+      addPoint(m, x, y, 0);
     }
   }
   for (int j = 0; j < ny; ++j) {
@@ -226,11 +216,12 @@ TEST(HardMeshes, VeryLongPathOnAFineStrip) {
   const GeodesicResult r = solver.computePath({a, b});
   const double seconds = secondsSince(t0);
   expectValid(mesh, {a, b}, r);
-  EXPECT_NEAR(r.length, distance(p, q), 1e-12 * distance(p, q));
+  // Unfolding a strip of thousands of triangles accumulates rounding: 1e-11.
+  EXPECT_NEAR(r.length, distance(p, q), 1e-11 * distance(p, q));
   EXPECT_GT(r.points.size(), 2000u);
   std::printf("[strip] %d faces, %zu path points, %d passes, %.3f s\n", mesh.numFaces(),
               r.points.size(), r.iterations, seconds);
-  if (!sanitized()) {
+  if (timed()) {
     EXPECT_LT(seconds, 3.0);
   }
 }
@@ -256,7 +247,7 @@ TEST(HardMeshes, VeryLongHelixOnAFineCylinder) {
   EXPECT_GT(r.points.size(), 2000u);
   std::printf("[cylinder] %d faces, %zu path points, %d passes, %.3f s\n", mesh.numFaces(),
               r.points.size(), r.iterations, seconds);
-  if (!sanitized()) {
+  if (timed()) {
     EXPECT_LT(seconds, 3.0);
   }
 }
@@ -346,22 +337,6 @@ TEST(HardMeshes, NearlyFlatFansTieOnBothSides) {
   }
 }
 
-// The n x n grid of the unit square, every diagonal from (i, j) to (i+1, j+1).
-MeshArrays regularGrid(int n) {
-  MeshArrays m;
-  for (int j = 0; j <= n; ++j) {
-    for (int i = 0; i <= n; ++i) addPoint(m, double(i) / n, double(j) / n, 0);
-  }
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      const std::int64_t v00 = j * (n + 1) + i, v10 = v00 + 1, v01 = v00 + n + 1, v11 = v01 + 1;
-      addTriangle(m, v00, v10, v11);
-      addTriangle(m, v00, v11, v01);
-    }
-  }
-  return m;
-}
-
 // Fuzzing found: unfolding a strip placed each new corner at
 // sqrt(|W - U|^2 - along^2) from the portal, which cancels on a needle and
 // rotated the rest of the strip; paths across needles were off by 0.5% and
@@ -370,7 +345,7 @@ MeshArrays regularGrid(int n) {
 TEST(HardMeshes, NeedleTrianglesKeepThePathStraight) {
   const int n = 8;
   for (double scale : {1e-3, 1e-6, 1e-9, 1e-11}) {
-    MeshArrays m = regularGrid(n);
+    MeshArrays m = unitSquare(n);
     // Vertex (4, 4) moves to within scale * distance of its link edge x = 5/8.
     const int v = 4 * (n + 1) + 4;
     const Vec3 foot(5.0 / n, 4.5 / n, 0), q = foot + (m.point(v) - foot) * scale;
@@ -396,13 +371,14 @@ TEST(HardMeshes, NeedleTrianglesKeepThePathStraight) {
 // points 1e-16 away, where its fan test could not see its real neighbours.
 TEST(HardMeshes, PathThroughALatticeVertexHasNoNearDuplicatePoints) {
   const int n = 16;
-  const MeshArrays arrays = regularGrid(n);
+  const MeshArrays arrays = unitSquare(n);
   TriangleMesh mesh;
   ASSERT_TRUE(TriangleMesh::build(arrays.points, arrays.triangles, mesh).ok());
   GeodesicSolver solver(mesh);
   // (0, 0) to (2/16, 1) passes through the lattice vertex (1/16, 1/2).
   const int from = 0, to = n * (n + 1) + 2, through = (n / 2) * (n + 1) + 1;
-  const std::vector<SurfacePoint> stops = {SurfacePoint::atVertex(from), SurfacePoint::atVertex(to)};
+  const std::vector<SurfacePoint> stops = {SurfacePoint::atVertex(from),
+                                           SurfacePoint::atVertex(to)};
   const GeodesicResult r = solver.computePath(stops);
   expectValid(mesh, stops, r);
   EXPECT_NEAR(r.length, std::sqrt(1 + 1.0 / 64), 1e-14);
@@ -422,8 +398,8 @@ TEST(HardMeshes, AcrossFaceStartOnAConeReachesTheStraightLine) {
   TriangleMesh mesh;
   ASSERT_TRUE(TriangleMesh::build(arrays.points, arrays.triangles, mesh).ok());
   GeodesicSolver solver(mesh);
-  const SurfacePoint a = SurfacePoint::inFace(40, 0.27623072486161171, 0.32016353980216,
-                                              0.40360573533622829);
+  const SurfacePoint a =
+      SurfacePoint::inFace(40, 0.27623072486161171, 0.32016353980216, 0.40360573533622829);
   const SurfacePoint b = SurfacePoint::onEdge(85, 0.89840902858068805);
   const double exact =
       testing::coneDistance(radius, height, 5, positionOf(mesh, a), positionOf(mesh, b));

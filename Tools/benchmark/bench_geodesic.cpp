@@ -111,6 +111,17 @@ std::vector<VertexPair> randomPairs(const geodesic::TriangleMesh& mesh, int coun
   return pairs;
 }
 
+// GeodesicSolver::memoryBytes() where the measured core has it (older
+// commits do not), else -1.
+template <class Solver>
+auto solverBytes(const Solver& s, int) -> decltype(static_cast<long long>(s.memoryBytes())) {
+  return static_cast<long long>(s.memoryBytes());
+}
+template <class Solver>
+long long solverBytes(const Solver&, long) {
+  return -1;
+}
+
 std::string baseName(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
@@ -177,13 +188,22 @@ int main(int argc, char** argv) {
   options.start = args.start == "edges"   ? geodesic::StartPath::Edges
                   : args.start == "faces" ? geodesic::StartPath::AcrossFaces
                                           : geodesic::StartPath::BestOfBoth;
+  t0 = Clock::now();
   geodesic::GeodesicSolver solver(mesh);
+  const double solverSeconds = secondsSince(t0);
   std::vector<geodesic::bench::PathRecord> records;
-  if (!pairs.empty()) {  // warm-up: first-touch of the solver's scratch memory
+  double firstPathMs = -1;
+  if (!pairs.empty()) {
+    // Warm-up, untimed in the table but reported: the solver's scratch memory
+    // is touched and lazily built search data (links across faces) is made.
+    t0 = Clock::now();
     solver.computePath({geodesic::SurfacePoint::atVertex(pairs[0].source),
                         geodesic::SurfacePoint::atVertex(pairs[0].target)},
                        options);
+    firstPathMs = secondsSince(t0) * 1e3;
   }
+  std::printf("solver construction %.3f s, first (warm-up) path %.3f ms\n", solverSeconds,
+              firstPathMs);
   if (!args.quiet) std::printf("%5s %9s %9s %10s %20s %20s %5s %s\n", "pair", "source", "target",
                                "time_ms", "length", "initial_length", "iter", "status");
   for (std::size_t i = 0; i < pairs.size(); ++i) {
@@ -210,9 +230,15 @@ int main(int argc, char** argv) {
   std::vector<double> times;
   for (const auto& rec : records) times.push_back(rec.milliseconds);
   const long long peak = geodesic::bench::residentBytes("VmHWM:");
+  const long long solverMemory = solverBytes(solver, 0);
   std::printf("paths %zu: median %.3f ms, p90 %.3f ms; peak RSS %.1f MB\n", records.size(),
               geodesic::bench::percentile(times, 50), geodesic::bench::percentile(times, 90),
               peak / 1e6);
+  if (solverMemory >= 0) {
+    std::printf("solver memory %.1f MB (%.1f bytes/triangle); topology + solver %.1f bytes/triangle\n",
+                solverMemory / 1e6, double(solverMemory) / std::max(1, mesh.numFaces()),
+                double(solverMemory + mesh.memoryBytes()) / std::max(1, mesh.numFaces()));
+  }
 
   if (!args.json.empty()) {
     geodesic::bench::RunInfo info;
@@ -224,6 +250,8 @@ int main(int argc, char** argv) {
     info.setupSeconds = buildSeconds;
     info.memoryBytes = static_cast<long long>(mesh.memoryBytes());
     info.peakRssBytes = peak;
+    info.solverMemoryBytes = solverMemory;
+    info.firstPathMs = firstPathMs;
     if (!geodesic::bench::writeJson(args.json, info, records)) {
       std::fprintf(stderr, "bench_geodesic: cannot write %s\n", args.json.c_str());
       return 1;

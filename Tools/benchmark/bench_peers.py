@@ -112,10 +112,12 @@ def main():
         return solve_new(a, b)
 
     if WARMUP[args.method]:  # first-call costs (lazy caches) are not per-path costs
+        t0 = time.perf_counter()
         try:
             solve(*pairs[0])
         except Exception:
             pass  # recorded as a failed path by the timed run
+        rec.data["first_path_ms"] = (time.perf_counter() - t0) * 1e3
     rec.run(pairs, solve)
     done = [p for p in rec.data["pairs"] if p["ok"]]
     times = [p["time_ms"] for p in done]

@@ -26,6 +26,8 @@ struct RunInfo {
   long long vertices = 0, triangles = 0;
   double loadSeconds = 0, setupSeconds = 0;
   long long memoryBytes = -1, peakRssBytes = -1;
+  long long solverMemoryBytes = -1;  // the solver's scratch memory after the paths
+  double firstPathMs = -1;           // the untimed warm-up path (lazy setup included)
 };
 
 // Reads `source`,`target` columns; rows whose `mesh` column (if any) differs

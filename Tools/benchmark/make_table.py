@@ -190,16 +190,21 @@ def build_tables(runs, ref_csv, mesh_order):
 
 
 def ours_table(runs, mesh_order):
-    lines = ["| mesh | triangles | topology build s | s per 1M triangles | topology bytes/triangle "
-             "| peak RSS MB |", "|---|---|---|---|---|---|"]
+    lines = ["| mesh | triangles | topology build s | s per 1M triangles | first path ms "
+             "| topology B/tri | solver B/tri | total B/tri | peak RSS MB |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for mesh in mesh_order:
         d = runs.get((mesh, "ours"))
         if not d:
             continue
         tris = d["triangles"]
-        lines.append("| %s | {:,} | %.3f | %.3f | %.0f | %.0f |".format(tris) % (
+        solver = d.get("solver_memory_bytes", -1)
+        lines.append("| %s | {:,} | %.3f | %.3f | %s | %.0f | %s | %s | %.0f |".format(tris) % (
             mesh.replace(".obj", ""), d["setup_s"], d["setup_s"] * 1e6 / tris,
-            d["memory_bytes"] / tris, d["peak_rss_bytes"] / 1e6))
+            fmt(d.get("first_path_ms"), ".3g"), d["memory_bytes"] / tris,
+            "%.0f" % (solver / tris) if solver >= 0 else "-",
+            "%.0f" % ((solver + d["memory_bytes"]) / tris) if solver >= 0 else "-",
+            d["peak_rss_bytes"] / 1e6))
     return lines
 
 
@@ -219,16 +224,20 @@ def targets(summary, runs, big_mesh, mesh_order):
     if ours and fo:
         out.append("- At least 5x faster than FlipOut on %s: FlipOut/ours = %.2f: %s." % (
             big_mesh, fo["median"] / ours["median"], verdict(fo["median"] >= 5 * ours["median"])))
-    worst_build = max(((d["setup_s"] * 1e6 / d["triangles"], m) for (m, meth), d in runs.items()
-                       if meth == "ours" and d["triangles"] >= 100000), default=None)
-    if worst_build:
-        out.append("- Topology build under 1 s per 1M triangles: worst %.3f s per 1M (%s): %s." % (
-            worst_build[0], worst_build[1], verdict(worst_build[0] < 1)))
-    worst_mem = max(((d["memory_bytes"] / d["triangles"], m) for (m, meth), d in runs.items()
-                     if meth == "ours"), default=None)
+    big = [(m, d) for (m, meth), d in runs.items() if meth == "ours" and d["triangles"] >= 100000]
+    if big:
+        per_m = max((d["setup_s"] * 1e6 / d["triangles"], m) for m, d in big)
+        with_first = max(((d["setup_s"] + max(0, d.get("first_path_ms") or 0) / 1e3) * 1e6 /
+                          d["triangles"], m) for m, d in big)
+        out.append("- Topology build under 1 s per 1M triangles: worst %.3f s per 1M (%s); "
+                   "build + first path (lazy search setup) worst %.3f s per 1M (%s): %s." % (
+                       per_m[0], per_m[1], with_first[0], with_first[1], verdict(per_m[0] < 1)))
+    worst_mem = max((((d["memory_bytes"] + max(0, d.get("solver_memory_bytes", -1))) /
+                      d["triangles"], m) for (m, meth), d in runs.items() if meth == "ours"),
+                    default=None)
     if worst_mem:
-        out.append("- Topology memory under 300 bytes per triangle: worst %.0f (%s): %s." % (
-            worst_mem[0], worst_mem[1], verdict(worst_mem[0] < 300)))
+        out.append("- Memory under 300 bytes per triangle (topology + solver scratch): worst %.0f "
+                   "(%s): %s." % (worst_mem[0], worst_mem[1], verdict(worst_mem[0] < 300)))
     for mesh in mesh_order:
         o, f = summary.get((mesh, "ours")), summary.get((mesh, "flipout"))
         if not o or not f or f["done"] == 0:
@@ -292,7 +301,12 @@ def main():
                "(length - exact) / exact; `within 1e-6` is the fraction of pairs whose "
                "|excess| <= 1e-6.", ""]
         md += table + [""]
-        md += ["## Our topology", ""] + ours + [""]
+        md += ["## Our setup and memory", "",
+               "Topology build is `TriangleMesh::build`; the first path (an untimed warm-up, "
+               "not in the table above) also builds the solver's search data lazily (the links "
+               "across faces), so build + first path bounds the real setup. Memory: "
+               "`TriangleMesh::memoryBytes()` and `GeodesicSolver::memoryBytes()` after the "
+               "paths; peak RSS is the whole process, input arrays included.", ""] + ours + [""]
         md += ["## Targets of issue 7", ""] + goals + [""]
         md += ["## Notes", ""] + ["- " + n for n in notes + METHOD_NOTES + args.extra_note] + [""]
         with open(args.write, "w") as f:
