@@ -6,7 +6,9 @@
 #     pvbatch with the plugin);
 #  3. configures and builds the plain-VTK configuration (no ParaView, against
 #     ParaView's bundled VTK config) in build-vtk/ and runs its Python tests,
-#     so that the module never silently depends on ParaView.
+#     so that the module never silently depends on ParaView;
+#  4. builds the core and its GoogleTest suite with AddressSanitizer and
+#     UndefinedBehaviorSanitizer in build-sanitizers/ and runs it.
 # Exits non-zero if any step or test fails.
 # Overrides: SURFACEGEODESICS_BUILD_DIR, SURFACEGEODESICS_BUILD_VTK_DIR,
 # SURFACEGEODESICS_JOBS (default 2).
@@ -31,6 +33,9 @@ cmake -S "$root" -B "$build_vtk" -DSURFACEGEODESICS_BUILD_PLUGIN=OFF -DVTK_DIR="
 cmake --build "$build_vtk" -j "$jobs"
 # -L python: the Python tests (ctest adds the C++ fixture they compare against).
 (cd "$build_vtk" && ctest --output-on-failure -j "$jobs" -L python) || status=1
+
+echo "== Sanitizer build of the core (ASan + UBSan)"
+"$root/Tools/run-sanitizers.sh" || status=1
 
 if [ "$status" -ne 0 ]; then
   echo "run-tests: some tests FAILED" >&2
