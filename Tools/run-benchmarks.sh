@@ -111,7 +111,8 @@ if [ -n "${BENCH_CORE_REV:-}" ]; then
     git -C "$root" archive "$rev" Filters/Core | tar -x -C "$core_copy"
   fi
   core_arg=(-DSURFACEGEODESICS_CORE_DIR="$core_copy/Filters/Core")
-  core_note="Filters/Core of commit $rev"
+  core_note="Filters/Core of commit $rev (last changed in \
+$(git -C "$root" log -1 --format=%h "$rev" -- Filters/Core))"
 elif [ -n "${BENCH_CORE_DIR:-}" ]; then
   core_arg=(-DSURFACEGEODESICS_CORE_DIR="$BENCH_CORE_DIR")
   core_note="Filters/Core from $BENCH_CORE_DIR"
@@ -207,28 +208,42 @@ for mesh in ${meshes//,/ }; do
   fi
 done
 
-# 4. The table, with the versions measured.
-versions="$core_note, built by $(c++ --version | head -1) -O3 (CMake Release)"
-versions="$versions; ParaView $(pvpython --version 2>/dev/null | awk '{print $NF}' | tail -1)"
-versions="$versions with VTK $(/usr/bin/python3 -c \
-  'import vtkmodules.vtkCommonCore as c; print(c.vtkVersion.GetVTKVersion())' 2>/dev/null)"
-if [ -x "$venv/bin/python" ]; then
-  versions="$versions; $("$venv/bin/python" -m pip list 2>/dev/null |
-    awk 'tolower($1) ~ /^(potpourri3d|meshlib|pygeodesic|numpy)$/ {printf "%s%s %s", s, $1, $2; s=", "}')"
-  versions="$versions (Python $("$venv/bin/python" -c 'import platform; print(platform.python_version())'))"
-fi
+# 4. The table, with the versions measured. BENCH_METHODS=none rebuilds it from the
+#    results and run description of the last run.
 labels=""
 for mesh in ${meshes//,/ }; do
   case "$mesh" in bunny-*) l="$mesh" ;; *) l="$mesh.obj" ;; esac
   labels="${labels:+$labels,}$l"
 done
-elapsed=$(( (SECONDS - t_start) / 60 ))
-load_end="$(cut -d' ' -f1-3 /proc/loadavg)"
+run_info="$results/run-info.sh"
+if [ "$methods" = none ]; then
+  if [ ! -f "$run_info" ]; then
+    echo "run-benchmarks: no earlier run in $results" >&2
+    exit 1
+  fi
+  # shellcheck disable=SC1090
+  . "$run_info"
+else
+  elapsed=$(( (SECONDS - t_start) / 60 ))
+  load_end="$(cut -d' ' -f1-3 /proc/loadavg)"
+  versions="$core_note, built by $(c++ --version | head -1) -O3 (CMake Release)"
+  versions="$versions; ParaView $(pvpython --version 2>/dev/null | awk '{print $NF}' | tail -1)"
+  versions="$versions with VTK $(/usr/bin/python3 -c \
+    'import vtkmodules.vtkCommonCore as c; print(c.vtkVersion.GetVTKVersion())' 2>/dev/null)"
+  if [ -x "$venv/bin/python" ]; then
+    versions="$versions; $("$venv/bin/python" -m pip list 2>/dev/null |
+      awk 'tolower($1) ~ /^(potpourri3d|meshlib|pygeodesic|numpy)$/ {printf "%s%s %s", s, $1, $2; s=", "}')"
+    versions="$versions (Python $("$venv/bin/python" -c 'import platform; print(platform.python_version())'))"
+  fi
+  for v in command_line started load_start load_end elapsed versions labels budget; do
+    printf '%s=%q\n' "$v" "${!v}"
+  done >"$run_info"
+fi
 write_args=()
 if [ "${BENCH_WRITE_MD:-1}" = 1 ]; then write_args=(--write "$root/BENCHMARKS.md"); fi
 /usr/bin/python3 "$bench_src/make_table.py" --results "$results" --reference-csv "$ref_csv" \
   --meshes "$labels" --command "$command_line" --date "$started" "${write_args[@]}" \
-  --extra-note "Versions: $versions." \
+  --extra-note "Versions: $versions." --analysis "$bench_src/profile-notes.md" \
   --extra-note "Methods run one after another on a 2-core machine that other jobs may share \
 (load average $load_start at the start, $load_end at the end; this run took $elapsed min): \
 the times are single-threaded wall-clock times and can be noisy." \

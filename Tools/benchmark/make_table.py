@@ -243,10 +243,17 @@ def targets(summary, runs, big_mesh, mesh_order):
         if not o or not f or f["done"] == 0:
             continue
         ok = o["within"] >= f["within"] and o["excess_mean"] <= f["excess_mean"] + 1e-12
+        ours_len = {(p["source"], p["target"]): p["length"] for p in runs[(mesh, "ours")]["pairs"]
+                    if p["ok"]}
+        flip_len = {(p["source"], p["target"]): p["length"]
+                    for p in runs[(mesh, "flipout")]["pairs"] if p["ok"]}
+        common = [k for k in ours_len if k in flip_len]
+        shorter = sum((flip_len[k] - ours_len[k]) > WITHIN * flip_len[k] for k in common)
+        longer = sum((ours_len[k] - flip_len[k]) > WITHIN * flip_len[k] for k in common)
         out.append("- Accuracy at least FlipOut's on %s: within 1e-6 %.0f%% vs %.0f%%, mean "
-                   "excess %s vs %s: %s." % (mesh, 100 * o["within"], 100 * f["within"],
-                                             fmt_excess(o["excess_mean"]),
-                                             fmt_excess(f["excess_mean"]), verdict(ok)))
+                   "excess %s vs %s; per pair ours is shorter on %d, longer on %d of %d: %s." % (
+                       mesh, 100 * o["within"], 100 * f["within"], fmt_excess(o["excess_mean"]),
+                       fmt_excess(f["excess_mean"]), shorter, longer, len(common), verdict(ok)))
     return out
 
 
@@ -273,10 +280,12 @@ def main():
     p.add_argument("--command", default="")
     p.add_argument("--date", default="")
     p.add_argument("--extra-note", action="append", default=[])
+    p.add_argument("--analysis", help="hand-written Markdown appended to BENCHMARKS.md "
+                   "(profile findings), with its own date and commit")
     args = p.parse_args()
-    runs = load_results(args.results)
-    ref_csv = load_reference_csv(args.reference_csv)
     order = args.meshes.split(",")
+    runs = {k: v for k, v in load_results(args.results).items() if k[0] in order}
+    ref_csv = load_reference_csv(args.reference_csv)
     table, notes, summary = build_tables(runs, ref_csv, order)
     ours = ours_table(runs, order)
     goals = targets(summary, runs, args.big_mesh, order)
@@ -309,6 +318,9 @@ def main():
                "paths; peak RSS is the whole process, input arrays included.", ""] + ours + [""]
         md += ["## Targets of issue 7", ""] + goals + [""]
         md += ["## Notes", ""] + ["- " + n for n in notes + METHOD_NOTES + args.extra_note] + [""]
+        if args.analysis and os.path.exists(args.analysis):
+            with open(args.analysis) as f:
+                md += [f.read().rstrip(), ""]
         with open(args.write, "w") as f:
             f.write("\n".join(md))
         print("wrote " + args.write)
