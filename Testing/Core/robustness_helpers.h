@@ -20,14 +20,6 @@ namespace testing {
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
-inline void addPoint(MeshArrays& m, double x, double y, double z) {
-  m.points.insert(m.points.end(), {x, y, z});
-}
-
-inline void addTriangle(MeshArrays& m, std::int64_t a, std::int64_t b, std::int64_t c) {
-  m.triangles.insert(m.triangles.end(), {a, b, c});
-}
-
 inline bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
@@ -64,8 +56,7 @@ MeshArrays grid(int n, double size, Skip skip) {
     for (int i = 0; i < n; ++i) {
       if (skip(i, j)) continue;
       const std::int64_t v00 = j * (n + 1) + i, v10 = v00 + 1, v01 = v00 + n + 1, v11 = v01 + 1;
-      addTriangle(m, v00, v10, v11);
-      addTriangle(m, v00, v11, v01);
+      addGridCell(m, v00, v10, v01, v11, true);
     }
   }
   return m;

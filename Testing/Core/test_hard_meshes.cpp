@@ -41,13 +41,7 @@ MeshArrays eggCrate(double a, int perPi) {
       // Cells mirrored across y = 0 get mirrored diagonals.
       const bool upper = j >= ny / 2;
       const int mirrored = upper ? j : ny - 1 - j;
-      if (((i + mirrored) % 2 == 0) == upper) {
-        addTriangle(m, v00, v10, v11);
-        addTriangle(m, v00, v11, v01);
-      } else {
-        addTriangle(m, v00, v10, v01);
-        addTriangle(m, v10, v11, v01);
-      }
+      addGridCell(m, v00, v10, v01, v11, ((i + mirrored) % 2 == 0) == upper);
     }
   }
   return m;
@@ -189,13 +183,7 @@ MeshArrays strip(int nx, int ny, unsigned seed) {
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
       const std::int64_t v00 = j * (nx + 1) + i, v10 = v00 + 1, v01 = v00 + nx + 1, v11 = v01 + 1;
-      if (rng.uniform() < 0.5) {
-        addTriangle(m, v00, v10, v11);
-        addTriangle(m, v00, v11, v01);
-      } else {
-        addTriangle(m, v00, v10, v01);
-        addTriangle(m, v10, v11, v01);
-      }
+      addGridCell(m, v00, v10, v01, v11, rng.uniform() < 0.5);
     }
   }
   return m;

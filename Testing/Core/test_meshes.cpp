@@ -9,10 +9,6 @@
 namespace geodesic {
 namespace testing {
 
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
 void addPoint(MeshArrays& m, double x, double y, double z) {
   m.points.insert(m.points.end(), {x, y, z});
 }
@@ -20,6 +16,21 @@ void addPoint(MeshArrays& m, double x, double y, double z) {
 void addTriangle(MeshArrays& m, std::int64_t a, std::int64_t b, std::int64_t c) {
   m.triangles.insert(m.triangles.end(), {a, b, c});
 }
+
+void addGridCell(MeshArrays& m, std::int64_t v00, std::int64_t v10, std::int64_t v01,
+                 std::int64_t v11, bool alongV00V11) {
+  if (alongV00V11) {
+    addTriangle(m, v00, v10, v11);
+    addTriangle(m, v00, v11, v01);
+  } else {
+    addTriangle(m, v00, v10, v01);
+    addTriangle(m, v10, v11, v01);
+  }
+}
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
 
 // Angle of (x, y) in [0, 2 pi).
 double azimuth(const Vec3& p) {
@@ -69,13 +80,7 @@ MeshArrays planeWithRandomInteriorVertices(int n, unsigned seed) {
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
       const std::int64_t v00 = j * (n + 1) + i, v10 = v00 + 1, v01 = v00 + n + 1, v11 = v01 + 1;
-      if (rng.uniform() < 0.5) {
-        addTriangle(m, v00, v10, v11);
-        addTriangle(m, v00, v11, v01);
-      } else {
-        addTriangle(m, v00, v10, v01);
-        addTriangle(m, v10, v11, v01);
-      }
+      addGridCell(m, v00, v10, v01, v11, rng.uniform() < 0.5);
     }
   }
   return m;
@@ -275,8 +280,7 @@ MeshArrays saddle(int n) {
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
       const std::int64_t v00 = j * (n + 1) + i, v10 = v00 + 1, v01 = v00 + n + 1, v11 = v01 + 1;
-      addTriangle(m, v00, v10, v11);
-      addTriangle(m, v00, v11, v01);
+      addGridCell(m, v00, v10, v01, v11, true);
     }
   }
   return m;

@@ -80,6 +80,14 @@ MeshArrays icosphere(int subdivisions);
 MeshArrays saddle(int n);
 int saddleCentre(int n);
 
+// Builders shared by the generators and the tests.
+void addPoint(MeshArrays& m, double x, double y, double z);
+void addTriangle(MeshArrays& m, std::int64_t a, std::int64_t b, std::int64_t c);
+// The grid cell with corners v00, v10 (next in x), v01 (next in y), v11 as two
+// triangles, split along v00-v11 or, with alongV00V11 false, along v10-v01.
+void addGridCell(MeshArrays& m, std::int64_t v00, std::int64_t v10, std::int64_t v01,
+                 std::int64_t v11, bool alongV00V11);
+
 // A copy of `mesh` with every coordinate moved by a uniform random amount in
 // [-amount, amount].
 MeshArrays perturbed(const MeshArrays& mesh, double amount, unsigned seed);
