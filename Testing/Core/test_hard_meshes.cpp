@@ -263,18 +263,26 @@ double coneChord(int n, double height) {
   return 2 * s * std::sin(n * alpha / 4);
 }
 
+// The path across a disc() between opposite rim vertices 1 and 1 + n/2.
+struct DiscDiameter {
+  TriangleMesh mesh;
+  std::vector<SurfacePoint> stops;
+  GeodesicResult result;
+  DiscDiameter(const MeshArrays& arrays, int n)
+      : stops{SurfacePoint::atVertex(1), SurfacePoint::atVertex(1 + n / 2)} {
+    EXPECT_TRUE(TriangleMesh::build(arrays.points, arrays.triangles, mesh).ok());
+    GeodesicSolver solver(mesh);
+    result = solver.computePath(stops);
+  }
+};
+
 TEST(HardMeshes, HighValenceConeVertexIsBypassed) {
   for (int n : {64, 100, 256}) {
     for (double height : {0.5, 0.05}) {
-      const MeshArrays arrays = disc(n, height);
-      TriangleMesh mesh;
-      ASSERT_TRUE(TriangleMesh::build(arrays.points, arrays.triangles, mesh).ok());
-      GeodesicSolver solver(mesh);
-      const std::vector<SurfacePoint> stops = {SurfacePoint::atVertex(1),
-                                               SurfacePoint::atVertex(1 + n / 2)};
-      const GeodesicResult r = solver.computePath(stops);
+      const DiscDiameter d(disc(n, height), n);
+      const GeodesicResult& r = d.result;
       SCOPED_TRACE(::testing::Message() << n << " spokes, height " << height);
-      expectValid(mesh, stops, r);
+      expectValid(d.mesh, d.stops, r);
       EXPECT_FALSE(testing::passesThrough(r, 0));
       EXPECT_NEAR(r.length, coneChord(n, height), 1e-12);
       EXPECT_EQ(r.points.size(), static_cast<std::size_t>(n / 2 + 1));  // one point per spoke
@@ -284,14 +292,9 @@ TEST(HardMeshes, HighValenceConeVertexIsBypassed) {
 
 TEST(HardMeshes, HighValenceSaddleVertexStays) {
   const int n = 64;
-  const MeshArrays arrays = disc(n, 0, 0.3, true);
-  TriangleMesh mesh;
-  ASSERT_TRUE(TriangleMesh::build(arrays.points, arrays.triangles, mesh).ok());
-  GeodesicSolver solver(mesh);
-  const std::vector<SurfacePoint> stops = {SurfacePoint::atVertex(1),
-                                           SurfacePoint::atVertex(1 + n / 2)};
-  const GeodesicResult r = solver.computePath(stops);
-  expectValid(mesh, stops, r);
+  const DiscDiameter d(disc(n, 0, 0.3, true), n);
+  const GeodesicResult& r = d.result;
+  expectValid(d.mesh, d.stops, r);
   EXPECT_TRUE(testing::passesThrough(r, 0));
   EXPECT_NEAR(r.length, 2 * std::sqrt(1 + 0.09), 1e-12);
 }
@@ -302,17 +305,14 @@ TEST(HardMeshes, HighValenceSaddleVertexStays) {
 TEST(HardMeshes, NearlyFlatFansTieOnBothSides) {
   const int n = 64;
   for (double height : {0.0, 1e-9, -1e-9, 1e-6, -1e-4}) {
-    const MeshArrays arrays = disc(n, height);
-    TriangleMesh mesh;
-    ASSERT_TRUE(TriangleMesh::build(arrays.points, arrays.triangles, mesh).ok());
-    GeodesicSolver solver(mesh);
-    const std::vector<SurfacePoint> stops = {SurfacePoint::atVertex(1),
-                                             SurfacePoint::atVertex(1 + n / 2)};
-    const GeodesicResult r = solver.computePath(stops);
+    const DiscDiameter d(disc(n, height), n);
+    const GeodesicResult& r = d.result;
     SCOPED_TRACE(::testing::Message() << "height " << height);
-    expectValid(mesh, stops, r);
+    expectValid(d.mesh, d.stops, r);
     EXPECT_NEAR(r.length, coneChord(n, height), 1e-14);
     EXPECT_LE(r.iterations, 10);
+    const TriangleMesh& mesh = d.mesh;
+    GeodesicSolver solver(mesh);
     // Off-centre, across the nearly flat vertex: still the straight chord.
     SurfacePoint a, b;
     ASSERT_TRUE(solver.projectToSurface({-0.7, 0.01, 0}, a).ok());

@@ -75,16 +75,8 @@ vtkSmartPointer<vtkPolyData> WriteAndRead(vtkPolyData* data, const std::string& 
 
 vtkSmartPointer<vtkPolyData> RunToFile(vtkAlgorithm* algorithm, const std::string& name)
 {
-  const std::string path = TestOutputPath(name);
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetInputConnection(algorithm->GetOutputPort());
-  writer->SetFileName(path.c_str());
-  writer->SetDataModeToBinary(); // see WriterForReadBack in the header
-  EXPECT_EQ(writer->Write(), 1) << path;
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  return reader->GetOutput();
+  algorithm->Update();
+  return WriteAndRead(vtkPolyData::SafeDownCast(algorithm->GetOutputDataObject(0)), name);
 }
 
 vtkSmartPointer<vtkPolyData> MakeSphere(double radius, int theta, int phi)
