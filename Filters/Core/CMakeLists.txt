@@ -1,11 +1,13 @@
 # The VTK-free geodesic core: C++17, no dependency but the standard library.
 add_library(geodesic_core STATIC
   src/closest_point.cpp
+  src/default_endpoints.cpp
   src/edge_path.cpp
   src/fan_minimizer.cpp
   src/fan_search.cpp
   src/geodesic_solver.cpp
   src/path_relaxer.cpp
+  src/point_welding.cpp
   src/sleeve_straightener.cpp
   src/surface_point.cpp
   src/triangle_mesh.cpp

@@ -8,12 +8,18 @@ set(classes
 # wrapped header.
 set(private_sources
   vtkGeodesicPathComparisonGeometry.cxx
+  vtkSurfaceGeodesicAnnotation.cxx
   vtkSurfaceGeodesicConversion.cxx
-  vtkSurfaceGeodesicGather.cxx)
+  vtkSurfaceGeodesicEndpoints.cxx
+  vtkSurfaceGeodesicGather.cxx
+  vtkSurfaceGeodesicTopology.cxx)
 set(private_headers
   vtkGeodesicPathComparisonGeometry.h
+  vtkSurfaceGeodesicAnnotation.h
   vtkSurfaceGeodesicConversion.h
-  vtkSurfaceGeodesicGather.h)
+  vtkSurfaceGeodesicEndpoints.h
+  vtkSurfaceGeodesicGather.h
+  vtkSurfaceGeodesicTopology.h)
 
 vtk_module_add_module(SurfaceGeodesics::FiltersGeodesic
   CLASSES         ${classes}

@@ -1,8 +1,12 @@
 #include "vtkSurfaceGeodesicConversion.h"
 
+#include "vtkSurfaceGeodesicTopology.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetSurfaceFilter.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
@@ -13,6 +17,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolygon.h"
+#include "vtkCellData.h"
 #include "vtkSmartPointer.h"
 
 namespace vtksurfacegeodesics
@@ -39,7 +44,7 @@ bool ConvertSurface(vtkPolyData* input, SurfaceArrays& out, std::string& error)
   {
     error = "The input has no polygons or triangle strips (" + std::to_string(numPoints) +
       " points, " + std::to_string(numPolys) + " polygons, " + std::to_string(numStrips) +
-      " strips): connect a surface mesh, or apply Extract Surface to a volume mesh first.";
+      " strips): connect a surface mesh, or a dataset of 2D or 3D cells (its outer surface is used).";
     return false;
   }
   out.NumberOfVerts = input->GetNumberOfVerts();
@@ -136,9 +141,74 @@ bool ConvertSurface(vtkPolyData* input, SurfaceArrays& out, std::string& error)
   return true;
 }
 
-void BuildPathOutput(const geodesic::GeodesicResult& result, const geodesic::TriangleMesh& mesh,
-  const std::vector<vtkIdType>& triangleCell, bool splitLegs, vtkPolyData* output)
+vtkSmartPointer<vtkPolyData> OuterSurface(vtkDataSet* input)
 {
+  if (!input || vtkPolyData::SafeDownCast(input))
+  {
+    return vtkPolyData::SafeDownCast(input);
+  }
+  vtkNew<vtkDataSetSurfaceFilter> surfaceFilter;
+  surfaceFilter->SetInputData(input);
+  surfaceFilter->Update();
+  return surfaceFilter->GetOutput();
+}
+
+bool ConvertDataSet(vtkDataSet* input, SurfaceArrays& out, std::string& error)
+{
+  if (auto* polyData = vtkPolyData::SafeDownCast(input))
+  {
+    return ConvertSurface(polyData, out, error);
+  }
+  if (!input || input->GetNumberOfCells() == 0)
+  {
+    error = "The input " + std::string(input ? input->GetClassName() : "dataset") + " has " +
+      std::to_string(input ? input->GetNumberOfPoints() : 0) +
+      " points and no cells: there is no surface to follow.";
+    return false;
+  }
+  vtkNew<vtkDataSetSurfaceFilter> surfaceFilter;
+  surfaceFilter->SetInputData(input);
+  surfaceFilter->PassThroughPointIdsOn();
+  surfaceFilter->PassThroughCellIdsOn();
+  surfaceFilter->Update();
+  vtkPolyData* surface = surfaceFilter->GetOutput();
+  if (!ConvertSurface(surface, out, error))
+  {
+    error = "The outer surface of the input " + std::string(input->GetClassName()) + " (" +
+      std::to_string(input->GetNumberOfCells()) + " cells) has no polygons: " +
+      "there is no surface to follow.";
+    return false;
+  }
+  vtkDataArray* pointIds = surface->GetPointData()->GetArray(surfaceFilter->GetOriginalPointIdsName());
+  vtkDataArray* cellIds = surface->GetCellData()->GetArray(surfaceFilter->GetOriginalCellIdsName());
+  if (!pointIds || !cellIds)
+  {
+    error = "vtkDataSetSurfaceFilter did not pass the original point and cell ids through.";
+    return false;
+  }
+  for (std::int64_t& id : out.Triangles)
+  {
+    id = static_cast<std::int64_t>(pointIds->GetComponent(id, 0));
+  }
+  for (vtkIdType& cell : out.TriangleCell)
+  {
+    cell = static_cast<vtkIdType>(cellIds->GetComponent(cell, 0));
+  }
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  out.Points.resize(3 * static_cast<std::size_t>(numPoints));
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    input->GetPoint(i, &out.Points[3 * i]);
+  }
+  // Vertex and line cells of the surface come from the input's own 0D/1D
+  // cells: the counts stay meaningful for the warning.
+  return true;
+}
+
+void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopology& topology,
+  bool splitLegs, vtkPolyData* output)
+{
+  const geodesic::TriangleMesh& mesh = topology.Mesh();
   // Output: double-precision points along the path, with where each lies.
   const vtkIdType n = static_cast<vtkIdType>(result.points.size());
   vtkNew<vtkPoints> points;
@@ -187,11 +257,12 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const geodesic::Tri
     {
       type = 1;
       const auto& ev = mesh.edgeVertices(where.id);
-      vertices[0] = ev[0];
-      vertices[1] = ev[1];
+      const int face = mesh.edgeFaces(where.id)[0];
+      vertices[0] = topology.InputCorner(face, ev[0]);
+      vertices[1] = topology.InputCorner(face, ev[1]);
       weights[0] = 1.0 - where.edgeT();
       weights[1] = where.edgeT();
-      id = triangleCell[mesh.inputTriangle(mesh.edgeFaces(where.id)[0])];
+      id = topology.InputCell(face);
     }
     else
     {
@@ -199,10 +270,10 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const geodesic::Tri
       const auto& fv = mesh.faceVertices(where.id);
       for (int k = 0; k < 3; ++k)
       {
-        vertices[k] = fv[k];
+        vertices[k] = topology.InputCorner(where.id, fv[k]);
         weights[k] = where.coords[k];
       }
-      id = triangleCell[mesh.inputTriangle(where.id)];
+      id = topology.InputCell(where.id);
     }
     elementType->SetValue(i, type);
     elementId->SetValue(i, id);

@@ -1,10 +1,12 @@
 // Conversions between VTK and the geodesic core, internal to the module (not
-// wrapped): a vtkPolyData surface into the flat arrays of
+// wrapped): a vtkPolyData surface, or the outer surface of any other
+// vtkDataSet, into the flat arrays of
 // geodesic::TriangleMesh::build, and a geodesic::GeodesicResult into the
 // filter's output polyline.
 #ifndef vtkSurfaceGeodesicConversion_h
 #define vtkSurfaceGeodesicConversion_h
 
+#include "vtkSmartPointer.h"
 #include "vtkType.h"
 
 #include "geodesic/geodesic_solver.h"
@@ -13,10 +15,13 @@
 #include <string>
 #include <vector>
 
+class vtkDataSet;
 class vtkPolyData;
 
 namespace vtksurfacegeodesics
 {
+
+class SurfaceTopology;
 
 struct SurfaceArrays
 {
@@ -35,14 +40,26 @@ struct SurfaceArrays
 // input has no polygon or strip to build a surface from.
 bool ConvertSurface(vtkPolyData* input, SurfaceArrays& out, std::string& error);
 
+// ConvertSurface for any vtkDataSet: polydata as it is; other datasets
+// (unstructured grids, image data, ...) through vtkDataSetSurfaceFilter, with
+// the triangles' point ids and cell ids mapped back to the input's, and
+// Points holding all the input's points, so that ids keep meaning the
+// input's points and cells.
+bool ConvertDataSet(vtkDataSet* input, SurfaceArrays& out, std::string& error);
+
+// `input` itself when it is a vtkPolyData (or null), else its outer surface
+// from vtkDataSetSurfaceFilter, without id arrays (for the parallel gather,
+// where local ids would be mistaken for shared ones).
+vtkSmartPointer<vtkPolyData> OuterSurface(vtkDataSet* input);
+
 // Fills `output` with the path: double-precision points, one vtkPolyLine (or
 // one per leg with splitLegs; legs share their waypoint), the point arrays
 // ArcLength, ElementType, ElementId, ElementVertices, ParametricCoordinates
 // and the field data GeodesicLength, InitialPathLength, Iterations,
-// LocallyShortest (see vtkSurfaceGeodesicPath.h). `triangleCell` maps the
-// mesh's input triangles to input cell ids.
-void BuildPathOutput(const geodesic::GeodesicResult& result, const geodesic::TriangleMesh& mesh,
-  const std::vector<vtkIdType>& triangleCell, bool splitLegs, vtkPolyData* output);
+// LocallyShortest (see vtkSurfaceGeodesicPath.h). Ids are the input's:
+// `topology` maps mesh faces to input cells and their corners.
+void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopology& topology,
+  bool splitLegs, vtkPolyData* output);
 
 } // namespace vtksurfacegeodesics
 

@@ -1,9 +1,13 @@
 #include "vtkSurfaceGeodesicPath.h"
 
+#include "vtkSurfaceGeodesicAnnotation.h"
 #include "vtkSurfaceGeodesicConversion.h"
+#include "vtkSurfaceGeodesicEndpoints.h"
 #include "vtkSurfaceGeodesicGather.h"
+#include "vtkSurfaceGeodesicTopology.h"
 
 #include "vtkDataObject.h"
+#include "vtkDataSet.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -14,13 +18,11 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkTable.h"
 
 #include "geodesic/geodesic_solver.h"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
-#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -41,144 +43,11 @@ struct vtkSurfaceGeodesicPath::vtkInternals
 {
   vtkSmartPointer<vtkIdList> WaypointIds;
   vtkSmartPointer<vtkPoints> Waypoints;
-
-  // Topology cache, keyed on the input's identity and modification time.
-  // The solver refers to Mesh, so it is destroyed before Mesh is rebuilt.
-  std::unique_ptr<geodesic::GeodesicSolver> Solver;
-  geodesic::TriangleMesh Mesh;
-  std::vector<vtkIdType> TriangleCell; // input cell of each core input triangle
-  const vtkPolyData* Input = nullptr;  // compared, never dereferenced
-  vtkMTimeType InputMTime = 0;
-  std::string BuildError; // why the cached input has no usable topology
+  vtksurfacegeodesics::SurfaceTopology Topology;
   vtksurfacegeodesics::SurfaceGatherer Gatherer; // parallel runs only
-
-  // Rebuilds the topology if the input changed; returns true if it did.
-  bool Update(vtkPolyData* input, std::vector<std::string>& warnings)
-  {
-    if (input == this->Input && input->GetMTime() == this->InputMTime)
-    {
-      return false;
-    }
-    this->Solver.reset();
-    this->Mesh = geodesic::TriangleMesh();
-    this->TriangleCell.clear();
-    this->BuildError.clear();
-    this->Input = input;
-    this->InputMTime = input->GetMTime();
-
-    vtksurfacegeodesics::SurfaceArrays arrays;
-    if (!vtksurfacegeodesics::ConvertSurface(input, arrays, this->BuildError))
-    {
-      return true;
-    }
-    if (arrays.NumberOfVerts + arrays.NumberOfLines > 0)
-    {
-      warnings.push_back("The input's " + std::to_string(arrays.NumberOfVerts) +
-        " vertex and " + std::to_string(arrays.NumberOfLines) +
-        " line cells are ignored: only polygons and triangle strips define the surface.");
-    }
-    if (arrays.SkippedCells > 0)
-    {
-      warnings.push_back(std::to_string(arrays.SkippedCells) +
-        " polygons or strips with fewer than 3 points are ignored.");
-    }
-    if (arrays.FanTriangulated > 0)
-    {
-      warnings.push_back(std::to_string(arrays.FanTriangulated) +
-        " polygons could not be ear-cut (self-intersecting or degenerate) and were split into "
-        "fans; apply Triangulate upstream for control over the triangulation.");
-    }
-    if (arrays.Points.size() / 3 > static_cast<std::size_t>(std::numeric_limits<int>::max()) ||
-      arrays.TriangleCell.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-    {
-      this->BuildError = "The input is too large for the geodesic core (more than 2^31 points "
-                         "or triangles): decimate or clip it first.";
-      return true;
-    }
-    geodesic::Status status =
-      geodesic::TriangleMesh::build(arrays.Points, arrays.Triangles, this->Mesh);
-    if (!status.ok())
-    {
-      this->BuildError = "The input surface is not a valid triangle mesh: " + status.message;
-      return true;
-    }
-    if (this->Mesh.numFaces() == 0)
-    {
-      this->BuildError = "All " + std::to_string(arrays.TriangleCell.size()) +
-        " triangles of the input are degenerate (zero area): there is no surface to follow.";
-      return true;
-    }
-    if (this->Mesh.droppedFaces() > 0)
-    {
-      warnings.push_back(std::to_string(this->Mesh.droppedFaces()) +
-        " degenerate triangles (zero area or repeated points) are ignored.");
-    }
-    if (this->Mesh.nonManifoldEdges() > 0)
-    {
-      warnings.push_back(std::to_string(this->Mesh.nonManifoldEdges()) +
-        " non-manifold edges are treated as cuts: the path may run along them, not across.");
-    }
-    this->TriangleCell = std::move(arrays.TriangleCell);
-    this->Solver.reset(new geodesic::GeodesicSolver(this->Mesh));
-    return true;
-  }
-
-  bool AddVertex(vtkIdType id, const char* what, std::vector<geodesic::SurfacePoint>& out,
-    std::string& error) const
-  {
-    if (id < 0 || id >= this->Mesh.numVertices())
-    {
-      error = std::string(what) + " = " + std::to_string(id) +
-        " is not a point id of the input (valid ids: 0 to " +
-        std::to_string(this->Mesh.numVertices() - 1) + "): set a valid id" +
-        (id == -1 ? " (-1 means unset)" : "") + " or give coordinates instead.";
-      return false;
-    }
-    if (this->Mesh.vertexFace(static_cast<int>(id)) == geodesic::TriangleMesh::kNone)
-    {
-      error = std::string(what) + " = " + std::to_string(id) +
-        " is a point that no polygon uses: pick a point of the surface.";
-      return false;
-    }
-    out.push_back(geodesic::SurfacePoint::atVertex(static_cast<int>(id)));
-    return true;
-  }
-
-  bool AddCoordinate(const double x[3], const std::string& what,
-    std::vector<geodesic::SurfacePoint>& out, std::string& error)
-  {
-    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
-    {
-      error = what + " = " + FormatPoint(x) + " is not a finite coordinate: give a real point.";
-      return false;
-    }
-    geodesic::SurfacePoint point;
-    geodesic::Status status =
-      this->Solver->projectToSurface(geodesic::Vec3(x[0], x[1], x[2]), point);
-    if (!status.ok())
-    {
-      error = "Cannot project " + what + " = " + FormatPoint(x) + " to the surface: " +
-        status.message;
-      return false;
-    }
-    out.push_back(point);
-    return true;
-  }
-
-  bool AddPoints(vtkPoints* points, const std::string& what,
-    std::vector<geodesic::SurfacePoint>& out, std::string& error)
-  {
-    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
-    {
-      double x[3];
-      points->GetPoint(i, x);
-      if (!this->AddCoordinate(x, what + " point " + std::to_string(i), out, error))
-      {
-        return false;
-      }
-    }
-    return true;
-  }
+  // The input the default endpoints were computed for (compared only).
+  const vtkDataObject* DefaultsInput = nullptr;
+  vtkMTimeType DefaultsMTime = 0;
 };
 
 //------------------------------------------------------------------------------
@@ -186,12 +55,18 @@ vtkSurfaceGeodesicPath::vtkSurfaceGeodesicPath()
   : Internals(new vtkInternals)
 {
   this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(1);
+  this->SetNumberOfOutputPorts(2); // the path, and its text annotation
 }
 
 vtkSurfaceGeodesicPath::~vtkSurfaceGeodesicPath()
 {
   delete this->Internals;
+}
+
+//------------------------------------------------------------------------------
+vtkTable* vtkSurfaceGeodesicPath::GetAnnotationOutput()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
 }
 
 //------------------------------------------------------------------------------
@@ -291,7 +166,7 @@ int vtkSurfaceGeodesicPath::FillInputPortInformation(int port, vtkInformation* i
 {
   if (port == 0)
   {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
     return 1;
   }
   if (port == 1)
@@ -303,31 +178,108 @@ int vtkSurfaceGeodesicPath::FillInputPortInformation(int port, vtkInformation* i
   return 0;
 }
 
+int vtkSurfaceGeodesicPath::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 1 ? "vtkTable" : "vtkPolyData");
+  return 1;
+}
+
 //------------------------------------------------------------------------------
+bool vtkSurfaceGeodesicPath::UpdateTopology(vtkDataSet* input)
+{
+  std::vector<std::string> warnings;
+  if (this->Internals->Topology.Update(input, this->MergeCoincidentPoints, warnings))
+  {
+    ++this->TopologyBuildCount;
+    for (const std::string& warning : warnings)
+    {
+      vtkWarningMacro(<< warning);
+    }
+  }
+  return this->Internals->Topology.BuildError().empty();
+}
+
+void vtkSurfaceGeodesicPath::UpdateDefaultEndpoints()
+{
+  vtkInternals& internals = *this->Internals;
+  vtkDataSet* input = this->GetNumberOfInputConnections(0) > 0
+    ? vtkDataSet::SafeDownCast(this->GetInputDataObject(0, 0))
+    : nullptr;
+  if (input == internals.DefaultsInput && input && input->GetMTime() == internals.DefaultsMTime)
+  {
+    return;
+  }
+  internals.DefaultsInput = input;
+  internals.DefaultsMTime = input ? input->GetMTime() : 0;
+  const double lower[3] = { 0.0, 0.0, 0.0 }, upper[3] = { 1.0, 1.0, 1.0 };
+  std::copy(lower, lower + 3, this->DefaultStartPoint);
+  std::copy(upper, upper + 3, this->DefaultEndPoint);
+  vtkIdType start = -1, end = -1;
+  if (!input || input->GetNumberOfPoints() == 0 || !this->UpdateTopology(input) ||
+    !vtksurfacegeodesics::DefaultEndpointVertices(internals.Topology, start, end))
+  {
+    return;
+  }
+  const geodesic::TriangleMesh& mesh = internals.Topology.Mesh();
+  const geodesic::Vec3& a = mesh.position(static_cast<int>(start));
+  const geodesic::Vec3& b = mesh.position(static_cast<int>(end));
+  this->DefaultStartPoint[0] = a.x;
+  this->DefaultStartPoint[1] = a.y;
+  this->DefaultStartPoint[2] = a.z;
+  this->DefaultEndPoint[0] = b.x;
+  this->DefaultEndPoint[1] = b.y;
+  this->DefaultEndPoint[2] = b.z;
+}
+
+double* vtkSurfaceGeodesicPath::GetDefaultStartPoint()
+{
+  this->UpdateDefaultEndpoints();
+  return this->DefaultStartPoint;
+}
+
+double* vtkSurfaceGeodesicPath::GetDefaultEndPoint()
+{
+  this->UpdateDefaultEndpoints();
+  return this->DefaultEndPoint;
+}
+
+//------------------------------------------------------------------------------
+// Validates and converts the inputs, calls the core, attaches the outputs;
+// the topology (vtkSurfaceGeodesicTopology) and the endpoint precedence
+// (vtkSurfaceGeodesicEndpoints) live in their own files.
 int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkTable* annotation = vtkTable::GetData(outputVector, 1);
   output->Initialize();
+  vtksurfacegeodesics::SetAnnotationText(annotation, "");
   this->EndpointSource = 0;
+  vtkInternals& internals = *this->Internals;
   // Every error leaves the output empty and returns 1, so that a bad
-  // endpoint does not break the pipeline downstream.
+  // endpoint does not break the pipeline downstream; a soup-looking input
+  // with welding off gets the hint that names the option.
   auto fail = [&](const std::string& message) {
-    vtkErrorMacro(<< message);
+    const std::string text = message + internals.Topology.SoupHint();
+    vtkErrorMacro(<< text);
     output->Initialize();
+    if (this->ShowLengthAnnotation)
+    {
+      vtksurfacegeodesics::SetAnnotationText(annotation, "No geodesic path: " + text);
+    }
     return 1;
   };
-  vtkInternals& internals = *this->Internals;
   // In parallel (ParaView under MPI) the surface arrives split across the
-  // ranks, and a geodesic may cross any piece boundary: every rank sends its
-  // piece (and its Waypoints points) to rank 0, which computes the path on
-  // the whole surface; the other ranks output an empty polydata.
+  // ranks, and a geodesic may cross any piece boundary: every rank sends the
+  // surface of its piece (and its Waypoints points) to rank 0, which computes
+  // the path on the whole surface; the other ranks output an empty polydata.
   vtkSmartPointer<vtkPoints> gatheredWaypoints;
   if (vtkMultiProcessController* controller =
         vtksurfacegeodesics::SurfaceGatherer::GetController(outputVector->GetInformationObject(0)))
   {
-    input = internals.Gatherer.GatherSurface(controller, input);
+    vtkSmartPointer<vtkPolyData> piece = vtksurfacegeodesics::OuterSurface(input);
+    input = internals.Gatherer.GatherSurface(controller, piece);
     if (this->GetNumberOfInputConnections(1) > 0)
     {
       gatheredWaypoints = vtksurfacegeodesics::SurfaceGatherer::GatherPoints(
@@ -343,82 +295,37 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   }
   if (!input)
   {
-    return fail("No input surface: connect a vtkPolyData to input port 0.");
+    return fail("No input surface: connect a dataset with a surface to input port 0.");
   }
-
-  std::vector<std::string> warnings;
-  if (internals.Update(input, warnings))
+  if (!this->UpdateTopology(input))
   {
-    ++this->TopologyBuildCount;
-    for (const std::string& warning : warnings)
-    {
-      vtkWarningMacro(<< warning);
-    }
-  }
-  if (!internals.BuildError.empty())
-  {
-    return fail(internals.BuildError);
+    return fail(internals.Topology.BuildError());
   }
   this->UpdateProgress(0.05);
 
-  // Endpoints, in the documented order of precedence.
-  std::vector<geodesic::SurfacePoint> waypoints;
-  std::string error;
-  std::string source;
-  bool ok = true;
-  if (this->GetNumberOfInputConnections(1) > 0)
+  vtksurfacegeodesics::EndpointSettings settings;
+  settings.PortConnected = this->GetNumberOfInputConnections(1) > 0;
+  if (settings.PortConnected)
   {
-    this->EndpointSource = 1;
-    source = "the Waypoints input (port 1)";
     vtkPointSet* waypointInput = vtkPointSet::GetData(inputVector[1], 0);
-    vtkPoints* points = gatheredWaypoints ? gatheredWaypoints.Get()
-      : waypointInput                     ? waypointInput->GetPoints()
-                                          : nullptr;
-    if (!points || points->GetNumberOfPoints() == 0)
-    {
-      return fail("The Waypoints input (port 1) has no points: give it at least two, or "
-                  "disconnect it to use the other endpoint settings.");
-    }
-    ok = internals.AddPoints(points, "Waypoints input", waypoints, error);
+    settings.PortPoints = gatheredWaypoints ? gatheredWaypoints.Get()
+      : waypointInput                       ? waypointInput->GetPoints()
+                                            : nullptr;
   }
-  else if (internals.Waypoints && internals.Waypoints->GetNumberOfPoints() > 0)
+  settings.Waypoints = internals.Waypoints;
+  settings.WaypointIds = internals.WaypointIds;
+  settings.UseCoordinates = this->UseCoordinates;
+  settings.StartPoint = this->StartPoint;
+  settings.EndPoint = this->EndPoint;
+  settings.StartVertex = this->StartVertex;
+  settings.EndVertex = this->EndVertex;
+  vtksurfacegeodesics::ResolvedEndpoints endpoints;
+  const bool resolved =
+    vtksurfacegeodesics::ResolveEndpoints(settings, internals.Topology, endpoints);
+  this->EndpointSource = endpoints.Source;
+  if (!resolved)
   {
-    this->EndpointSource = 2;
-    source = "Waypoints";
-    ok = internals.AddPoints(internals.Waypoints, "Waypoints", waypoints, error);
-  }
-  else if (internals.WaypointIds && internals.WaypointIds->GetNumberOfIds() > 0)
-  {
-    this->EndpointSource = 3;
-    source = "WaypointIds";
-    for (vtkIdType i = 0; ok && i < internals.WaypointIds->GetNumberOfIds(); ++i)
-    {
-      const std::string what = "WaypointIds[" + std::to_string(i) + "]";
-      ok = internals.AddVertex(internals.WaypointIds->GetId(i), what.c_str(), waypoints, error);
-    }
-  }
-  else if (this->UseCoordinates)
-  {
-    this->EndpointSource = 4;
-    source = "StartPoint/EndPoint";
-    ok = internals.AddCoordinate(this->StartPoint, "StartPoint", waypoints, error) &&
-      internals.AddCoordinate(this->EndPoint, "EndPoint", waypoints, error);
-  }
-  else
-  {
-    this->EndpointSource = 5;
-    source = "StartVertex/EndVertex";
-    ok = internals.AddVertex(this->StartVertex, "StartVertex", waypoints, error) &&
-      internals.AddVertex(this->EndVertex, "EndVertex", waypoints, error);
-  }
-  if (!ok)
-  {
-    return fail(error);
-  }
-  if (waypoints.size() < 2)
-  {
-    return fail(source + " gives " + std::to_string(waypoints.size()) +
-      " waypoint; a path needs at least two.");
+    return fail(endpoints.Error);
   }
 
   geodesic::GeodesicOptions options;
@@ -430,7 +337,8 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
     this->UpdateProgress(0.05 + 0.9 * fraction);
     return !this->GetAbortExecute();
   };
-  geodesic::GeodesicResult result = internals.Solver->computePath(waypoints, options);
+  geodesic::GeodesicResult result =
+    internals.Topology.Solver().computePath(endpoints.Waypoints, options);
   if (result.status.code == geodesic::StatusCode::NotConverged)
   {
     vtkWarningMacro(<< "The path is not fully relaxed after " << result.iterations
@@ -439,15 +347,20 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   }
   else if (!result.status.ok())
   {
-    return fail("Cannot compute a path through " + source + ": " + result.status.message);
+    return fail("Cannot compute a path through " + endpoints.SourceName + ": " +
+      result.status.message);
   }
   if (result.points.empty())
   {
-    return fail("The geodesic core returned an empty path for " + source + ".");
+    return fail("The geodesic core returned an empty path for " + endpoints.SourceName + ".");
   }
 
-  vtksurfacegeodesics::BuildPathOutput(
-    result, internals.Mesh, internals.TriangleCell, this->SplitLegs, output);
+  vtksurfacegeodesics::BuildPathOutput(result, internals.Topology, this->SplitLegs, output);
+  if (this->ShowLengthAnnotation)
+  {
+    vtksurfacegeodesics::SetAnnotationText(
+      annotation, vtksurfacegeodesics::LengthAnnotation(output));
+  }
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -472,6 +385,8 @@ void vtkSurfaceGeodesicPath::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "OutputInitialPath: " << this->OutputInitialPath << "\n";
   os << indent << "SplitLegs: " << this->SplitLegs << "\n";
+  os << indent << "MergeCoincidentPoints: " << this->MergeCoincidentPoints << "\n";
+  os << indent << "ShowLengthAnnotation: " << this->ShowLengthAnnotation << "\n";
   os << indent << "TopologyBuildCount: " << this->TopologyBuildCount << "\n";
   os << indent << "EndpointSource: " << this->EndpointSource << "\n";
 }

@@ -10,10 +10,25 @@
  * (The name avoids a clash with VTK's own vtkGeodesicPath, an edge-path
  * filter.)
  *
- * Input port 0: polygons and triangle strips define the surface; polygons
- * with more than three points are triangulated on the fly. Vertex and line
- * cells are ignored (with a warning). An input without polygons or strips is
- * an error.
+ * Input port 0: any vtkDataSet. Of a vtkPolyData, the polygons and triangle
+ * strips define the surface; polygons with more than three points are
+ * triangulated on the fly; vertex and line cells are ignored (with a
+ * warning). Of any other dataset (an unstructured grid from a reader, image
+ * data, ...) the outer surface is taken with vtkDataSetSurfaceFilter, and
+ * point and cell ids still refer to the input's own points and cells. An
+ * input without a surface is an error.
+ *
+ * Coincident points. Meshes read from OBJ files with texture coordinates or
+ * normals, glTF and many STL pipelines are triangle soups: every face corner
+ * is its own point and no two faces share a vertex. MergeCoincidentPoints (on
+ * by default) welds points with exactly equal coordinates before the
+ * topology is built, so the faces connect again. Ids in the output still
+ * refer to the input's points and cells: on a face or an edge,
+ * ElementVertices are the corners of the input cell ElementId as that cell
+ * names them; a path point on a vertex gives the smallest id of its welded
+ * group. Any id of a group may be given as an endpoint. Turn it off only for a
+ * surface that really is slit along coincident points (the seam is then a
+ * cut); a path that fails on such an input says when it looks like a soup.
  *
  * Endpoints. The first of these that is set wins:
  *  1. input port 1 (optional, any vtkPointSet, e.g. a line, a spline or a
@@ -21,7 +36,10 @@
  *  2. SetWaypoints()/AddWaypoint(): an ordered list of coordinates;
  *  3. SetWaypointIds()/AddWaypointId(): an ordered list of point ids;
  *  4. StartPoint and EndPoint, if UseCoordinates is on;
- *  5. StartVertex and EndVertex (point ids).
+ *  5. StartVertex and EndVertex (point ids);
+ *  6. when none of these is set (StartVertex and EndVertex both -1, the
+ *     default): two far-apart vertices of the largest connected piece (by
+ *     area), GetDefaultStartPoint() and GetDefaultEndPoint().
  * Coordinates (1, 2, 4) are projected to the closest point of the surface
  * (on a face or an edge; they are not snapped to the nearest vertex). At
  * least two waypoints are needed.
@@ -38,6 +56,11 @@
  *  - field data `GeodesicLength`, `InitialPathLength` (the initial shortest
  *    edge path), `Iterations` (relaxation passes) and `LocallyShortest` (1
  *    when every interior path vertex passed the locally-shortest test).
+ *
+ * Output port 1: a vtkTable with one row and the string column `Text`, the
+ * annotation for a render view ("Geodesic length: 0.701501 (locally
+ * shortest)", or why there is no path); empty with ShowLengthAnnotation off.
+ * ParaView shows it as text in the view (TextSourceRepresentation).
  *
  * The mesh topology is built once and reused while only the endpoints or the
  * options change; a new input modification time rebuilds it
@@ -69,9 +92,11 @@
 #include "SurfaceGeodesicsFiltersModule.h"  // for the export macro
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkDataSet;
 class vtkIdList;
 class vtkPoints;
 class vtkPolyData;
+class vtkTable;
 
 class SURFACEGEODESICSFILTERS_EXPORT vtkSurfaceGeodesicPath : public vtkPolyDataAlgorithm
 {
@@ -182,6 +207,44 @@ public:
   vtkBooleanMacro(SplitLegs, bool);
   ///@}
 
+  ///@{
+  /**
+   * Weld points with exactly equal coordinates before building the topology,
+   * so that triangle soups (every face corner its own point) become connected
+   * surfaces. Default on; off keeps coincident points apart (seams are cuts).
+   */
+  vtkSetMacro(MergeCoincidentPoints, bool);
+  vtkGetMacro(MergeCoincidentPoints, bool);
+  vtkBooleanMacro(MergeCoincidentPoints, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Fill output port 1 with the text annotation of the path's length.
+   * Default on; off leaves the text empty.
+   */
+  vtkSetMacro(ShowLengthAnnotation, bool);
+  vtkGetMacro(ShowLengthAnnotation, bool);
+  vtkBooleanMacro(ShowLengthAnnotation, bool);
+  ///@}
+
+  /**
+   * The annotation table of output port 1.
+   */
+  vtkTable* GetAnnotationOutput();
+
+  ///@{
+  /**
+   * The default endpoints for the current data of input port 0: the
+   * coordinates of two far-apart vertices of its largest connected piece
+   * (used when no endpoint is set; ParaView initialises Start Point and End
+   * Point with them). (0, 0, 0) and (1, 1, 1) while there is no input data or
+   * no surface in it. Builds the topology if needed (RequestData reuses it).
+   */
+  double* GetDefaultStartPoint() VTK_SIZEHINT(3);
+  double* GetDefaultEndPoint() VTK_SIZEHINT(3);
+  ///@}
+
   /**
    * How many times the mesh topology was built (it is rebuilt only when the
    * input's modification time changes).
@@ -190,8 +253,8 @@ public:
 
   /**
    * Where the last run took its waypoints from: 1 input port 1, 2 Waypoints,
-   * 3 WaypointIds, 4 StartPoint/EndPoint, 5 StartVertex/EndVertex, 0 none
-   * (error before the endpoints were read).
+   * 3 WaypointIds, 4 StartPoint/EndPoint, 5 StartVertex/EndVertex, 6 the
+   * default endpoints, 0 none (error before the endpoints were read).
    */
   vtkGetMacro(EndpointSource, int);
 
@@ -205,6 +268,7 @@ protected:
   ~vtkSurfaceGeodesicPath() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
@@ -218,12 +282,22 @@ protected:
   double ConvergenceTolerance = 0.0;
   bool OutputInitialPath = false;
   bool SplitLegs = false;
+  bool MergeCoincidentPoints = true;
+  bool ShowLengthAnnotation = true;
+  double DefaultStartPoint[3] = { 0.0, 0.0, 0.0 };
+  double DefaultEndPoint[3] = { 1.0, 1.0, 1.0 };
   int TopologyBuildCount = 0;
   int EndpointSource = 0;
 
 private:
   vtkSurfaceGeodesicPath(const vtkSurfaceGeodesicPath&) = delete;
   void operator=(const vtkSurfaceGeodesicPath&) = delete;
+
+  // Rebuilds the topology cache for `input` if needed (counting builds and
+  // reporting warnings); returns false when it has no usable surface.
+  bool UpdateTopology(vtkDataSet* input);
+  // Computes DefaultStartPoint and DefaultEndPoint from input port 0.
+  void UpdateDefaultEndpoints();
 
   // Core mesh, solver and waypoint lists; keeps core types out of this header.
   struct vtkInternals;

@@ -13,6 +13,7 @@ add_executable(geodesic_core_tests
   test_triangle_mesh.cpp
   test_mesh_generators.cpp
   test_meshes.cpp
+  test_point_welding.cpp
 )
 target_link_libraries(geodesic_core_tests PRIVATE SurfaceGeodesics::Core GTest::gtest GTest::gtest_main)
 target_compile_definitions(geodesic_core_tests PRIVATE

@@ -1,5 +1,6 @@
 # GoogleTest suite of the VTK filter, driven through real VTK pipelines.
 add_executable(geodesic_filter_tests
+  TestSurfaceGeodesicInputs.cxx
   TestSurfaceGeodesicPath.cxx
   TestSurfaceGeodesicPathErrors.cxx
   FilterTestUtilities.cxx
@@ -11,13 +12,15 @@ target_link_libraries(geodesic_filter_tests PRIVATE
   VTK::CommonDataModel
   VTK::FiltersCore
   VTK::FiltersSources
+  VTK::ImagingCore
   VTK::IOGeometry
   VTK::IOXML
   GTest::gtest
   GTest::gtest_main)
 target_compile_definitions(geodesic_filter_tests PRIVATE
   SURFACEGEODESICS_DATA_DIR="${SURFACEGEODESICS_DATA_DIR}"
-  SURFACEGEODESICS_TEST_OUTPUT_DIR="${SURFACEGEODESICS_TEST_OUTPUT_DIR}")
+  SURFACEGEODESICS_TEST_OUTPUT_DIR="${SURFACEGEODESICS_TEST_OUTPUT_DIR}"
+  SURFACEGEODESICS_SHARED_DATA_DIR="${SURFACEGEODESICS_SHARED_DATA_DIR}")
 # Reference.* writes the path the Python tests compare against; it runs as
 # its own fixture so the Python consistency test can require it.
 gtest_discover_tests(geodesic_filter_tests

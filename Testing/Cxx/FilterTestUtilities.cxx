@@ -16,7 +16,9 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkExecutive.h"
 #include "vtkSphereSource.h"
+#include "vtkSurfaceGeodesicPath.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
@@ -234,4 +236,24 @@ double GreatCircle(const double a[3], const double b[3], double r)
   double c = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (na * nb);
   c = std::max(-1.0, std::min(1.0, c));
   return r * std::acos(c);
+}
+
+void Execute(vtkSurfaceGeodesicPath* filter, FilterRun& run, const std::string& name)
+{
+  run.Filter->Attach(filter);
+  run.Executive->Attach(filter->GetExecutive());
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputConnection(filter->GetOutputPort());
+  writer->SetFileName(TestOutputPath("error_" + name + ".vtp").c_str());
+  EXPECT_EQ(writer->Write(), 1);
+  run.Output = filter->GetOutput();
+  // RequestData returned 1: the executive reports no failure.
+  EXPECT_TRUE(run.Executive->Errors.empty());
+}
+
+void ExpectEmpty(const FilterRun& run)
+{
+  ASSERT_NE(run.Output, nullptr);
+  EXPECT_EQ(run.Output->GetNumberOfPoints(), 0);
+  EXPECT_EQ(run.Output->GetNumberOfCells(), 0);
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "vtkCommand.h"
+#include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
 #include "geodesic/geodesic_solver.h"
@@ -14,6 +15,7 @@
 class vtkAlgorithm;
 class vtkObject;
 class vtkPolyData;
+class vtkSurfaceGeodesicPath;
 
 // Collects the error and warning messages an object emits (instead of
 // printing them), so that tests can assert on their text.
@@ -28,6 +30,22 @@ public:
   std::vector<std::string> Errors;
   std::vector<std::string> Warnings;
 };
+
+// One run of the filter with its messages and those of its executive.
+struct FilterRun
+{
+  vtkSmartPointer<vtkPolyData> Output;
+  vtkNew<MessageCatcher> Filter;
+  vtkNew<MessageCatcher> Executive;
+};
+
+// Runs the filter with messages captured, through a writer downstream (which
+// must accept the empty output). The file is not read back: VTK's reader
+// complains about files without points.
+void Execute(vtkSurfaceGeodesicPath* filter, FilterRun& run, const std::string& name);
+
+// The output of `run` is empty (no points, no cells).
+void ExpectEmpty(const FilterRun& run);
 
 // Output directory for files written by the tests.
 std::string TestOutputPath(const std::string& name);

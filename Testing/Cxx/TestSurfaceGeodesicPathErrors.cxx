@@ -22,36 +22,6 @@
 
 namespace
 {
-struct FilterRun
-{
-  vtkSmartPointer<vtkPolyData> Output;
-  vtkNew<MessageCatcher> Filter;
-  vtkNew<MessageCatcher> Executive;
-};
-
-// Runs the filter with messages captured, through a writer downstream (which
-// must accept the empty output). The file is not read back: VTK's reader
-// complains about files without points.
-void Execute(vtkSurfaceGeodesicPath* filter, FilterRun& run, const std::string& name)
-{
-  run.Filter->Attach(filter);
-  run.Executive->Attach(filter->GetExecutive());
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetInputConnection(filter->GetOutputPort());
-  writer->SetFileName(TestOutputPath("error_" + name + ".vtp").c_str());
-  EXPECT_EQ(writer->Write(), 1);
-  run.Output = filter->GetOutput();
-  // RequestData returned 1: the executive reports no failure.
-  EXPECT_TRUE(run.Executive->Errors.empty());
-}
-
-void ExpectEmpty(const FilterRun& run)
-{
-  ASSERT_NE(run.Output, nullptr);
-  EXPECT_EQ(run.Output->GetNumberOfPoints(), 0);
-  EXPECT_EQ(run.Output->GetNumberOfCells(), 0);
-}
-
 vtkSmartPointer<vtkPolyData> Polygon(std::vector<std::array<double, 3>> xs)
 {
   vtkNew<vtkPoints> points;
@@ -86,7 +56,7 @@ TEST(SurfaceGeodesicPathErrors, InputWithoutPolygons)
   Execute(filter, run, "no_polygons");
   ExpectEmpty(run);
   EXPECT_TRUE(run.Filter->ErrorContains("has no polygons or triangle strips"));
-  EXPECT_TRUE(run.Filter->ErrorContains("Extract Surface"));
+  EXPECT_TRUE(run.Filter->ErrorContains("its outer surface is used"));
 }
 
 TEST(SurfaceGeodesicPathErrors, EmptyInput)
@@ -138,10 +108,11 @@ TEST(SurfaceGeodesicPathErrors, VertexIdOutOfRangeThenFixed)
   CheckPathInvariants(filter->GetOutput(), sphere);
 }
 
-TEST(SurfaceGeodesicPathErrors, UnsetEndpoints)
+TEST(SurfaceGeodesicPathErrors, OneEndpointUnset)
 {
   vtkNew<vtkSurfaceGeodesicPath> filter;
   filter->SetInputData(MakeSphere(1.0, 16, 8));
+  filter->SetEndVertex(3); // StartVertex stays -1
   FilterRun run;
   Execute(filter, run, "unset");
   ExpectEmpty(run);

@@ -1,0 +1,53 @@
+#include "vtkSurfaceGeodesicAnnotation.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+
+#include <cstdio>
+
+namespace vtksurfacegeodesics
+{
+
+namespace
+{
+// The field value, or -1 when the array is missing.
+double FieldValue(vtkPolyData* path, const char* name)
+{
+  vtkDataArray* array = path->GetFieldData()->GetArray(name);
+  return array && array->GetNumberOfTuples() > 0 ? array->GetTuple1(0) : -1.0;
+}
+} // namespace
+
+std::string LengthAnnotation(vtkPolyData* path)
+{
+  const double length = path ? FieldValue(path, "GeodesicLength") : -1.0;
+  if (!path || path->GetNumberOfPoints() == 0 || length < 0.0)
+  {
+    return "";
+  }
+  const double global = FieldValue(path, "GloballyShortest");
+  const double local = FieldValue(path, "LocallyShortest");
+  const char* verdict = global == 1.0 ? "certified globally shortest"
+    : global == 0.0                   ? "locally shortest, not certified globally shortest"
+    : local == 1.0                    ? "locally shortest"
+                                      : "not fully relaxed";
+  char text[160];
+  std::snprintf(text, sizeof(text), "Geodesic length: %.6g (%s)", length, verdict);
+  return text;
+}
+
+void SetAnnotationText(vtkTable* table, const std::string& text)
+{
+  vtkNew<vtkStringArray> column;
+  column->SetName("Text");
+  column->SetNumberOfValues(1);
+  column->SetValue(0, text);
+  table->Initialize();
+  table->AddColumn(column);
+}
+
+} // namespace vtksurfacegeodesics

@@ -1,0 +1,25 @@
+// The text annotation of vtkSurfaceGeodesicPath (output port 1), internal to
+// the module (not wrapped): what a render view shows of the path, its length
+// and how far it is certified shortest, as a one-row vtkTable.
+#ifndef vtkSurfaceGeodesicAnnotation_h
+#define vtkSurfaceGeodesicAnnotation_h
+
+#include <string>
+
+class vtkPolyData;
+class vtkTable;
+
+namespace vtksurfacegeodesics
+{
+
+// "Geodesic length: 0.701501 (locally shortest)" for a path output of the
+// filter (field data GeodesicLength, LocallyShortest and, when present,
+// GloballyShortest), "" for an empty output.
+std::string LengthAnnotation(vtkPolyData* path);
+
+// Makes `table` one row of the string column "Text" holding `text`.
+void SetAnnotationText(vtkTable* table, const std::string& text);
+
+} // namespace vtksurfacegeodesics
+
+#endif

@@ -1,0 +1,129 @@
+#include "vtkSurfaceGeodesicTopology.h"
+
+#include "vtkSurfaceGeodesicConversion.h"
+
+#include "vtkDataSet.h"
+
+#include <limits>
+
+namespace vtksurfacegeodesics
+{
+
+bool SurfaceTopology::Update(
+  vtkDataSet* input, bool mergeCoincidentPoints, std::vector<std::string>& warnings)
+{
+  if (input == this->Input && input->GetMTime() == this->InputMTime &&
+    mergeCoincidentPoints == this->Merge)
+  {
+    return false;
+  }
+  this->SolverData.reset();
+  this->MeshData = geodesic::TriangleMesh();
+  this->TriangleCells.clear();
+  this->Welding = geodesic::PointWelding();
+  this->InputTriangles.clear();
+  this->Coincident = 0;
+  this->Error.clear();
+  this->Input = input;
+  this->InputMTime = input->GetMTime();
+  this->Merge = mergeCoincidentPoints;
+
+  SurfaceArrays arrays;
+  if (!ConvertDataSet(input, arrays, this->Error))
+  {
+    return true;
+  }
+  if (arrays.NumberOfVerts + arrays.NumberOfLines > 0)
+  {
+    warnings.push_back("The input's " + std::to_string(arrays.NumberOfVerts) + " vertex and " +
+      std::to_string(arrays.NumberOfLines) +
+      " line cells are ignored: only polygons and triangle strips define the surface.");
+  }
+  if (arrays.SkippedCells > 0)
+  {
+    warnings.push_back(std::to_string(arrays.SkippedCells) +
+      " polygons or strips with fewer than 3 points are ignored.");
+  }
+  if (arrays.FanTriangulated > 0)
+  {
+    warnings.push_back(std::to_string(arrays.FanTriangulated) +
+      " polygons could not be ear-cut (self-intersecting or degenerate) and were split into "
+      "fans; apply Triangulate upstream for control over the triangulation.");
+  }
+  if (arrays.Points.size() / 3 > static_cast<std::size_t>(std::numeric_limits<int>::max()) ||
+    arrays.TriangleCell.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+  {
+    this->Error = "The input is too large for the geodesic core (more than 2^31 points "
+                  "or triangles): decimate or clip it first.";
+    return true;
+  }
+
+  // Welding is computed either way: with it off, the count of coincident
+  // points is what tells a soup apart from a surface that is really slit.
+  geodesic::PointWelding welding = geodesic::weldCoincidentPoints(arrays.Points);
+  this->Coincident = welding.weldedPoints;
+  if (mergeCoincidentPoints && welding.weldedPoints > 0)
+  {
+    this->InputTriangles = arrays.Triangles;
+    geodesic::applyWelding(welding, arrays.Triangles);
+    this->Welding = std::move(welding);
+  }
+
+  geodesic::Status status =
+    geodesic::TriangleMesh::build(arrays.Points, arrays.Triangles, this->MeshData);
+  if (!status.ok())
+  {
+    this->Error = "The input surface is not a valid triangle mesh: " + status.message;
+    return true;
+  }
+  if (this->MeshData.numFaces() == 0)
+  {
+    this->Error = "All " + std::to_string(arrays.TriangleCell.size()) +
+      " triangles of the input are degenerate (zero area): there is no surface to follow.";
+    return true;
+  }
+  if (this->MeshData.droppedFaces() > 0)
+  {
+    warnings.push_back(std::to_string(this->MeshData.droppedFaces()) +
+      " degenerate triangles (zero area or repeated points) are ignored.");
+  }
+  if (this->MeshData.nonManifoldEdges() > 0)
+  {
+    warnings.push_back(std::to_string(this->MeshData.nonManifoldEdges()) +
+      " non-manifold edges are treated as cuts: the path may run along them, not across.");
+  }
+  this->TriangleCells = std::move(arrays.TriangleCell);
+  this->SolverData.reset(new geodesic::GeodesicSolver(this->MeshData));
+  return true;
+}
+
+vtkIdType SurfaceTopology::InputCorner(int face, int vertex) const
+{
+  if (this->InputTriangles.empty())
+  {
+    return vertex;
+  }
+  const std::int64_t* corners = &this->InputTriangles[3 * this->MeshData.inputTriangle(face)];
+  for (int k = 0; k < 3; ++k)
+  {
+    if (this->Welding.representative[corners[k]] == vertex)
+    {
+      return corners[k];
+    }
+  }
+  return vertex; // not a corner of the face: not reached for face and edge points
+}
+
+std::string SurfaceTopology::SoupHint() const
+{
+  if (this->Merge || this->Coincident == 0)
+  {
+    return "";
+  }
+  return " The input looks like a triangle soup: " + std::to_string(this->Coincident) + " of its " +
+    std::to_string(this->NumberOfPoints()) +
+    " points coincide exactly with another point, so the faces there are not connected; turn "
+    "MergeCoincidentPoints on (the default) to weld them.";
+}
+
+} // namespace vtksurfacegeodesics
