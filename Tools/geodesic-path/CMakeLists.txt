@@ -4,21 +4,24 @@
 add_executable(geodesic-path
   geodesic-path.cxx
   mesh_io.cxx
-  mesh_io.h)
+  mesh_io.h
+  mesh_parser_support.cxx
+  mesh_parser_support.h
+  mesh_parsers.h
+  obj_parser.cxx
+  ply_parser.cxx
+  stl_parser.cxx)
 target_link_libraries(geodesic-path
   PRIVATE
     SurfaceGeodesics::FiltersGeodesic
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::FiltersCore
-    VTK::IOGeometry
     VTK::IOLegacy
-    VTK::IOPLY
     VTK::IOXML)
 vtk_module_autoinit(
   TARGETS geodesic-path
-  MODULES SurfaceGeodesics::FiltersGeodesic VTK::FiltersCore VTK::IOGeometry VTK::IOLegacy
-          VTK::IOPLY VTK::IOXML)
+  MODULES SurfaceGeodesics::FiltersGeodesic VTK::FiltersCore VTK::IOLegacy VTK::IOXML)
 install(TARGETS geodesic-path RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 # The tool's tests: exit codes, messages, and the same path as the filter
@@ -31,4 +34,17 @@ if (BUILD_TESTING)
   set_tests_properties(cli.geodesic-path PROPERTIES
     LABELS "cli"
     ENVIRONMENT "PYTHONPATH=${SURFACEGEODESICS_PYTHONPATH};SURFACEGEODESICS_DATA_DIR=${CMAKE_SOURCE_DIR}/Data;SURFACEGEODESICS_TEST_OUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/test-output;SURFACEGEODESICS_SHARED_DATA_DIR=${SURFACEGEODESICS_SHARED_DATA_DIR}")
+endif ()
+
+# Malformed and fuzzed OBJ/PLY/STL files: exit 3 with the line or byte,
+# never a crash.
+if (BUILD_TESTING)
+  add_test(NAME cli.malformed-files
+    COMMAND "${SURFACEGEODESICS_PYTHON_EXECUTABLE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/test_malformed_files.py"
+            "$<TARGET_FILE:geodesic-path>")
+  set_tests_properties(cli.malformed-files PROPERTIES
+    LABELS "cli"
+    TIMEOUT 300
+    ENVIRONMENT "SURFACEGEODESICS_TEST_OUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/test-output")
 endif ()

@@ -46,8 +46,9 @@ filter vtkSurfaceGeodesicPath, and prints one summary line:
   length=L initial_length=L0 iterations=N locally_shortest=yes|no points=P
 
   --ids ID ...          waypoints as 0-based point ids of the mesh (for .obj:
-                        the `v` lines of the file; for .stl: the points of
-                        VTK's reader, which merges repeated corners)
+                        the `v` lines of the file; for .ply: its vertices;
+                        for .stl: the corners in order of first appearance,
+                        repeated corners merged)
   --points X,Y,Z ...    waypoints as coordinates, each projected to the closest
                         point of the surface (on a face or an edge)
   -o, --output PATH     write the path polyline (.vtp XML or .vtk legacy) with
@@ -283,23 +284,8 @@ int main(int argc, char* argv[])
   if (options.haveIds)
   {
     vtkNew<vtkIdList> ids;
-    for (std::size_t k = 0; k < options.ids.size(); ++k)
+    for (vtkIdType id : options.ids)
     {
-      vtkIdType id = options.ids[k];
-      if (!mesh.FileToMesh.empty())
-      {
-        if (id >= static_cast<vtkIdType>(mesh.FileToMesh.size()) || mesh.FileToMesh[id] < 0)
-        {
-          std::cerr << "geodesic-path: --ids: vertex " << id << " is "
-                    << (id >= static_cast<vtkIdType>(mesh.FileToMesh.size())
-                           ? "out of range: the file has " +
-                             std::to_string(mesh.FileToMesh.size()) + " vertices"
-                           : "used by no face")
-                    << "\n";
-          return PathFailed;
-        }
-        id = mesh.FileToMesh[id];
-      }
       ids->InsertNextId(id);
     }
     filter->SetWaypointIds(ids);
@@ -329,10 +315,6 @@ int main(int argc, char* argv[])
 
   vtkNew<vtkPolyData> path;
   path->DeepCopy(filter->GetOutput());
-  if (!mesh.MeshToFile.empty())
-  {
-    geodesic_path::MapVertexIdsToFile(path, mesh.MeshToFile);
-  }
   for (const std::string& warning : messages->Warnings)
   {
     std::cerr << "geodesic-path: warning: " << warning << "\n";

@@ -1,31 +1,26 @@
 // Mesh and path files for the geodesic-path command-line tool (see mesh_io.h).
 #include "mesh_io.h"
 
-#include <vtkCleanPolyData.h>
+#include "mesh_parsers.h"
+
 #include <vtkDataArray.h>
 #include <vtkErrorCode.h>
 #include <vtkLogger.h>
 #include <vtkNew.h>
-#include <vtkOBJReader.h>
 #include <vtkObjectFactory.h>
-#include <vtkPLYReader.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
 #include <vtkPolyDataWriter.h>
-#include <vtkSTLReader.h>
-#include <vtkStaticPointLocator.h>
+#include <vtkTrivialProducer.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
-#include <array>
 #include <cctype>
 #include <cerrno>
-#include <cmath>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 namespace geodesic_path
 {
@@ -62,77 +57,6 @@ std::string CleanMessage(const char* text)
 bool IsPipelineEcho(const std::string& message)
 {
   return message.find("returned failure for request") != std::string::npos;
-}
-
-// The `v` lines of an .obj file, in order.
-std::vector<std::array<double, 3>> ObjVertices(const std::string& path)
-{
-  std::vector<std::array<double, 3>> vertices;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line))
-  {
-    if (line.size() > 2 && line[0] == 'v' && (line[1] == ' ' || line[1] == '\t'))
-    {
-      std::istringstream fields(line.substr(2));
-      std::array<double, 3> x{ 0.0, 0.0, 0.0 };
-      fields >> x[0] >> x[1] >> x[2];
-      vertices.push_back(x);
-    }
-  }
-  return vertices;
-}
-
-// VTK 9.2's vtkOBJReader gives every face corner its own point when the file
-// has texture coordinates or normals, which cuts the surface into separate
-// triangles. Merge coincident points again and keep the map between the
-// file's vertex indices and the merged ids, so that --ids mean file vertices.
-vtkSmartPointer<vtkAlgorithm> MergeObjCorners(
-  vtkAlgorithm* reader, const std::string& path, MeshSource& mesh)
-{
-  const std::vector<std::array<double, 3>> vertices = ObjVertices(path);
-  auto* read = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-  if (vertices.empty() || !read ||
-    read->GetNumberOfPoints() == static_cast<vtkIdType>(vertices.size()))
-  {
-    return reader; // not split: the reader keeps the order of the `v` lines
-  }
-  vtkNew<vtkCleanPolyData> merge;
-  merge->SetInputConnection(reader->GetOutputPort());
-  merge->SetTolerance(0.0); // exact coincidences only
-  merge->PointMergingOn();
-  merge->ConvertPolysToLinesOff();
-  merge->ConvertLinesToPointsOff();
-  merge->ConvertStripsToPolysOff();
-  merge->Update();
-  vtkPolyData* merged = merge->GetOutput();
-
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(merged);
-  locator->BuildLocator();
-  const double* b = merged->GetBounds();
-  const double diagonal =
-    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-      (b[5] - b[4]) * (b[5] - b[4]));
-  // The reader stores single-precision points: allow their rounding.
-  const double tolerance = 1e-6 * (1.0 + diagonal);
-  mesh.FileToMesh.assign(vertices.size(), -1);
-  mesh.MeshToFile.assign(merged->GetNumberOfPoints(), -1);
-  for (std::size_t k = 0; k < vertices.size(); ++k)
-  {
-    double dist2 = 0.0;
-    const vtkIdType id = locator->FindClosestPointWithinRadius(
-      tolerance, const_cast<double*>(vertices[k].data()), dist2);
-    if (id >= 0)
-    {
-      mesh.FileToMesh[k] = id;
-      if (mesh.MeshToFile[id] < 0)
-      {
-        mesh.MeshToFile[id] = static_cast<vtkIdType>(k);
-      }
-    }
-  }
-  return merge;
 }
 
 } // namespace
@@ -210,6 +134,26 @@ bool ReadMesh(const std::string& path, MeshSource& mesh, std::string& error)
     }
   }
 
+  // OBJ, PLY and STL come from other tools and are read by the tool's own
+  // strict readers (double precision, every count and index checked); the
+  // VTK formats by VTK's readers.
+  if (extension == ".obj" || extension == ".ply" || extension == ".stl")
+  {
+    std::string reason;
+    vtkSmartPointer<vtkPolyData> surface = extension == ".obj" ? ReadObj(path, reason)
+      : extension == ".ply"                                    ? ReadPly(path, reason)
+                                                               : ReadStl(path, reason);
+    if (!surface)
+    {
+      error = "cannot read a surface from '" + path + "': " + reason;
+      return false;
+    }
+    vtkNew<vtkTrivialProducer> producer;
+    producer->SetOutput(surface);
+    mesh.Output = producer;
+    return true;
+  }
+
   vtkSmartPointer<vtkAlgorithm> reader;
   if (extension == ".vtp")
   {
@@ -217,7 +161,7 @@ bool ReadMesh(const std::string& path, MeshSource& mesh, std::string& error)
     xml->SetFileName(path.c_str());
     reader = xml;
   }
-  else if (extension == ".vtk")
+  else
   {
     auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
     legacy->SetFileName(path.c_str());
@@ -227,25 +171,6 @@ bool ReadMesh(const std::string& path, MeshSource& mesh, std::string& error)
       return false;
     }
     reader = legacy;
-  }
-  else if (extension == ".stl")
-  {
-    auto stl = vtkSmartPointer<vtkSTLReader>::New();
-    stl->SetFileName(path.c_str());
-    stl->MergingOn(); // STL repeats the corners of every triangle
-    reader = stl;
-  }
-  else if (extension == ".obj")
-  {
-    auto obj = vtkSmartPointer<vtkOBJReader>::New();
-    obj->SetFileName(path.c_str());
-    reader = obj;
-  }
-  else
-  {
-    auto ply = vtkSmartPointer<vtkPLYReader>::New();
-    ply->SetFileName(path.c_str());
-    reader = ply;
   }
 
   auto* messages = MessageCollector::SafeDownCast(vtkOutputWindow::GetInstance());
@@ -267,31 +192,8 @@ bool ReadMesh(const std::string& path, MeshSource& mesh, std::string& error)
     }
     return false;
   }
-  mesh.Output = extension == ".obj" ? MergeObjCorners(reader, path, mesh) : reader;
+  mesh.Output = reader;
   return true;
-}
-
-void MapVertexIdsToFile(vtkPolyData* path, const std::vector<vtkIdType>& meshToFile)
-{
-  vtkPointData* pd = path->GetPointData();
-  vtkDataArray* vertices = pd->GetArray("ElementVertices");
-  vtkDataArray* type = pd->GetArray("ElementType");
-  vtkDataArray* id = pd->GetArray("ElementId");
-  auto toFile = [&meshToFile](double value) {
-    const auto v = static_cast<vtkIdType>(value);
-    return v >= 0 && v < static_cast<vtkIdType>(meshToFile.size()) ? meshToFile[v] : v;
-  };
-  for (vtkIdType i = 0; vertices && i < vertices->GetNumberOfTuples(); ++i)
-  {
-    for (int c = 0; c < vertices->GetNumberOfComponents(); ++c)
-    {
-      vertices->SetComponent(i, c, static_cast<double>(toFile(vertices->GetComponent(i, c))));
-    }
-    if (type && id && type->GetComponent(i, 0) == 0)
-    {
-      id->SetComponent(i, 0, static_cast<double>(toFile(id->GetComponent(i, 0))));
-    }
-  }
 }
 
 bool WritePath(vtkPolyData* path, const std::string& fileName, std::string& error)

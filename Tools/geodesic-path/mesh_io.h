@@ -1,5 +1,6 @@
-// Mesh and path files for the geodesic-path command-line tool: the VTK reader
-// chosen by extension (.vtp .vtk .stl .obj .ply), the writer of the path
+// Mesh and path files for the geodesic-path command-line tool: the reader
+// chosen by extension (.vtp .vtk by VTK, .stl .obj .ply by mesh_parsers.h),
+// the writer of the path
 // (.vtp .vtk), and VTK error/warning messages turned into plain text.
 #ifndef geodesic_path_mesh_io_h
 #define geodesic_path_mesh_io_h
@@ -39,17 +40,13 @@ public:
   std::vector<std::string> Warnings;
 };
 
-// A surface read from a file, as the last stage of an updated pipeline
-// (reader, and for split .obj files a point merger).
+// A surface read from a file, as the last stage of an updated pipeline (a
+// VTK reader, or a producer of what the tool's own OBJ/PLY/STL readers read).
+// Point ids are the file's: for .obj its `v` lines, for .ply its vertex
+// element, for .stl the corners in order of first appearance.
 struct MeshSource
 {
   vtkSmartPointer<vtkAlgorithm> Output;
-  // For .obj files whose vertices VTK's reader splits per face corner (when
-  // the file has texture coordinates or normals): the merged point id of each
-  // `v` line of the file, and back. Empty when the reader keeps the file's
-  // vertex order.
-  std::vector<vtkIdType> FileToMesh;
-  std::vector<vtkIdType> MeshToFile;
 };
 
 // True when `extension` (as returned by Extension()) is one the tool reads.
@@ -60,10 +57,6 @@ std::string Extension(const std::string& path);
 
 // Reads `path`; on failure returns false with a one-line reason in `error`.
 bool ReadMesh(const std::string& path, MeshSource& mesh, std::string& error);
-
-// Rewrites the vertex ids of a path (ElementVertices, and ElementId of points
-// on a vertex) from merged mesh ids to the file's vertex indices.
-void MapVertexIdsToFile(vtkPolyData* path, const std::vector<vtkIdType>& meshToFile);
 
 // Writes `path` as .vtp (XML) or .vtk (legacy), chosen by extension.
 bool WritePath(vtkPolyData* path, const std::string& fileName, std::string& error);

@@ -3,7 +3,7 @@
 Runs the tool as a user would (mesh file in, polyline file out) and checks
 its exit codes and messages, its summary line and output file against
 vtkSurfaceGeodesicPath run directly on the same mesh, every reader it
-supports, and the vertex ids of .obj files whose corners VTK's reader splits.
+supports, and the vertex ids of .obj files with texture coordinates.
 Environment (set by ctest): SURFACEGEODESICS_DATA_DIR (Data/),
 SURFACEGEODESICS_TEST_OUTPUT_DIR, SURFACEGEODESICS_SHARED_DATA_DIR (optional
 real meshes), PYTHONPATH with the surfacegeodesics package.
@@ -319,7 +319,8 @@ class ObjVertexIds(unittest.TestCase):
         self.assertEqual(element.GetTuple1(written.GetNumberOfPoints() - 1), last)
         code, _, stderr = run(name, "--ids", 0, n * n)
         self.assertEqual(code, 1)
-        self.assertIn("out of range: the file has %d vertices" % (n * n), stderr)
+        self.assertIn("WaypointIds[1] = %d is not a point id of the input (valid ids: 0 to %d)"
+                      % (n * n, n * n - 1), stderr)
 
     @unittest.skipUnless(os.path.isfile(os.path.join(SHARED, "meshes", "spot.obj")),
                          "shared real meshes are absent")
@@ -350,6 +351,18 @@ class ObjVertexIds(unittest.TestCase):
                     self.assertAlmostEqual(a, b, delta=1e-6)
                 self.assertEqual(
                     written.GetPointData().GetArray("ElementVertices").GetTuple(0)[0], source)
+
+    @unittest.skipUnless(os.path.isfile(os.path.join(SHARED, "meshes", "spot.obj")),
+                         "shared real meshes are absent")
+    def test_spot_in_double_precision(self):
+        # The file's coordinates as doubles: the exact length on them, where
+        # VTK's OBJ reader (32-bit floats) was 8e-9 relative off.
+        path_file = out("path_spot_2492_1866.vtp")
+        code, stdout, stderr = run(os.path.join(SHARED, "meshes", "spot.obj"),
+                                   "--ids", 2492, 1866, "-o", path_file)
+        self.assertEqual(code, 0, stderr)
+        self.assertAlmostEqual(field(read_vtp(path_file), "GeodesicLength"),
+                               0.7015008350379591, delta=1e-12)
 
 
 if __name__ == "__main__":
