@@ -5,39 +5,13 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
-#include <map>
-#include <sstream>
 
 #include "geodesic/geodesic_solver.h"
 #include "obj_reader.h"
+#include "reference_pairs.h"
 
 namespace geodesic {
 namespace {
-
-struct ReferencePair {
-  int source, target;
-  double exact, flipout;
-};
-
-std::string sharedDir() { return GEODESIC_SHARED_DATA_DIR; }
-
-std::map<std::string, std::vector<ReferencePair>> readReference() {
-  std::map<std::string, std::vector<ReferencePair>> byMesh;
-  std::ifstream in(sharedDir() + "/reference/exact-vertex-pairs.csv");
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::istringstream ls(line);
-    std::string mesh, field;
-    std::vector<std::string> fields;
-    while (std::getline(ls, field, ',')) fields.push_back(field);
-    if (fields.size() < 5) continue;
-    byMesh[fields[0]].push_back(
-        {std::stoi(fields[1]), std::stoi(fields[2]), std::stod(fields[3]), std::stod(fields[4])});
-  }
-  return byMesh;
-}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -49,17 +23,17 @@ class RealMesh : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(RealMesh, AtLeastAsAccurateAsFlipOut) {
   const std::string name = GetParam();
-  const auto reference = readReference();
-  if (reference.count(name) == 0) GTEST_SKIP() << "no shared reference data at " << sharedDir();
+  const auto reference = testing::readReferencePairs();
+  if (reference.count(name) == 0) GTEST_SKIP() << "no shared reference data at " << testing::sharedDataDir();
   std::vector<double> points;
   std::vector<std::int64_t> triangles;
-  ASSERT_TRUE(testing::readObj(sharedDir() + "/meshes/" + name, points, triangles));
+  ASSERT_TRUE(testing::readObj(testing::sharedDataDir() + "/meshes/" + name, points, triangles));
   TriangleMesh mesh;
   ASSERT_TRUE(TriangleMesh::build(points, triangles, mesh).ok());
   GeodesicSolver solver(mesh);
   std::vector<double> ours, flipout;
   int oursExact = 0, flipoutExact = 0;
-  for (const ReferencePair& pair : reference.at(name)) {
+  for (const testing::ReferencePair& pair : reference.at(name)) {
     const GeodesicResult r = solver.computePath(
         {SurfacePoint::atVertex(pair.source), SurfacePoint::atVertex(pair.target)});
     ASSERT_TRUE(r.status.ok()) << r.status.message;

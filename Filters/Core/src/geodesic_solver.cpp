@@ -4,15 +4,17 @@
 #include <sstream>
 
 #include "edge_path.h"
+#include "exact_geodesic.h"
 #include "geodesic/closest_point.h"
 #include "path_relaxer.h"
 
 namespace geodesic {
 
 struct GeodesicSolver::Workspace {
-  explicit Workspace(const TriangleMesh& mesh) : search(mesh), relaxer(mesh) {}
+  explicit Workspace(const TriangleMesh& mesh) : search(mesh), relaxer(mesh), exact(mesh) {}
   EdgePathSearch search;
   PathRelaxer relaxer;
+  ExactGeodesicSearch exact;
   std::unique_ptr<ClosestPointLocator> locator;  // built on the first projection
   std::vector<SurfacePoint> leg, otherLeg;
 };
@@ -23,7 +25,7 @@ GeodesicSolver::GeodesicSolver(const TriangleMesh& mesh)
 GeodesicSolver::~GeodesicSolver() = default;
 
 std::size_t GeodesicSolver::memoryBytes() const {
-  return work_->search.memoryBytes() + (work_->leg.capacity() + work_->otherLeg.capacity()) *
+  return work_->search.memoryBytes() + work_->exact.memoryBytes() + (work_->leg.capacity() + work_->otherLeg.capacity()) *
                                            sizeof(SurfacePoint);
 }
 
@@ -106,6 +108,51 @@ GeodesicResult GeodesicSolver::computePath(const std::vector<SurfacePoint>& wayp
   if (options.closedLoop) stops.push_back(stops.front());
   const int numLegs = static_cast<int>(stops.size()) - 1;
   bool converged = true;
+  bool certified = options.global && options.relax;
+  if (options.global && !options.relax) {
+    result.notGloballyShortestReason = "relaxation disabled: this is the edge path";
+  }
+  // The exact search of one leg, bounded by the relaxed leg; replaces the leg
+  // by a shorter path when there is one. False when cancelled.
+  auto globalLeg = [&](const SurfacePoint& from, const SurfacePoint& to, int legIndex,
+                       int numLegs, std::vector<SurfacePoint>& leg) {
+    ExactSearchOptions exactOptions;
+    exactOptions.windowLimit = options.globalWindowLimit;
+    if (options.progress) {
+      exactOptions.progress = [&](double within) {
+        return options.progress((legIndex + within) / numLegs);
+      };
+    }
+    const ExactSearchResult exact = work_->exact.shortestPath(
+        from, to, PathRelaxer::length(mesh_, leg), exactOptions);
+    result.globalWindows += exact.windows;
+    if (exact.cancelled) return false;
+    if (exact.improved) {
+      // The traced path is exact up to rounding in its crossings; the
+      // relaxation snaps crossings next to vertices and confirms it is
+      // locally shortest (it never lengthens a path).
+      leg = exact.path;
+      const RelaxationReport polish =
+          work_->relaxer.relax(leg, options.maxIterations, 0, options.fan, {});
+      result.iterations += polish.passes;
+      if (!polish.converged) {
+        converged = false;
+        result.notShortestReason =
+            "the iteration cap was reached; raise the maximum number of iterations";
+      }
+    }
+    const double length = PathRelaxer::length(mesh_, leg);
+    if (!exact.certified) {
+      certified = false;
+      result.notGloballyShortestReason = "leg " + std::to_string(legIndex) + ": " + exact.reason;
+    } else if (!(length <= exact.lowerBound * (1 + 1e-9))) {
+      certified = false;
+      result.notGloballyShortestReason =
+          "leg " + std::to_string(legIndex) +
+          ": the traced path is longer than the proven bound by more than rounding";
+    }
+    return true;
+  };
   for (int legIndex = 0; legIndex < numLegs; ++legIndex) {
     const SurfacePoint& from = stops[legIndex];
     const SurfacePoint& to = stops[legIndex + 1];
@@ -165,6 +212,9 @@ GeodesicResult GeodesicSolver::computePath(const std::vector<SurfacePoint>& wayp
                 : "the iteration cap was reached; raise the maximum number of iterations";
       }
     }
+    if (options.global && options.relax && !globalLeg(from, to, legIndex, numLegs, leg)) {
+      return fail(Status::error(StatusCode::NotConverged, "cancelled by the caller"));
+    }
     result.legStarts.push_back(static_cast<int>(result.points.size()));
     for (std::size_t i = (legIndex == 0 ? 0 : 1); i < leg.size(); ++i) {
       result.points.push_back({leg[i], positionOf(mesh_, leg[i])});
@@ -178,6 +228,8 @@ GeodesicResult GeodesicSolver::computePath(const std::vector<SurfacePoint>& wayp
     result.length += distance(result.points[i - 1].position, result.points[i].position);
   }
   result.locallyShortest = options.relax && converged;
+  result.globallyShortest = certified;
+  if (!options.global) result.notGloballyShortestReason = "global mode off: the path is a local geodesic";
   if (!options.relax) result.notShortestReason = "relaxation disabled: this is the edge path";
   return result;
 }

@@ -14,8 +14,14 @@
 //    shortest path in the unfolded strip (sleeve_straightener.h).
 // Passes repeat until no vertex moves (then every interior vertex has an
 // angle >= pi on both sides: the path is locally shortest) or a cap is hit.
+//
+// Global mode (GeodesicOptions::global): the relaxed path's length then
+// bounds an exact window propagation (exact_geodesic.h) that either proves no
+// shorter path exists or finds the shortest one, which the relaxation then
+// polishes; the result says whether each leg is certified globally shortest.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -57,6 +63,13 @@ struct GeodesicOptions {
   // fan vertices the path passes; the run straightening that follows places
   // the points exactly. So a few coordinate sweeps suffice here.
   FanOptions fan = relaxationFanOptions();
+  // Make each leg the globally shortest path (exact window propagation pruned
+  // by the local geodesic's length) and certify it; false: the local
+  // geodesic only (faster). Needs relax.
+  bool global = false;
+  // Windows the exact search may create per leg (0: automatic, about 64 per
+  // face up to 40 million); a leg that needs more is not certified.
+  std::int64_t globalWindowLimit = 0;
   // Called with a fraction in [0, 1] during long work; return false to cancel.
   std::function<bool(double)> progress;
 };
@@ -77,6 +90,11 @@ struct GeodesicResult {
   // (no fan on either side shortens the path). Waypoints are not tested.
   bool locallyShortest = false;
   std::string notShortestReason;  // why locallyShortest is false, if it is
+  // Global mode: true when the search proved, for every leg, that no surface
+  // path between its ends is shorter (to 1e-9 relative: rounding).
+  bool globallyShortest = false;
+  std::string notGloballyShortestReason;  // why globallyShortest is false
+  std::int64_t globalWindows = 0;         // windows the exact search created
 };
 
 class GeodesicSolver {

@@ -1,0 +1,153 @@
+// The globally shortest path between two surface points, with a certificate:
+// exact window propagation, pruned like A* by the length of a known path.
+//
+// Citations: J. Mitchell, D. Mount, C. Papadimitriou, "The discrete geodesic
+// problem", SIAM J. Comput. 16(4), 1987 (windows: intervals of an edge reached
+// by straight rays from one unfolded source, plus pseudo-sources at saddle
+// and boundary vertices); V. Surazhsky, T. Surazhsky, D. Kirsanov,
+// S. Gortler, H. Hoppe, "Fast exact and approximate geodesics on meshes",
+// SIGGRAPH 2005 (the window parametrization: interval [b0, b1], source image
+// (sx, sy) in the edge's frame, distance sigma at the source); S.-Q. Xin,
+// G.-J. Wang, "Improving Chen and Han's algorithm on the discrete geodesic
+// problem", ACM TOG 28(4), 2009 (ICH: no window-window intersection, windows
+// are filtered against the best known distances of vertices instead).
+//
+// Why this method: ICH-style filtering needs no window intersection or
+// interval bookkeeping per edge, so it is short and its pruning rule has a
+// one-line proof (below); the exact distance function is the same as MMP's.
+// For one source and one target it is pruned like A*: every window carries a
+// lower bound on any path through it to the target (its smallest distance
+// plus the straight-line distance from its interval to the target), and
+// windows whose bound reaches the length U of a known path (the local
+// geodesic the relaxation already found) are dropped. The search stops when
+// no window or pseudo-source left can beat the best path found; that lower
+// bound is the certificate.
+//
+// Filtering (trimming) rule. Let d(X) be the length of a path found to vertex
+// X (an upper bound on its distance). On an edge X..Y, the part of a window
+// where d(X) + |X p| < sigma + |I p| is strictly beaten by the path through X:
+// no shortest path crosses there through this window, so that part is cut
+// off. Since sigma + |I p| - |X p| never increases as p moves away from X, the
+// beaten part is an interval at X's end; likewise at Y's end. The order in
+// which windows are processed does not matter for correctness (pseudo-sources
+// whose distance improves are processed again), only for speed.
+//
+// Every vertex and target distance recorded is the length of a real surface
+// path (a straight ray of a window, or the ray to the nearer end of a window
+// and then straight within one face), so the result is never shorter than
+// the true distance, and the trace-back reproduces it.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "geodesic/surface_point.h"
+#include "geodesic/triangle_mesh.h"
+
+namespace geodesic {
+
+struct ExactSearchOptions {
+  // Stop after this many windows (0: 64 per face plus a million); the result
+  // is then the best path found, not certified.
+  std::int64_t windowLimit = 0;
+  // Called now and then with the fraction of the way from the first lower
+  // bound to the final one; return false to cancel.
+  std::function<bool(double)> progress;
+};
+
+struct ExactSearchResult {
+  bool certified = false;    // no surface path is shorter (within rounding)
+  bool cancelled = false;
+  bool improved = false;     // `path` is shorter than the given upper bound
+  double length = 0;         // best length found (the bound if not improved)
+  double lowerBound = 0;     // proven: no path is shorter than this
+  std::vector<SurfacePoint> path;  // when improved: source .. target
+  std::string reason;        // why not certified
+  std::int64_t windows = 0;  // windows created
+};
+
+class ExactGeodesicSearch {
+ public:
+  explicit ExactGeodesicSearch(const TriangleMesh& mesh);
+
+  // Searches for a path from `source` to `target` shorter than `upperBound`
+  // (the length of a known path between them; infinity if none).
+  ExactSearchResult shortestPath(const SurfacePoint& source, const SurfacePoint& target,
+                                 double upperBound, const ExactSearchOptions& options = {});
+
+  // Heap memory held now (the largest query so far: buffers are reused).
+  std::size_t memoryBytes() const;
+
+ private:
+  // A window on edge `edge` that propagates into face `face`. Frame: the
+  // edge's first vertex at x = 0, its second at x = L, `face` at y > 0; the
+  // rays come from the source image (sx, sy), sy < 0, at distance sigma.
+  struct Window {
+    double b0, b1;
+    double sx, sy;
+    double sigma;
+    int edge, face;  // face: TriangleMesh::kNone when nothing lies across
+    // >= 0: the window it was propagated from; -1: emitted by the source
+    // point; <= -2: emitted by pseudo-source vertex -2 - parent.
+    int parent;
+  };
+  // Where a recorded distance comes from: through window `window` at
+  // abscissa x of its edge, then straight; or (window < 0) straight from the
+  // emitter encoded as in Window::parent.
+  struct Origin {
+    int window = -1;
+    double x = 0;
+    int emitter = -1;
+  };
+
+  void classifyVertices();
+  void reset(const SurfacePoint& source, const SurfacePoint& target, double upperBound);
+  // Emits full-edge windows from point p (at distance sigma) of face f.
+  void emit(int f, const Vec3& p, const SurfacePoint& where, double sigma, int emitter);
+  void propagate(int w);
+  // Builds, filters and records a window on edge `edge` of face `from`.
+  void addWindow(int edge, int from, double b0, double b1, double sx, double sy, double sigma,
+                 int parent);
+  bool trim(Window& w) const;
+  void offerVertex(int v, double d, const Origin& origin);
+  void offerTarget(double d, const Origin& origin);
+  double lowerBoundTo(const Window& w) const;
+  void push(double key, int id);
+  std::vector<SurfacePoint> trace() const;
+  // Appends the path from window w's edge at abscissa x back to its emitter.
+  void traceWindow(int w, double x, std::vector<SurfacePoint>& out) const;
+  void traceEmitter(int emitter, std::vector<SurfacePoint>& out) const;
+  SurfacePoint edgePoint(int edge, double x) const;
+
+  const TriangleMesh& mesh_;
+  std::vector<std::uint8_t> pseudoSource_;  // saddle, boundary, cut or several fans
+  bool classified_ = false;
+
+  // Per query.
+  SurfacePoint source_, target_;
+  Vec3 targetPosition_;
+  int targetVertex_ = TriangleMesh::kNone;
+  int targetEdge_ = TriangleMesh::kNone;
+  double targetX_ = 0;                   // along targetEdge_, in length units
+  std::vector<int> targetFaces_;         // faces whose closure holds the target
+  double best_ = 0;                      // best path length to the target
+  double pruneBound_ = 0;                // best_ less the certification margin
+  Origin bestOrigin_;
+  bool bestFound_ = false;               // best_ is a path of this search
+  std::vector<Window> windows_;
+  std::vector<double> vertexDistance_;
+  std::vector<double> emittedDistance_;  // distance a pseudo-source last emitted with
+  std::vector<Origin> vertexOrigin_;
+  std::vector<int> touched_;             // vertices to reset before the next query
+  struct Event {
+    double key;
+    int id;  // >= 0 window, < 0 vertex -1 - id
+    bool operator<(const Event& o) const { return key > o.key; }
+  };
+  std::vector<Event> heap_;
+  std::size_t peakBytes_ = 0;
+};
+
+}  // namespace geodesic
