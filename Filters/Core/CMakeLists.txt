@@ -3,6 +3,7 @@ add_library(geodesic_core STATIC
   src/closest_point.cpp
   src/edge_path.cpp
   src/exact_geodesic.cpp
+  src/window_overlap.cpp
   src/fan_minimizer.cpp
   src/fan_search.cpp
   src/geodesic_solver.cpp

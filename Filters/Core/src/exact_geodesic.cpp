@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstdio>
+#include <cstdlib>
 
 #include "edge_faces.h"
+#include "window_overlap.h"
 
 namespace geodesic {
 namespace {
@@ -35,14 +38,6 @@ Vec2 placeAbove(double d0, double d1, double L) {
 
 double length2(double x, double y) { return std::sqrt(x * x + y * y); }
 
-double pointSegmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 ab = b - a;
-  const double l2 = norm2(ab);
-  double t = l2 > 0 ? dot(p - a, ab) / l2 : 0;
-  t = std::min(1.0, std::max(0.0, t));
-  return distance(p, a + ab * t);
-}
-
 // Where the line from the source image (sx, sy) through (x, 0) crosses the
 // segment q0 -> q1, as a fraction of the segment.
 double rayCrossing(double sx, double sy, double x, const Vec2& q0, const Vec2& q1) {
@@ -61,7 +56,8 @@ ExactGeodesicSearch::ExactGeodesicSearch(const TriangleMesh& mesh) : mesh_(mesh)
 std::size_t ExactGeodesicSearch::memoryBytes() const {
   return peakBytes_ + pseudoSource_.capacity() +
          (vertexDistance_.capacity() + emittedDistance_.capacity()) * sizeof(double) +
-         vertexOrigin_.capacity() * sizeof(Origin) + touched_.capacity() * sizeof(int);
+         vertexOrigin_.capacity() * sizeof(Origin) + touched_.capacity() * sizeof(int) +
+         edgeHead_.capacity() * sizeof(int) + edgeStamp_.capacity() * sizeof(std::uint32_t);
 }
 
 void ExactGeodesicSearch::classifyVertices() {
@@ -118,6 +114,15 @@ void ExactGeodesicSearch::reset(const SurfacePoint& source, const SurfacePoint& 
     emittedDistance_[v] = kInf;
   }
   touched_.clear();
+  if (static_cast<int>(edgeHead_.size()) != mesh_.numEdges()) {
+    edgeHead_.assign(mesh_.numEdges(), -1);
+    edgeStamp_.assign(mesh_.numEdges(), 0);
+    generation_ = 0;
+  }
+  if (++generation_ == 0) {  // wrapped: clear the stamps
+    std::fill(edgeStamp_.begin(), edgeStamp_.end(), 0);
+    generation_ = 1;
+  }
   windows_.clear();
   heap_.clear();
   source_ = source;
@@ -206,15 +211,22 @@ void ExactGeodesicSearch::emit(int f, const Vec3& p, const SurfacePoint& where, 
 }
 
 double ExactGeodesicSearch::lowerBoundTo(const Window& w) const {
-  const double nearest = w.sx < w.b0 ? length2(w.b0 - w.sx, w.sy)
-                         : w.sx > w.b1 ? length2(w.sx - w.b1, w.sy)
-                                       : -w.sy;
+  // Any path through the window reaches some p of its interval along a ray,
+  // then goes on to the target T, which is at least |p T| away. Rotating T
+  // about the edge's line into the window's plane, on the far side from the
+  // source image, keeps |p T| for every p of the line; so the least of
+  // |I p| + |p T| is the straight line from I to the rotated T, or its
+  // nearer end of the interval.
   const auto& ev = mesh_.edgeVertices(w.edge);
   const Vec3& p0 = mesh_.position(ev[0]);
-  const Vec3 dir = mesh_.position(ev[1]) - p0;
-  const double L = norm(dir);
-  const Vec3 a = p0 + dir * (w.b0 / L), b = p0 + dir * (w.b1 / L);
-  return w.sigma + nearest + pointSegmentDistance(targetPosition_, a, b);
+  const Vec3 axis = mesh_.position(ev[1]) - p0;
+  const Vec3 toTarget = targetPosition_ - p0;
+  const double L = norm(axis);
+  const double tx = dot(toTarget, axis) / L;
+  const double ty = std::sqrt(std::max(0.0, norm2(toTarget) - tx * tx));
+  const double xc = w.sx + (tx - w.sx) * (-w.sy) / (ty - w.sy);
+  const double x = std::min(w.b1, std::max(w.b0, xc));
+  return w.sigma + length2(x - w.sx, w.sy) + length2(tx - x, ty);
 }
 
 bool ExactGeodesicSearch::trim(Window& w) const {
@@ -260,7 +272,7 @@ void ExactGeodesicSearch::addWindow(int edge, int from, double b0, double b1, do
     if (mesh_.faceEdge(from, k) == edge) face = mesh_.faceAcross(from, k);
   }
   const int id = static_cast<int>(windows_.size());
-  windows_.push_back({b0, b1, sx, sy, sigma, edge, face, parent});
+  windows_.push_back({b0, b1, sx, sy, sigma, edge, face, parent, -1});
   const Window& w = windows_.back();
   const auto& ev = mesh_.edgeVertices(edge);
   const double L = distance(mesh_.position(ev[0]), mesh_.position(ev[1]));
@@ -274,15 +286,39 @@ void ExactGeodesicSearch::addWindow(int edge, int from, double b0, double b1, do
   if (face == TriangleMesh::kNone) return;
   Window trimmed = w;
   if (!trim(trimmed)) return;
-  windows_[id].b0 = trimmed.b0;
-  windows_[id].b1 = trimmed.b1;
   const double key = lowerBoundTo(trimmed);
-  if (key < pruneBound_) push(key, id);
+  if (!(key < pruneBound_)) return;
+  // Against the windows already on this edge (unlinking the dead ones).
+  if (edgeStamp_[edge] != generation_) {
+    edgeStamp_[edge] = generation_;
+    edgeHead_[edge] = -1;
+  }
+  const EdgeDistance mine{sx, sy, sigma};
+  int* link = &edgeHead_[edge];
+  while (*link != -1) {
+    Window& other = windows_[*link];
+    if (other.b0 <= other.b1) {
+      resolveOverlap(mine, trimmed.b0, trimmed.b1, {other.sx, other.sy, other.sigma}, other.b0,
+                     other.b1);
+      if (trimmed.b0 > trimmed.b1) return;
+    }
+    if (other.b0 > other.b1) {
+      *link = other.next;
+    } else {
+      link = &other.next;
+    }
+  }
+  Window& kept = windows_[id];
+  kept.b0 = trimmed.b0;
+  kept.b1 = trimmed.b1;
+  kept.next = edgeHead_[edge];
+  edgeHead_[edge] = id;
+  push(lowerBoundTo(kept), id);
 }
 
 void ExactGeodesicSearch::propagate(int id) {
   Window w = windows_[id];
-  if (!trim(w)) return;
+  if (!(w.b0 <= w.b1) || !trim(w)) return;
   windows_[id].b0 = w.b0;
   windows_[id].b1 = w.b1;
   if (!(lowerBoundTo(w) < pruneBound_)) return;
@@ -501,6 +537,7 @@ ExactSearchResult ExactGeodesicSearch::shortestPath(const SurfacePoint& source,
   peakBytes_ = std::max(peakBytes_, windows_.capacity() * sizeof(Window) +
                                         heap_.capacity() * sizeof(Event));
   result.windows = static_cast<std::int64_t>(windows_.size());
+  if (getenv("EXACT_STATS")) fprintf(stderr, "windows %zu pops %lld touched %zu of %d\n", windows_.size(), (long long)pops, touched_.size(), mesh_.numVertices());
   result.length = best_;
   if (result.cancelled) {
     result.reason = "cancelled by the caller";

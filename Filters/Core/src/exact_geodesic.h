@@ -23,6 +23,9 @@
 // no window or pseudo-source left can beat the best path found; that lower
 // bound is the certificate.
 //
+// Windows on the same edge are also trimmed against each other where one's
+// distance is smaller (window_overlap.h), as in MMP.
+//
 // Filtering (trimming) rule. Let d(X) be the length of a path found to vertex
 // X (an upper bound on its distance). On an edge X..Y, the part of a window
 // where d(X) + |X p| < sigma + |I p| is strictly beaten by the path through X:
@@ -92,6 +95,7 @@ class ExactGeodesicSearch {
     // >= 0: the window it was propagated from; -1: emitted by the source
     // point; <= -2: emitted by pseudo-source vertex -2 - parent.
     int parent;
+    int next;  // the next window on the same edge, or -1
   };
   // Where a recorded distance comes from: through window `window` at
   // abscissa x of its edge, then straight; or (window < 0) straight from the
@@ -137,6 +141,11 @@ class ExactGeodesicSearch {
   Origin bestOrigin_;
   bool bestFound_ = false;               // best_ is a path of this search
   std::vector<Window> windows_;
+  // Per edge, the first of its windows that propagate (a list through
+  // Window::next), valid where edgeStamp_ equals generation_.
+  std::vector<int> edgeHead_;
+  std::vector<std::uint32_t> edgeStamp_;
+  std::uint32_t generation_ = 0;
   std::vector<double> vertexDistance_;
   std::vector<double> emittedDistance_;  // distance a pseudo-source last emitted with
   std::vector<Origin> vertexOrigin_;
