@@ -4,7 +4,11 @@
 //
 //   bench_geodesic --mesh FILE.obj [--pairs PAIRS.csv [--mesh-name NAME]]
 //                  [--random N] [--seed S] [--vertex-limit M] [--write-pairs OUT.csv]
-//                  [--json OUT.json] [--start edges|faces|best] [--quiet]
+//                  [--json OUT.json] [--start edges|faces|best] [--global] [--quiet]
+//
+// --global measures the certified global mode (GeodesicOptions::global): the
+// status column then says whether each path was certified, and the summary
+// gives the exact search's windows and peak memory.
 //
 // PAIRS.csv has a header with `source` and `target` columns (0-based vertex
 // ids of the file); when it also has a `mesh` column, only the rows naming
@@ -42,6 +46,7 @@ struct Args {
   unsigned seed = 7;
   long long vertexLimit = -1;
   bool quiet = false;
+  bool global = false;
 };
 
 bool parseArgs(int argc, char** argv, Args& a) {
@@ -76,6 +81,8 @@ bool parseArgs(int argc, char** argv, Args& a) {
       a.vertexLimit = std::stoll(v);
     } else if (k == "--quiet") {
       a.quiet = true;
+    } else if (k == "--global") {
+      a.global = true;
     } else {
       std::fprintf(stderr, "bench_geodesic: unknown argument '%s'\n", k.c_str());
       return false;
@@ -135,7 +142,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "usage: %s --mesh FILE.obj [--pairs PAIRS.csv [--mesh-name NAME]] [--random N]"
                  " [--seed S] [--vertex-limit M] [--write-pairs OUT.csv] [--json OUT.json]"
-                 " [--start edges|faces|best] [--quiet]\n",
+                 " [--start edges|faces|best] [--global] [--quiet]\n",
                  argv[0]);
     return 2;
   }
@@ -188,11 +195,13 @@ int main(int argc, char** argv) {
   options.start = args.start == "edges"   ? geodesic::StartPath::Edges
                   : args.start == "faces" ? geodesic::StartPath::AcrossFaces
                                           : geodesic::StartPath::BestOfBoth;
+  options.global = args.global;
   t0 = Clock::now();
   geodesic::GeodesicSolver solver(mesh);
   const double solverSeconds = secondsSince(t0);
   std::vector<geodesic::bench::PathRecord> records;
   double firstPathMs = -1;
+  long long windows = 0;
   if (!pairs.empty()) {
     // Warm-up, untimed in the table but reported: the solver's scratch memory
     // is touched and lazily built search data (links across faces) is made.
@@ -219,12 +228,18 @@ int main(int argc, char** argv) {
     rec.length = r.length;
     rec.initialLength = r.initialLength;
     rec.error = r.status.message;
+    rec.certified = r.globallyShortest;
+    windows += r.globalWindows;
     records.push_back(rec);
     if (!args.quiet) {
+      const char* status = !r.status.ok()          ? r.status.message.c_str()
+                           : args.global && r.globallyShortest ? "ok(certified)"
+                           : args.global                        ? "ok(not certified)"
+                           : r.locallyShortest                  ? "ok"
+                                                                : "ok(not locally shortest)";
       std::printf("%5zu %9d %9d %10.3f %20.15g %20.15g %5d %s\n", i, rec.pair.source,
                   rec.pair.target, rec.milliseconds, rec.length, rec.initialLength, r.iterations,
-                  r.status.ok() ? (r.locallyShortest ? "ok" : "ok(not locally shortest)")
-                                : r.status.message.c_str());
+                  status);
     }
   }
   std::vector<double> times;
@@ -234,6 +249,12 @@ int main(int argc, char** argv) {
   std::printf("paths %zu: median %.3f ms, p90 %.3f ms; peak RSS %.1f MB\n", records.size(),
               geodesic::bench::percentile(times, 50), geodesic::bench::percentile(times, 90),
               peak / 1e6);
+  if (args.global) {
+    int certified = 0;
+    for (const auto& rec : records) certified += rec.certified;
+    std::printf("global: %d of %zu certified, %.0f windows per path\n", certified, records.size(),
+                records.empty() ? 0.0 : double(windows) / records.size());
+  }
   if (solverMemory >= 0) {
     std::printf("solver memory %.1f MB (%.1f bytes/triangle); topology + solver %.1f bytes/triangle\n",
                 solverMemory / 1e6, double(solverMemory) / std::max(1, mesh.numFaces()),
@@ -242,7 +263,7 @@ int main(int argc, char** argv) {
 
   if (!args.json.empty()) {
     geodesic::bench::RunInfo info;
-    info.method = "ours";
+    info.method = args.global ? "ours-global" : "ours";
     info.mesh = meshName;
     info.vertices = mesh.numVertices();
     info.triangles = mesh.numFaces();

@@ -132,7 +132,9 @@ bool writeJson(const std::string& path, const RunInfo& info,
         << ", \"target\": " << r.pair.target << ", \"time_ms\": " << jsonNumber(r.milliseconds)
         << ", \"length\": " << (r.ok ? jsonNumber(r.length) : "null")
         << ", \"initial_length\": " << jsonNumber(r.initialLength)
-        << ", \"ok\": " << (r.ok ? "true" : "false") << ", \"error\": " << jsonString(r.error)
+        << ", \"ok\": " << (r.ok ? "true" : "false")
+        << ", \"certified\": " << (r.certified ? "true" : "false")
+        << ", \"error\": " << jsonString(r.error)
         << "}";
   }
   out << "]}\n";

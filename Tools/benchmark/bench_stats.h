@@ -18,6 +18,7 @@ struct PathRecord {
   double length = 0;
   double initialLength = 0;
   bool ok = false;
+  bool certified = false;  // global mode: certified globally shortest
   std::string error;
 };
 

@@ -72,17 +72,14 @@ void ExactGeodesicSearch::classifyVertices() {
       const Vec3 b = mesh_.position(fv[(k + 2) % 3]) - p;
       angle[fv[k]] += std::atan2(norm(cross(a, b)), dot(a, b));
       if (mesh_.isCutEdge(mesh_.faceEdge(f, k))) {
-        pseudoSource_[fv[k]] = 1;
-        pseudoSource_[fv[(k + 1) % 3]] = 1;
+        pseudoSource_[fv[k]] = kOtherPseudoSource;
+        pseudoSource_[fv[(k + 1) % 3]] = kOtherPseudoSource;
       }
     }
   }
   for (int v = 0; v < n; ++v) {
     if (pseudoSource_[v] || mesh_.vertexFace(v) == TriangleMesh::kNone) continue;
-    if (angle[v] > kTwoPi + kSaddleExcess) {
-      pseudoSource_[v] = 1;
-      continue;
-    }
+    const bool saddle = angle[v] > kTwoPi + kSaddleExcess;
     // No cut edge at v: walk its fan; fewer faces than incident means several
     // fans meet at v (a path can pass from one to another through v).
     const int start = mesh_.vertexFace(v);
@@ -95,7 +92,16 @@ void ExactGeodesicSearch::classifyVertices() {
       entered = mesh_.faceEdge(f, k);
       f = mesh_.faceAcross(f, k);
     } while (f != TriangleMesh::kNone && f != start && count <= incident);
-    if (count != incident) pseudoSource_[v] = 1;
+    if (count != incident) {
+      pseudoSource_[v] = kOtherPseudoSource;
+    } else if (saddle) {
+      pseudoSource_[v] = kSaddle;
+    }
+  }
+  edgeLength_.resize(mesh_.numEdges());
+  for (int e = 0; e < mesh_.numEdges(); ++e) {
+    const auto& ev = mesh_.edgeVertices(e);
+    edgeLength_[e] = distance(mesh_.position(ev[0]), mesh_.position(ev[1]));
   }
   classified_ = true;
 }
@@ -163,16 +169,17 @@ void ExactGeodesicSearch::push(double key, int id) {
   std::push_heap(heap_.begin(), heap_.end());
 }
 
-void ExactGeodesicSearch::offerTarget(double d, const Origin& origin) {
-  if (!(d < best_)) return;
+bool ExactGeodesicSearch::offerTarget(double d, const Origin& origin) {
+  if (!(d < best_)) return false;
   best_ = d;
   pruneBound_ = best_ * (1 - kCertifyMargin);
   bestOrigin_ = origin;
   bestFound_ = true;
+  return true;
 }
 
-void ExactGeodesicSearch::offerVertex(int v, double d, const Origin& origin) {
-  if (!(d < vertexDistance_[v])) return;
+bool ExactGeodesicSearch::offerVertex(int v, double d, const Origin& origin) {
+  if (!(d < vertexDistance_[v])) return false;
   if (vertexDistance_[v] == kInf) touched_.push_back(v);
   vertexDistance_[v] = d;
   vertexOrigin_[v] = origin;
@@ -181,6 +188,7 @@ void ExactGeodesicSearch::offerVertex(int v, double d, const Origin& origin) {
     const double key = d + distance(mesh_.position(v), targetPosition_);
     if (key < pruneBound_) push(key, -1 - v);
   }
+  return true;
 }
 
 void ExactGeodesicSearch::emit(int f, const Vec3& p, const SurfacePoint& where, double sigma,
@@ -210,6 +218,55 @@ void ExactGeodesicSearch::emit(int f, const Vec3& p, const SurfacePoint& where, 
   }
 }
 
+bool ExactGeodesicSearch::emitShadow(int v, double d) {
+  const Origin& origin = vertexOrigin_[v];
+  if (pseudoSource_[v] != kSaddle || !origin.straight || origin.window < 0) return false;
+  const Window& w = windows_[origin.window];
+  if (w.face == TriangleMesh::kNone || mesh_.cornerOf(w.face, v) < 0) return false;
+  const auto& ev = mesh_.edgeVertices(w.edge);
+  const Vec3& pv = mesh_.position(v);
+  auto cornerAngle = [&](const Vec3& a, const Vec3& b) {
+    const Vec3 u = a - pv, t = b - pv;
+    return std::atan2(norm(cross(u, t)), dot(u, t));
+  };
+  // Angles round v from the arrival direction (back along the ray, towards
+  // its crossing of w's edge), turning first through the spoke to ev[0].
+  const Vec3& p0 = mesh_.position(ev[0]);
+  const Vec3 crossing = p0 + (mesh_.position(ev[1]) - p0) * (origin.x / distance(p0, mesh_.position(ev[1])));
+  double total = 0;
+  for (int i = mesh_.incidentBegin(v); i < mesh_.incidentEnd(v); ++i) {
+    const int f = mesh_.incidentFace(i);
+    const int c = mesh_.cornerOf(f, v);
+    const auto& fv = mesh_.faceVertices(f);
+    total += cornerAngle(mesh_.position(fv[(c + 1) % 3]), mesh_.position(fv[(c + 2) % 3]));
+  }
+  const double slack = 1e-9;
+  const double shadowBegin = M_PI - slack, shadowEnd = total - M_PI + slack;
+  double theta = cornerAngle(crossing, p0);
+  int f = w.face, spokeTo = ev[0];
+  const int incident = mesh_.incidentEnd(v) - mesh_.incidentBegin(v);
+  for (int step = 0; step < incident && theta < shadowEnd; ++step) {
+    // Cross the spoke from v to spokeTo into the next face of the fan.
+    int next = TriangleMesh::kNone;
+    for (int k = 0; k < 3; ++k) {
+      const auto& e = mesh_.edgeVertices(mesh_.faceEdge(f, k));
+      if ((e[0] == v && e[1] == spokeTo) || (e[1] == v && e[0] == spokeTo)) {
+        next = mesh_.faceAcross(f, k);
+      }
+    }
+    if (next == TriangleMesh::kNone || next == w.face) return step > 0;
+    const auto& nv = mesh_.faceVertices(next);
+    const int c = mesh_.cornerOf(next, v);
+    const int far = nv[(c + 1) % 3] == spokeTo ? nv[(c + 2) % 3] : nv[(c + 1) % 3];
+    const double span = cornerAngle(mesh_.position(spokeTo), mesh_.position(far));
+    if (theta + span > shadowBegin) emit(next, pv, SurfacePoint::atVertex(v), d, -2 - v);
+    theta += span;
+    f = next;
+    spokeTo = far;
+  }
+  return true;
+}
+
 double ExactGeodesicSearch::lowerBoundTo(const Window& w) const {
   // Any path through the window reaches some p of its interval along a ray,
   // then goes on to the target T, which is at least |p T| away. Rotating T
@@ -231,7 +288,7 @@ double ExactGeodesicSearch::lowerBoundTo(const Window& w) const {
 
 bool ExactGeodesicSearch::trim(Window& w) const {
   const auto& ev = mesh_.edgeVertices(w.edge);
-  const double L = distance(mesh_.position(ev[0]), mesh_.position(ev[1]));
+  const double L = edgeLength_[w.edge];
   auto through = [&](double x) { return w.sigma + length2(x - w.sx, w.sy); };
   // At the first vertex: beaten(x) = through(x) - x - d0 never increases.
   const double d0 = vertexDistance_[ev[0]];
@@ -273,21 +330,23 @@ void ExactGeodesicSearch::addWindow(int edge, int from, double b0, double b1, do
   }
   const int id = static_cast<int>(windows_.size());
   windows_.push_back({b0, b1, sx, sy, sigma, edge, face, parent, -1});
-  const Window& w = windows_.back();
   const auto& ev = mesh_.edgeVertices(edge);
-  const double L = distance(mesh_.position(ev[0]), mesh_.position(ev[1]));
+  const double L = edgeLength_[edge];
   // Real paths: the ray to an end of the window, then along the edge.
-  offerVertex(ev[0], sigma + length2(b0 - sx, sy) + b0, {id, b0, -1});
-  offerVertex(ev[1], sigma + length2(b1 - sx, sy) + (L - b1), {id, b1, -1});
+  bool referenced = offerVertex(ev[0], sigma + length2(b0 - sx, sy) + b0, {id, b0, -1});
+  referenced |= offerVertex(ev[1], sigma + length2(b1 - sx, sy) + (L - b1), {id, b1, -1});
   if (edge == targetEdge_) {
     const double x = std::min(b1, std::max(b0, targetX_));
-    offerTarget(sigma + length2(x - sx, sy) + std::fabs(targetX_ - x), {id, x, -1});
+    referenced |= offerTarget(sigma + length2(x - sx, sy) + std::fabs(targetX_ - x), {id, x, -1});
   }
-  if (face == TriangleMesh::kNone) return;
-  Window trimmed = w;
-  if (!trim(trimmed)) return;
+  // A window that is neither kept nor the origin of a distance is forgotten.
+  auto drop = [&] {
+    if (!referenced) windows_.pop_back();
+  };
+  Window trimmed = windows_.back();
+  if (face == TriangleMesh::kNone || !trim(trimmed)) return drop();
   const double key = lowerBoundTo(trimmed);
-  if (!(key < pruneBound_)) return;
+  if (!(key < pruneBound_)) return drop();
   // Against the windows already on this edge (unlinking the dead ones).
   if (edgeStamp_[edge] != generation_) {
     edgeStamp_[edge] = generation_;
@@ -300,7 +359,7 @@ void ExactGeodesicSearch::addWindow(int edge, int from, double b0, double b1, do
     if (other.b0 <= other.b1) {
       resolveOverlap(mine, trimmed.b0, trimmed.b1, {other.sx, other.sy, other.sigma}, other.b0,
                      other.b1);
-      if (trimmed.b0 > trimmed.b1) return;
+      if (trimmed.b0 > trimmed.b1) return drop();
     }
     if (other.b0 > other.b1) {
       *link = other.next;
@@ -313,15 +372,17 @@ void ExactGeodesicSearch::addWindow(int edge, int from, double b0, double b1, do
   kept.b1 = trimmed.b1;
   kept.next = edgeHead_[edge];
   edgeHead_[edge] = id;
-  push(lowerBoundTo(kept), id);
+  push(key, id);
 }
 
 void ExactGeodesicSearch::propagate(int id) {
   Window w = windows_[id];
   if (!(w.b0 <= w.b1) || !trim(w)) return;
-  windows_[id].b0 = w.b0;
-  windows_[id].b1 = w.b1;
-  if (!(lowerBoundTo(w) < pruneBound_)) return;
+  if (w.b0 != windows_[id].b0 || w.b1 != windows_[id].b1) {
+    windows_[id].b0 = w.b0;
+    windows_[id].b1 = w.b1;
+    if (!(lowerBoundTo(w) < pruneBound_)) return;
+  }
   const int f = w.face;
   const auto& ev = mesh_.edgeVertices(w.edge);
   const auto& fv = mesh_.faceVertices(f);
@@ -343,6 +404,7 @@ void ExactGeodesicSearch::propagate(int id) {
     const double d = w.sigma + length2(x - w.sx, w.sy) + length2(q.x - x, q.y);
     Origin o = origin;
     o.x = x;
+    o.straight = xq > w.b0 && xq < w.b1;
     if (isVertex) {
       offerVertex(apex, d, o);
     } else {
@@ -390,9 +452,8 @@ void ExactGeodesicSearch::propagate(int id) {
 }
 
 SurfacePoint ExactGeodesicSearch::edgePoint(int edge, double x) const {
+  const double t = x / edgeLength_[edge];
   const auto& ev = mesh_.edgeVertices(edge);
-  const double L = distance(mesh_.position(ev[0]), mesh_.position(ev[1]));
-  const double t = x / L;
   if (!(t > 0)) return SurfacePoint::atVertex(ev[0]);
   if (!(t < 1)) return SurfacePoint::atVertex(ev[1]);
   return SurfacePoint::onEdge(edge, t);
@@ -530,6 +591,7 @@ ExactSearchResult ExactGeodesicSearch::shortestPath(const SurfacePoint& source,
     const double d = vertexDistance_[v];
     if (!(d < emittedDistance_[v])) continue;  // emitted already at this distance
     emittedDistance_[v] = d;
+    if (emitShadow(v, d)) continue;
     for (int i = mesh_.incidentBegin(v); i < mesh_.incidentEnd(v); ++i) {
       emit(mesh_.incidentFace(i), mesh_.position(v), SurfacePoint::atVertex(v), d, -2 - v);
     }
@@ -537,7 +599,17 @@ ExactSearchResult ExactGeodesicSearch::shortestPath(const SurfacePoint& source,
   peakBytes_ = std::max(peakBytes_, windows_.capacity() * sizeof(Window) +
                                         heap_.capacity() * sizeof(Event));
   result.windows = static_cast<std::int64_t>(windows_.size());
-  if (getenv("EXACT_STATS")) fprintf(stderr, "windows %zu pops %lld touched %zu of %d\n", windows_.size(), (long long)pops, touched_.size(), mesh_.numVertices());
+  if (getenv("EXACT_STATS")) {
+    std::vector<char> fromPseudo(windows_.size());
+    long long np = 0, emissions = 0;
+    for (std::size_t i = 0; i < windows_.size(); ++i) {
+      const int par = windows_[i].parent;
+      fromPseudo[i] = par <= -2 ? 1 : par == -1 ? 0 : fromPseudo[par];
+      np += fromPseudo[i];
+      emissions += par <= -2;
+    }
+    fprintf(stderr, "windows %zu pops %lld touched %zu of %d fromPseudo %lld emitted %lld\n", windows_.size(), (long long)pops, touched_.size(), mesh_.numVertices(), np, emissions);
+  }
   result.length = best_;
   if (result.cancelled) {
     result.reason = "cancelled by the caller";

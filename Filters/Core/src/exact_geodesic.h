@@ -104,9 +104,18 @@ class ExactGeodesicSearch {
     int window = -1;
     double x = 0;
     int emitter = -1;
+    // The window's rays pass on both sides of the point (it lies strictly
+    // inside the window's cone): a pseudo-source reached so only needs to
+    // emit into its shadow.
+    bool straight = false;
   };
 
   void classifyVertices();
+  // Emits from pseudo-source v into the faces of its shadow only: the
+  // directions more than pi (either way round) from the arrival direction,
+  // which no ray passing beside v reaches (Mitchell-Mount-Papadimitriou).
+  // False when v's arrival does not allow it (then v emits everywhere).
+  bool emitShadow(int v, double d);
   void reset(const SurfacePoint& source, const SurfacePoint& target, double upperBound);
   // Emits full-edge windows from point p (at distance sigma) of face f.
   void emit(int f, const Vec3& p, const SurfacePoint& where, double sigma, int emitter);
@@ -115,8 +124,9 @@ class ExactGeodesicSearch {
   void addWindow(int edge, int from, double b0, double b1, double sx, double sy, double sigma,
                  int parent);
   bool trim(Window& w) const;
-  void offerVertex(int v, double d, const Origin& origin);
-  void offerTarget(double d, const Origin& origin);
+  // Record d if it beats the vertex's (or the target's) distance; true if so.
+  bool offerVertex(int v, double d, const Origin& origin);
+  bool offerTarget(double d, const Origin& origin);
   double lowerBoundTo(const Window& w) const;
   void push(double key, int id);
   std::vector<SurfacePoint> trace() const;
@@ -126,7 +136,11 @@ class ExactGeodesicSearch {
   SurfacePoint edgePoint(int edge, double x) const;
 
   const TriangleMesh& mesh_;
-  std::vector<std::uint8_t> pseudoSource_;  // saddle, boundary, cut or several fans
+  // 0 not a pseudo-source; kSaddle an interior saddle with one closed fan;
+  // kOtherPseudoSource at a boundary or cut edge, or where fans meet.
+  static constexpr std::uint8_t kSaddle = 1, kOtherPseudoSource = 2;
+  std::vector<std::uint8_t> pseudoSource_;
+  std::vector<double> edgeLength_;
   bool classified_ = false;
 
   // Per query.
