@@ -18,13 +18,18 @@
         handle on the surface under the mouse); else the Start Vertex and End
         Vertex. Coordinates are projected to the closest point of the surface
         (on a face or an edge, not snapped to a vertex). By default the path
-        runs between the corners of the input's bounds, so Apply shows a path
-        at once. Polygons and triangle strips form the surface (polygons are
-        triangulated on the fly); vertex and line cells are ignored. The
-        output is one polyline with the point arrays ArcLength, ElementType (0
+        runs between two far-apart points of the input's largest connected
+        piece, so Apply shows a path at once.
+        Polygons and triangle strips form the surface (polygons are
+        triangulated on the fly; other datasets give their outer surface),
+        exactly coincident points are welded (Merge Coincident Points), vertex
+        and line cells are ignored. The
+        first output (Path) is one polyline with the point arrays ArcLength, ElementType (0
         vertex, 1 edge, 2 face), ElementId, ElementVertices and
         ParametricCoordinates, and the field data GeodesicLength,
-        InitialPathLength, Iterations and LocallyShortest. The mesh topology
+        InitialPathLength, Iterations and LocallyShortest; the second (Length
+        Annotation) is the length as text for the view, the third (Endpoints)
+        the waypoints as points. The mesh topology
         is built once per input, so moving an endpoint only re-runs the path
         query. In parallel (pvserver or pvbatch under MPI) the pieces of the
         surface are gathered to the first rank, which computes the path on
@@ -39,11 +44,13 @@
           <Group name="filters" />
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData" />
+          <DataType value="vtkDataSet" />
         </DataTypeDomain>
         <Documentation>
-          The surface: a polygonal mesh (apply Extract Surface to other
-          datasets first). Its polygons and triangle strips define the surface.
+          The surface: a polygonal mesh, whose polygons and triangle strips
+          define the surface, or any other dataset (an unstructured grid,
+          image data, ...), whose outer surface is used. Point and cell ids
+          in the output refer to the input's points and cells.
         </Documentation>
       </InputProperty>
 
@@ -67,33 +74,57 @@
         </Hints>
       </InputProperty>
 
+      <!-- Two far-apart points of the input's largest connected piece,
+           computed by the filter from its input (information properties);
+           the range domains of Start Point and End Point take them as their
+           defaults. Each is (x, x, y, y, z, z): a range per component. -->
+      <DoubleVectorProperty name="DefaultStartPointInfo" command="GetDefaultStartPointRange"
+                            number_of_elements="6" information_only="1"
+                            default_values="0 0 0 0 0 0">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          The default start: a vertex at one end of the largest connected
+          piece of the input, as (x, x, y, y, z, z).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DefaultEndPointInfo" command="GetDefaultEndPointRange"
+                            number_of_elements="6" information_only="1"
+                            default_values="1 1 1 1 1 1">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          The default end: the vertex of the same piece farthest from the
+          default start, as (x, x, y, y, z, z).
+        </Documentation>
+      </DoubleVectorProperty>
+
       <DoubleVectorProperty name="StartPoint" command="SetStartPoint"
                             number_of_elements="3" default_values="0 0 0">
-        <BoundsDomain name="range" mode="normal" default_mode="min">
+        <DoubleRangeDomain name="range" default_mode="min">
           <RequiredProperties>
-            <Property name="Input" function="Input" />
+            <Property name="DefaultStartPointInfo" function="RangeInfo" />
           </RequiredProperties>
-        </BoundsDomain>
+        </DoubleRangeDomain>
         <Documentation>
           Start of the path (used when Use Coordinates is on). It is projected
           to the closest point of the surface (on a face or an edge, not
           snapped to a vertex). Drag its handle, or press P over the surface
-          (Ctrl+P: the closest mesh point). The default, the lower corner of
-          the input's bounds, and the End Point default, the upper corner,
-          give two far-apart surface points on any input.
+          (Ctrl+P: the closest mesh point). The default and the End Point
+          default are two far-apart points of the input's largest connected
+          piece, so the first Apply shows a path even on a surface of several
+          pieces.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="EndPoint" command="SetEndPoint"
                             number_of_elements="3" default_values="1 1 1">
-        <BoundsDomain name="range" mode="normal" default_mode="max">
+        <DoubleRangeDomain name="range" default_mode="min">
           <RequiredProperties>
-            <Property name="Input" function="Input" />
+            <Property name="DefaultEndPointInfo" function="RangeInfo" />
           </RequiredProperties>
-        </BoundsDomain>
+        </DoubleRangeDomain>
         <Documentation>
           End of the path (used when Use Coordinates is on), projected to the
-          closest point of the surface like Start Point (default: the upper
-          corner of the input's bounds).
+          closest point of the surface like Start Point (default: a point of
+          the input's largest piece far from the Start Point default).
         </Documentation>
       </DoubleVectorProperty>
       <!-- The handle widgets. The panel places a group where its first
@@ -162,6 +193,27 @@
         </Documentation>
       </IdTypeVectorProperty>
 
+      <IntVectorProperty name="MergeCoincidentPoints" command="SetMergeCoincidentPoints"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Weld points with exactly equal coordinates before the path is
+          computed. Meshes from OBJ files with texture coordinates or normals
+          (and many glTF and STL files) give every face corner its own point,
+          so that no two faces are connected; welding joins them again. Turn
+          it off only for a surface that is really cut along coincident
+          points.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ShowLengthAnnotation" command="SetShowLengthAnnotation"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Show the geodesic length (and whether the path is certified shortest)
+          as text in the render view: the second output, Length Annotation.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="ClosedLoop" command="SetClosedLoop"
                          number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
@@ -214,6 +266,8 @@
         <Property name="WaypointIds" />
       </PropertyGroup>
       <PropertyGroup label="Options">
+        <Property name="ShowLengthAnnotation" />
+        <Property name="MergeCoincidentPoints" />
         <Property name="ClosedLoop" />
         <Property name="OutputInitialPath" />
         <Property name="SplitLegs" />
@@ -221,10 +275,29 @@
         <Property name="ConvergenceTolerance" />
       </PropertyGroup>
 
+      <OutputPort name="Path" index="0" />
+      <OutputPort name="Length Annotation" index="1" />
+      <OutputPort name="Endpoints" index="2" />
+
       <Hints>
         <!-- Keep the surface visible under the path. -->
         <Visibility replace_input="0" />
         <ShowInMenu category="Geodesics" />
+        <!-- How the outputs look on the first Apply in a render view.
+             Length Annotation (a one-row vtkTable of text): the proxy hints
+             View (in the render view, not a new spreadsheet) and
+             Representation (TextSourceRepresentation, as for the Text
+             source).
+             Path and Endpoints: ParaView 5.11 has no XML hint for a line
+             width or a colour, so the plugin's auto-start behaviour
+             pqSurfaceGeodesicPathDisplay (Plugin/pqSurfaceGeodesicPathDisplay.cxx)
+             styles their new representations: the path solid orange-red, 4
+             pixels wide, rendered as tubes over the surface; the endpoints
+             blue spheres of 14 pixels. They stay ordinary representations
+             that the user can change. -->
+        <View type="RenderView" port="1" />
+        <PipelineIcon name="GEOMETRY" port="1" />
+        <Representation view="RenderView" type="TextSourceRepresentation" port="1" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -16,6 +16,9 @@ packages=(
   qtbase5-dev libqt5svg5-dev qttools5-dev libqt5opengl5-dev
   # Headless rendering, and the plugin's generated help pages.
   xvfb xauth qtxmlpatterns5-dev-tools
+  # The GUI test drives the paraview window like a user (mouse, keys) and
+  # takes screenshots of it (ImageMagick's import).
+  xdotool imagemagick
 )
 
 # One dpkg query for all packages (unknown packages print nothing).

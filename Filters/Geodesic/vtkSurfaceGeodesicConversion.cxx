@@ -328,4 +328,38 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopolo
   addField(vtkNew<vtkIntArray>(), "LocallyShortest", result.locallyShortest ? 1 : 0);
 }
 
+void BuildWaypointMarkers(
+  const geodesic::GeodesicResult& result, bool closedLoop, vtkPolyData* output)
+{
+  std::vector<vtkIdType> indices;
+  for (int start : result.legStarts)
+  {
+    indices.push_back(start);
+  }
+  if (indices.empty() || indices.front() != 0)
+  {
+    indices.insert(indices.begin(), 0);
+  }
+  const vtkIdType last = static_cast<vtkIdType>(result.points.size()) - 1;
+  if (!closedLoop && last > indices.back())
+  {
+    indices.push_back(last);
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> vertices;
+  vtkNew<vtkIntArray> waypointIndex;
+  waypointIndex->SetName("WaypointIndex");
+  for (std::size_t k = 0; k < indices.size(); ++k)
+  {
+    const geodesic::Vec3& x = result.points[indices[k]].position;
+    vertices->InsertNextCell(1);
+    vertices->InsertCellPoint(points->InsertNextPoint(x.x, x.y, x.z));
+    waypointIndex->InsertNextValue(static_cast<int>(k));
+  }
+  output->SetPoints(points);
+  output->SetVerts(vertices);
+  output->GetPointData()->AddArray(waypointIndex);
+}
+
 } // namespace vtksurfacegeodesics

@@ -61,6 +61,13 @@ vtkSmartPointer<vtkPolyData> OuterSurface(vtkDataSet* input);
 void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopology& topology,
   bool splitLegs, vtkPolyData* output);
 
+// Fills `output` with one vertex cell per waypoint of the path (its first
+// point, the start of every further leg and, for an open path, its last
+// point), with the point array WaypointIndex (0, 1, ...): markers for the
+// start and end in a render view.
+void BuildWaypointMarkers(const geodesic::GeodesicResult& result, bool closedLoop,
+  vtkPolyData* output);
+
 } // namespace vtksurfacegeodesics
 
 #endif

@@ -37,6 +37,16 @@ std::string FormatPoint(const double x[3])
   s << "(" << x[0] << ", " << x[1] << ", " << x[2] << ")";
   return s.str();
 }
+
+// (x, y, z) -> (x, x, y, y, z, z) in `ranges`, which it returns.
+double* AsRanges(const double x[3], double ranges[6])
+{
+  for (int c = 0; c < 3; ++c)
+  {
+    ranges[2 * c] = ranges[2 * c + 1] = x[c];
+  }
+  return ranges;
+}
 } // namespace
 
 struct vtkSurfaceGeodesicPath::vtkInternals
@@ -45,6 +55,9 @@ struct vtkSurfaceGeodesicPath::vtkInternals
   vtkSmartPointer<vtkPoints> Waypoints;
   vtksurfacegeodesics::SurfaceTopology Topology;
   vtksurfacegeodesics::SurfaceGatherer Gatherer; // parallel runs only
+  // Under MPI, the defaults come from this rank's piece, while Topology holds
+  // the gathered surface: a cache of their own keeps Topology's.
+  vtksurfacegeodesics::SurfaceTopology PieceTopology;
   // The input the default endpoints were computed for (compared only).
   const vtkDataObject* DefaultsInput = nullptr;
   vtkMTimeType DefaultsMTime = 0;
@@ -55,7 +68,7 @@ vtkSurfaceGeodesicPath::vtkSurfaceGeodesicPath()
   : Internals(new vtkInternals)
 {
   this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(2); // the path, and its text annotation
+  this->SetNumberOfOutputPorts(3); // the path, its text annotation, its waypoints
 }
 
 vtkSurfaceGeodesicPath::~vtkSurfaceGeodesicPath()
@@ -67,6 +80,11 @@ vtkSurfaceGeodesicPath::~vtkSurfaceGeodesicPath()
 vtkTable* vtkSurfaceGeodesicPath::GetAnnotationOutput()
 {
   return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+vtkPolyData* vtkSurfaceGeodesicPath::GetWaypointMarkersOutput()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(2));
 }
 
 //------------------------------------------------------------------------------
@@ -215,12 +233,30 @@ void vtkSurfaceGeodesicPath::UpdateDefaultEndpoints()
   std::copy(lower, lower + 3, this->DefaultStartPoint);
   std::copy(upper, upper + 3, this->DefaultEndPoint);
   vtkIdType start = -1, end = -1;
-  if (!input || input->GetNumberOfPoints() == 0 || !this->UpdateTopology(input) ||
-    !vtksurfacegeodesics::DefaultEndpointVertices(internals.Topology, start, end))
+  if (!input || input->GetNumberOfPoints() == 0)
   {
     return;
   }
-  const geodesic::TriangleMesh& mesh = internals.Topology.Mesh();
+  // Serially the topology built here is the one RequestData then reuses.
+  vtkMultiProcessController* global = vtkMultiProcessController::GetGlobalController();
+  const bool parallel = global && global->GetNumberOfProcesses() > 1;
+  vtksurfacegeodesics::SurfaceTopology& topology =
+    parallel ? internals.PieceTopology : internals.Topology;
+  std::vector<std::string> warnings; // RequestData reports them
+  if (parallel)
+  {
+    topology.Update(input, this->MergeCoincidentPoints, warnings);
+  }
+  else
+  {
+    this->UpdateTopology(input);
+  }
+  if (!topology.BuildError().empty() ||
+    !vtksurfacegeodesics::DefaultEndpointVertices(topology, start, end))
+  {
+    return;
+  }
+  const geodesic::TriangleMesh& mesh = topology.Mesh();
   const geodesic::Vec3& a = mesh.position(static_cast<int>(start));
   const geodesic::Vec3& b = mesh.position(static_cast<int>(end));
   this->DefaultStartPoint[0] = a.x;
@@ -243,6 +279,18 @@ double* vtkSurfaceGeodesicPath::GetDefaultEndPoint()
   return this->DefaultEndPoint;
 }
 
+double* vtkSurfaceGeodesicPath::GetDefaultStartPointRange()
+{
+  this->UpdateDefaultEndpoints();
+  return AsRanges(this->DefaultStartPoint, this->DefaultStartPointRange);
+}
+
+double* vtkSurfaceGeodesicPath::GetDefaultEndPointRange()
+{
+  this->UpdateDefaultEndpoints();
+  return AsRanges(this->DefaultEndPoint, this->DefaultEndPointRange);
+}
+
 //------------------------------------------------------------------------------
 // Validates and converts the inputs, calls the core, attaches the outputs;
 // the topology (vtkSurfaceGeodesicTopology) and the endpoint precedence
@@ -253,7 +301,9 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkTable* annotation = vtkTable::GetData(outputVector, 1);
+  vtkPolyData* markers = vtkPolyData::GetData(outputVector, 2);
   output->Initialize();
+  markers->Initialize();
   vtksurfacegeodesics::SetAnnotationText(annotation, "");
   this->EndpointSource = 0;
   vtkInternals& internals = *this->Internals;
@@ -356,6 +406,7 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   }
 
   vtksurfacegeodesics::BuildPathOutput(result, internals.Topology, this->SplitLegs, output);
+  vtksurfacegeodesics::BuildWaypointMarkers(result, this->ClosedLoop, markers);
   if (this->ShowLengthAnnotation)
   {
     vtksurfacegeodesics::SetAnnotationText(

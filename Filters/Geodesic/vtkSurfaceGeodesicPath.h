@@ -62,6 +62,9 @@
  * shortest)", or why there is no path); empty with ShowLengthAnnotation off.
  * ParaView shows it as text in the view (TextSourceRepresentation).
  *
+ * Output port 2: the waypoints where the path starts, turns and ends, one
+ * vertex cell each with the point array `WaypointIndex` (markers).
+ *
  * The mesh topology is built once and reused while only the endpoints or the
  * options change; a new input modification time rebuilds it
  * (GetTopologyBuildCount() counts the builds).
@@ -233,6 +236,11 @@ public:
    */
   vtkTable* GetAnnotationOutput();
 
+  /**
+   * The waypoint markers of output port 2.
+   */
+  vtkPolyData* GetWaypointMarkersOutput();
+
   ///@{
   /**
    * The default endpoints for the current data of input port 0: the
@@ -243,6 +251,16 @@ public:
    */
   double* GetDefaultStartPoint() VTK_SIZEHINT(3);
   double* GetDefaultEndPoint() VTK_SIZEHINT(3);
+  ///@}
+
+  ///@{
+  /**
+   * The same points as (x, x, y, y, z, z): one degenerate range per
+   * component, the form of ParaView's range domains (the plugin's Start
+   * Point and End Point take their defaults from them).
+   */
+  double* GetDefaultStartPointRange() VTK_SIZEHINT(6);
+  double* GetDefaultEndPointRange() VTK_SIZEHINT(6);
   ///@}
 
   /**
@@ -286,6 +304,8 @@ protected:
   bool ShowLengthAnnotation = true;
   double DefaultStartPoint[3] = { 0.0, 0.0, 0.0 };
   double DefaultEndPoint[3] = { 1.0, 1.0, 1.0 };
+  double DefaultStartPointRange[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+  double DefaultEndPointRange[6] = { 1.0, 1.0, 1.0, 1.0, 1.0, 1.0 };
   int TopologyBuildCount = 0;
   int EndpointSource = 0;
 

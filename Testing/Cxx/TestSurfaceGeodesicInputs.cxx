@@ -354,7 +354,7 @@ TEST(SurfaceGeodesicInputs, DefaultEndpointsOnTheLargestPiece)
   EXPECT_FALSE(corners.Filter->ErrorContains("soup")) << "the contour has no coincident points";
 }
 
-TEST(SurfaceGeodesicInputs, AnnotationTextOnPortOne)
+TEST(SurfaceGeodesicInputs, AnnotationAndMarkerPorts)
 {
   vtkNew<vtkPlaneSource> plane; // [-0.5, 0.5]^2, 10x10 quads
   plane->SetResolution(10, 10);
@@ -365,6 +365,17 @@ TEST(SurfaceGeodesicInputs, AnnotationTextOnPortOne)
   EXPECT_TRUE(filter->GetShowLengthAnnotation()) << "on by default";
   filter->Update();
   EXPECT_EQ(AnnotationText(filter), "Geodesic length: 1.41421 (locally shortest)");
+  // Port 2 marks the start and the end.
+  vtkPolyData* markers = filter->GetWaypointMarkersOutput();
+  ASSERT_EQ(markers->GetNumberOfPoints(), 2);
+  EXPECT_EQ(markers->GetNumberOfVerts(), 2);
+  double start[3], end[3];
+  markers->GetPoint(0, start);
+  markers->GetPoint(1, end);
+  EXPECT_DOUBLE_EQ(start[0], -0.5);
+  EXPECT_DOUBLE_EQ(start[1], -0.5);
+  EXPECT_DOUBLE_EQ(end[0], 0.5);
+  EXPECT_DOUBLE_EQ(end[1], 0.5);
   filter->ShowLengthAnnotationOff();
   filter->Update();
   EXPECT_EQ(AnnotationText(filter), "");

@@ -94,6 +94,21 @@ add_test(NAME paraview.gui.FiltersMenu
           "${_plugin_dir}"
           "${_mesh}" "${_output}" "${SURFACEGEODESICS_PYTHON_EXECUTABLE}")
 
+# The paraview GUI as a user drives it (xdotool, ImageMagick's import): open
+# spot.obj, Apply the filter, point at the surface and press P, Apply; the
+# screenshots and the saved path are checked against geodesic-path.
+add_test(NAME paraview.gui.ApplyAndPick
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/run-gui-apply-test.sh" "${_paraview}"
+          "${_plugin_dir}" "${SURFACEGEODESICS_SHARED_DATA_DIR}/meshes/spot.obj"
+          "${_output}/gui-apply" "${SURFACEGEODESICS_PYTHON_EXECUTABLE}"
+          "$<TARGET_FILE:geodesic-path>")
+set_tests_properties(paraview.gui.ApplyAndPick PROPERTIES
+  LABELS paraview
+  TIMEOUT 200
+  SKIP_RETURN_CODE 77
+  RESOURCE_LOCK xvfb
+  ENVIRONMENT "${_env}")
+
 set_tests_properties(paraview.mpi.SplitSurface paraview.xvfb.RenderPath paraview.gui.FiltersMenu
   PROPERTIES
     LABELS paraview

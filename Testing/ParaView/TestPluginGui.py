@@ -32,27 +32,30 @@ def run():
     view = pvs.GetActiveViewOrCreate("RenderView")
     pvs.Show(reader, view)
     pvs.Render(view)
-    bounds = reader.GetDataInformation().GetBounds()
 
     path = pvs.SurfaceGeodesicPath(registrationName="PythonPath", Input=reader)
-    check(list(path.StartPoint) == [bounds[0], bounds[2], bounds[4]],
-          "StartPoint defaults to the lower corner of the bounds: %s" % list(path.StartPoint))
-    check(list(path.EndPoint) == [bounds[1], bounds[3], bounds[5]],
-          "EndPoint defaults to the upper corner of the bounds: %s" % list(path.EndPoint))
-    pvs.Show(path, view)
-    pvs.Render(view)
-    data = servermanager.Fetch(path)
-    length = data.GetFieldData().GetArray("GeodesicLength").GetValue(0)
-
     from surfacegeodesics import vtkSurfaceGeodesicPath
     from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
     direct_reader = vtkXMLPolyDataReader()
     direct_reader.SetFileName(mesh)
     direct = vtkSurfaceGeodesicPath()
     direct.SetInputConnection(direct_reader.GetOutputPort())
+    direct_reader.Update()
+    defaults = list(direct.GetDefaultStartPoint()), list(direct.GetDefaultEndPoint())
+    check(list(path.StartPoint) == defaults[0],
+          "StartPoint defaults to the filter's default start %s: %s"
+          % (defaults[0], list(path.StartPoint)))
+    check(list(path.EndPoint) == defaults[1],
+          "EndPoint defaults to the filter's default end %s: %s"
+          % (defaults[1], list(path.EndPoint)))
+    pvs.Show(path, view)
+    pvs.Render(view)
+    data = servermanager.Fetch(path)
+    length = data.GetFieldData().GetArray("GeodesicLength").GetValue(0)
+
     direct.UseCoordinatesOn()
-    direct.SetStartPoint(bounds[0], bounds[2], bounds[4])
-    direct.SetEndPoint(bounds[1], bounds[3], bounds[5])
+    direct.SetStartPoint(defaults[0])
+    direct.SetEndPoint(defaults[1])
     direct.Update()
     expected = direct.GetOutput().GetFieldData().GetArray("GeodesicLength").GetValue(0)
     check(math.fabs(length - expected) <= 1e-9 * expected,

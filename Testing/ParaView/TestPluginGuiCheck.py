@@ -1,7 +1,8 @@
 """Checks the path the GUI test saved (run-gui-test.sh, after paraview exits):
 gui-path.vtk, the output of Surface Geodesic Path applied from the Filters
 menu with its defaults, against the Python wrapping of the filter on the same
-mesh between the corners of its bounds (the panel's defaults).
+mesh between the filter's default endpoints (the panel's defaults: two
+far-apart points of the largest piece).
 
 Run as: /usr/bin/python3 TestPluginGuiCheck.py MESH.vtp gui-path.vtk, with
 the surfacegeodesics package on PYTHONPATH.
@@ -31,12 +32,11 @@ gui = reader.GetOutput()
 surface = vtkXMLPolyDataReader()
 surface.SetFileName(mesh)
 surface.Update()
-b = surface.GetOutput().GetBounds()
 direct = vtkSurfaceGeodesicPath()
 direct.SetInputConnection(surface.GetOutputPort())
 direct.UseCoordinatesOn()
-direct.SetStartPoint(b[0], b[2], b[4])
-direct.SetEndPoint(b[1], b[3], b[5])
+direct.SetStartPoint(direct.GetDefaultStartPoint())
+direct.SetEndPoint(direct.GetDefaultEndPoint())
 direct.Update()
 expected = direct.GetOutput()
 

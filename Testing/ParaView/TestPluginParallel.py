@@ -152,11 +152,17 @@ def main():
 
     by_coordinates = serial(with_coordinates)
 
-    # 1. The defaults (corners of the bounds) on D3's pieces: merged by ids.
+    # 1. Coordinates on D3's pieces: merged by ids. The defaults come from
+    # rank 0's piece (its largest part): points of the whole surface.
     path = pvs.SurfaceGeodesicPath(Input=pieces)
-    check(list(path.StartPoint) == start and list(path.EndPoint) == end,
-          "the defaults are the corners of the whole surface's bounds: %s %s"
-          % (list(path.StartPoint), list(path.EndPoint)))
+    whole = serial_reader.GetOutput()
+    for name in ("StartPoint", "EndPoint"):
+        x = list(path.GetPropertyValue(name))
+        nearest = whole.GetPoint(whole.FindPoint(x))
+        check(list(x) == list(nearest),
+              "the default %s %s is a point of the surface" % (name, x))
+    path.StartPoint = start
+    path.EndPoint = end
     data = compare("coordinates, global ids", path, by_coordinates)
     length = polyline_length(data)
     check(math.fabs(field_value(data, "GeodesicLength") - length) < 1e-9 * length,
@@ -193,12 +199,12 @@ def main():
     pvs.Delete(path)
 
     # 4. Pieces without ids: merged by coordinates.
-    path = pvs.SurfaceGeodesicPath(Input=bare)
+    path = pvs.SurfaceGeodesicPath(Input=bare, StartPoint=start, EndPoint=end)
     compare("coordinates, merged by position", path, by_coordinates)
     pvs.Delete(path)
 
     # 5. The reader's own output: all of it on rank 0, nothing on rank 1.
-    path = pvs.SurfaceGeodesicPath(Input=reader)
+    path = pvs.SurfaceGeodesicPath(Input=reader, StartPoint=start, EndPoint=end)
     compare("undistributed input", path, by_coordinates)
 
 

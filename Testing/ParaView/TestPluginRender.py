@@ -55,14 +55,18 @@ def main():
     pvs.LoadPlugin(os.environ["SURFACEGEODESICS_PLUGIN"], remote=False)
 
     surface = pvs.XMLPolyDataReader(FileName=[mesh])
-    # Updated first, so that the filter's defaults are the corners of its
-    # bounds (the property domains read the input's data information).
+    # Updated first, so that the filter's defaults (two far-apart points of
+    # the largest piece, read by the property domains) come from its data.
     surface.UpdatePipeline()
     bounds = surface.GetDataInformation().GetBounds()
     path = pvs.SurfaceGeodesicPath(Input=surface)
-    check(list(path.StartPoint) == [bounds[0], bounds[2], bounds[4]] and
-          list(path.EndPoint) == [bounds[1], bounds[3], bounds[5]],
-          "the default endpoints are the corners of the bounds: %s %s"
+    from surfacegeodesics import vtkSurfaceGeodesicPath
+    direct = vtkSurfaceGeodesicPath()
+    direct.SetInputData(servermanager.Fetch(surface))
+    check(list(path.StartPoint) == list(direct.GetDefaultStartPoint()) and
+          list(path.EndPoint) == list(direct.GetDefaultEndPoint()) and
+          list(path.StartPoint) != list(path.EndPoint),
+          "the default endpoints are the filter's: %s %s"
           % (list(path.StartPoint), list(path.EndPoint)))
     path.UpdatePipeline()
     path_data = servermanager.Fetch(path)

@@ -35,13 +35,12 @@ sphere = Sphere(Radius=radius, ThetaResolution=64, PhiResolution=32)
 sphere.UpdatePipeline()
 path = SurfaceGeodesicPath(Input=sphere)
 
-# Defaults: the corners of the input's bounds, which project to two antipodal
-# surface points: a path of about half the circumference.
-bounds = sphere.GetDataInformation().GetBounds()
-check(list(path.StartPoint) == [bounds[0], bounds[2], bounds[4]],
-      "StartPoint defaults to the lower bounds corner: %s" % list(path.StartPoint))
-check(list(path.EndPoint) == [bounds[1], bounds[3], bounds[5]],
-      "EndPoint defaults to the upper bounds corner: %s" % list(path.EndPoint))
+# Defaults: two far-apart vertices of the (one) piece, here the poles (the
+# sphere source's points 1 and 0): a path of about half the circumference.
+check(list(path.StartPoint) == [0.0, 0.0, -radius],
+      "StartPoint defaults to the south pole: %s" % list(path.StartPoint))
+check(list(path.EndPoint) == [0.0, 0.0, radius],
+      "EndPoint defaults to the north pole: %s" % list(path.EndPoint))
 path.UpdatePipeline()
 data = servermanager.Fetch(path)
 length = data.GetFieldData().GetArray("GeodesicLength").GetValue(0)
