@@ -3,7 +3,11 @@
 #   plugin-panel.png  the whole paraview window: the Properties panel of
 #                     Surface Geodesic Path and the path (with its two point
 #                     handles) in the render view;
-#   plugin-view.png   the render view alone (SaveScreenshot in the same run).
+#   plugin-view.png   the render view alone (SaveScreenshot in the same run);
+#   plugin-window.png the real paraview window right after Apply on spot.obj
+#                     with the default display (path, endpoints, length
+#                     annotation), as the GUI test paraview.gui.ApplyAndPick
+#                     sees it (skipped without the shared meshes).
 # Steps:
 #  1. installs missing Debian packages (Tools/setup-debian.sh);
 #  2. configures build/ like Tools/run-tests.sh and builds the plugin (-j2);
@@ -106,3 +110,16 @@ fi
 /usr/bin/python3 "$root/Tools/xwd_to_png.py" "$work/screen.xwd" "$out/plugin-panel.png" --crop
 echo "Panel screenshot: $out/plugin-panel.png"
 echo "View screenshot:  $out/plugin-view.png"
+
+# The real window after the first Apply: the GUI test's own screenshot.
+mesh="${SURFACEGEODESICS_SHARED_DATA_DIR:-$root/../shared/data}/meshes/spot.obj"
+if [ -f "$mesh" ]; then
+  echo "== The window after Apply on $mesh (Testing/ParaView/run-gui-apply-test.sh)"
+  cmake --build "$build" -j "$jobs" --target geodesic-path
+  sh "$root/Testing/ParaView/run-gui-apply-test.sh" paraview "$(dirname "$plugin")" "$mesh" \
+    "$work/gui" /usr/bin/python3 "$build/bin/geodesic-path"
+  /usr/bin/python3 -c "import sys; from PIL import Image; \
+Image.open(sys.argv[1]).crop((0, 0, 1280, 1000)).save(sys.argv[2], optimize=True)" \
+    "$work/gui/gui-first-apply.png" "$out/plugin-window.png"
+  echo "Window screenshot: $out/plugin-window.png"
+fi
