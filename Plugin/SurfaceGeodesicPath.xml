@@ -162,6 +162,18 @@
         </Documentation>
       </IdTypeVectorProperty>
 
+      <IntVectorProperty name="Global" command="SetGlobal"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Return the globally shortest path over the surface, certified: an
+          exact search (window propagation, bounded by the local geodesic)
+          proves that no shorter path exists, and the field data
+          GloballyShortest is then 1. Off: only the local geodesic nearest to
+          the shortest edge path, several times faster but sometimes longer
+          than the shortest path (around the other side of a hole or a bump).
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ClosedLoop" command="SetClosedLoop"
                          number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
@@ -214,6 +226,7 @@
         <Property name="WaypointIds" />
       </PropertyGroup>
       <PropertyGroup label="Options">
+        <Property name="Global" />
         <Property name="ClosedLoop" />
         <Property name="OutputInitialPath" />
         <Property name="SplitLegs" />

@@ -31,7 +31,7 @@ namespace
 const char* const kPointArrays[] = { "ArcLength", "ElementType", "ElementId", "ElementVertices",
   "ParametricCoordinates" };
 const char* const kFieldArrays[] = { "GeodesicLength", "InitialPathLength", "Iterations",
-  "LocallyShortest" };
+  "LocallyShortest", "GloballyShortest" };
 // Point arrays whose values must be equal at corresponding points.
 const char* const kEqualArrays[] = { "ElementType", "ElementId", "ElementVertices" };
 
@@ -350,15 +350,16 @@ int vtkGeodesicPathComparison::RequestData(
   }
   for (const char* name : kFieldArrays)
   {
+    const std::string flag = name;
     if (presence(result->GetFieldData(), baseline->GetFieldData(), name, "field") &&
-      std::string(name) == "LocallyShortest")
+      (flag == "LocallyShortest" || flag == "GloballyShortest"))
     {
       vtkDataArray* ra = result->GetFieldData()->GetArray(name);
       vtkDataArray* ba = baseline->GetFieldData()->GetArray(name);
       if (ra->GetNumberOfTuples() > 0 && ba->GetNumberOfTuples() > 0 &&
         ra->GetComponent(0, 0) != ba->GetComponent(0, 0))
       {
-        problems.push_back("LocallyShortest is " + Format("%.0f", ra->GetComponent(0, 0)) +
+        problems.push_back(flag + " is " + Format("%.0f", ra->GetComponent(0, 0)) +
           " in the result and " + Format("%.0f", ba->GetComponent(0, 0)) + " in the baseline");
       }
     }

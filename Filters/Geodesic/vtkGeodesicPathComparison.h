@@ -16,12 +16,13 @@
  *  - arrays (CheckArrays): the arrays vtkSurfaceGeodesicPath writes (point
  *    data ArcLength, ElementType, ElementId, ElementVertices,
  *    ParametricCoordinates; field data GeodesicLength, InitialPathLength,
- *    Iterations, LocallyShortest) that either input has must be in both, with
+ *    Iterations, LocallyShortest, GloballyShortest) that either input has
+ *    must be in both, with
  *    the same number of components. At corresponding points (a result point
  *    and the baseline point within HausdorffTolerance of it, the nearest along
  *    the path when several are), ElementType, ElementId and ElementVertices
  *    must be equal and ArcLength within ArcLengthTolerance; LocallyShortest
- *    must be equal.
+ *    and GloballyShortest must be equal.
  *
  * A polyline is the dataset's line cells in order (the legs of a split path
  * join at their shared waypoint); a dataset without line cells is its points

@@ -255,6 +255,7 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const geodesic::Tri
   addField(vtkNew<vtkDoubleArray>(), "InitialPathLength", result.initialLength);
   addField(vtkNew<vtkIntArray>(), "Iterations", result.iterations);
   addField(vtkNew<vtkIntArray>(), "LocallyShortest", result.locallyShortest ? 1 : 0);
+  addField(vtkNew<vtkIntArray>(), "GloballyShortest", result.globallyShortest ? 1 : 0);
 }
 
 } // namespace vtksurfacegeodesics

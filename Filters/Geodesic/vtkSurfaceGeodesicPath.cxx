@@ -426,6 +426,7 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   options.lengthTolerance = this->ConvergenceTolerance;
   options.closedLoop = this->ClosedLoop;
   options.relax = !this->OutputInitialPath;
+  options.global = this->Global && !this->OutputInitialPath;
   options.progress = [this](double fraction) {
     this->UpdateProgress(0.05 + 0.9 * fraction);
     return !this->GetAbortExecute();
@@ -444,6 +445,11 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   if (result.points.empty())
   {
     return fail("The geodesic core returned an empty path for " + source + ".");
+  }
+  if (options.global && !result.globallyShortest)
+  {
+    vtkWarningMacro(<< "The path is not certified globally shortest: "
+                    << result.notGloballyShortestReason << ".");
   }
 
   vtksurfacegeodesics::BuildPathOutput(
@@ -468,6 +474,7 @@ void vtkSurfaceGeodesicPath::PrintSelf(ostream& os, vtkIndent indent)
      << (this->Internals->Waypoints ? this->Internals->Waypoints->GetNumberOfPoints() : 0)
      << " points\n";
   os << indent << "ClosedLoop: " << this->ClosedLoop << "\n";
+  os << indent << "Global: " << this->Global << "\n";
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "OutputInitialPath: " << this->OutputInitialPath << "\n";

@@ -1,12 +1,16 @@
 /**
  * @class   vtkSurfaceGeodesicPath
- * @brief   Exact locally-shortest geodesic path on a triangulated surface.
+ * @brief   Exact shortest geodesic path on a triangulated surface.
  *
  * Computes the shortest path over the surface of input port 0 (a vtkPolyData)
  * through an ordered list of waypoints, with the method of David Eberly,
  * "Geodesics on Triangle Meshes" (Geometric Tools, 2008): the shortest edge
  * path is relaxed across faces until no path vertex can be bypassed, so the
  * path runs through face interiors and crosses edges, not only along them.
+ * In the global mode (the default) that local geodesic then bounds an exact
+ * window propagation (Mitchell-Mount-Papadimitriou windows, filtered as in
+ * Xin and Wang's ICH, pruned like A*) that returns the globally shortest
+ * path and certifies it.
  * (The name avoids a clash with VTK's own vtkGeodesicPath, an edge-path
  * filter.)
  *
@@ -36,8 +40,10 @@
  *    `ParametricCoordinates` (the weights of `ElementVertices`: the point is
  *    sum_i w_i x(ElementVertices_i));
  *  - field data `GeodesicLength`, `InitialPathLength` (the initial shortest
- *    edge path), `Iterations` (relaxation passes) and `LocallyShortest` (1
- *    when every interior path vertex passed the locally-shortest test).
+ *    edge path), `Iterations` (relaxation passes), `LocallyShortest` (1
+ *    when every interior path vertex passed the locally-shortest test) and
+ *    `GloballyShortest` (1 when the global mode certified every leg as the
+ *    shortest path between its ends; see SetGlobal()).
  *
  * The mesh topology is built once and reused while only the endpoints or the
  * options change; a new input modification time rebuilds it
@@ -147,6 +153,24 @@ public:
 
   ///@{
   /**
+   * Global mode (default on): every leg is the globally shortest path over
+   * the surface, found by an exact window propagation that the locally
+   * shortest path bounds, and certified: the field data `GloballyShortest`
+   * is 1 when the search proved that no surface path between the leg's ends
+   * is shorter (to 1e-9 relative, i.e. rounding). When the proof cannot be
+   * completed (the search's window limit, a cancelled run) the path is the
+   * best one found, GloballyShortest is 0 and a warning says why.
+   * GlobalOff(): the local geodesic of Eberly's relaxation only, several
+   * times faster; it is often but not always the shortest (it is the
+   * geodesic nearest to the shortest edge path).
+   */
+  vtkSetMacro(Global, bool);
+  vtkGetMacro(Global, bool);
+  vtkBooleanMacro(Global, bool);
+  ///@}
+
+  ///@{
+  /**
    * Cap on the relaxation passes (each visits every path point). Default 10000.
    */
   vtkSetClampMacro(MaximumIterations, int, 0, VTK_INT_MAX);
@@ -214,6 +238,7 @@ protected:
   double EndPoint[3] = { 0.0, 0.0, 0.0 };
   bool UseCoordinates = false;
   bool ClosedLoop = false;
+  bool Global = true;
   int MaximumIterations = 10000;
   double ConvergenceTolerance = 0.0;
   bool OutputInitialPath = false;

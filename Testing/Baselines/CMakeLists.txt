@@ -63,13 +63,14 @@ gtest_discover_tests(geodesic_comparison_tests
   DISCOVERY_TIMEOUT 60)
 
 # The plugin in pvpython on some of the cases (vertex ids, picked
-# coordinates, a closed loop of waypoint ids, the saddle vertex).
+# coordinates in both modes, a closed loop of waypoint ids, the saddle vertex).
 if (SURFACEGEODESICS_BUILD_PLUGIN)
   find_program(SURFACEGEODESICS_PVPYTHON pvpython)
   if (NOT SURFACEGEODESICS_PVPYTHON)
     message(FATAL_ERROR "pvpython is needed for the ParaView baseline tests.")
   endif ()
-  foreach (_name IN ITEMS sphere_vertices terrain_picked torus_closed_loop saddle_through_vertex)
+  foreach (_name IN ITEMS sphere_vertices terrain_picked terrain_picked_local torus_closed_loop
+                         saddle_through_vertex)
     if (NOT _name IN_LIST surfacegeodesics_baseline_cases)
       message(FATAL_ERROR "Testing/Baselines: no case ${_name} in cases.json for pvpython")
     endif ()

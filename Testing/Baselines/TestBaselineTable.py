@@ -49,6 +49,7 @@ def main():
     some(lambda c: "start_vertex" in c or "waypoint_ids" in c, "vertex ids")
     some(lambda c: "start_point" in c, "picked coordinates")
     some(lambda c: len(c.get("waypoint_ids", c.get("waypoints", []))) > 2, "waypoints")
+    some(lambda c: c.get("global", True) is False, "the local mode")
     some(lambda c: c.get("closed_loop"), "a closed loop")
     some(lambda c: c.get("split_legs"), "split legs")
     some(lambda c: c.get("output_initial_path"), "the initial edge path")

@@ -26,8 +26,8 @@ CASES_FILE = os.path.join(BASELINE_DIR, "cases.json")
 # The keys a case may have: endpoints (exactly one way), options, tolerances.
 ENDPOINT_KEYS = {"start_vertex", "end_vertex", "waypoint_ids", "start_point", "end_point",
                  "waypoints"}
-OPTION_KEYS = {"closed_loop", "split_legs", "output_initial_path", "maximum_iterations",
-               "convergence_tolerance"}
+OPTION_KEYS = {"global", "closed_loop", "split_legs", "output_initial_path",
+               "maximum_iterations", "convergence_tolerance"}
 TOLERANCE_KEYS = {"point_count", "length", "hausdorff", "arc_length"}
 OTHER_KEYS = {"name", "mesh", "description", "tolerances", "through_vertex"}
 
@@ -137,6 +137,7 @@ def configure_filter(geodesic, case):
         for p in case["waypoints"]:
             points.InsertNextPoint(p)
         geodesic.SetWaypoints(points)
+    geodesic.SetGlobal(case.get("global", True))
     geodesic.SetClosedLoop(case.get("closed_loop", False))
     geodesic.SetSplitLegs(case.get("split_legs", False))
     geodesic.SetOutputInitialPath(case.get("output_initial_path", False))
@@ -182,6 +183,7 @@ def plugin_properties(case):
     if "waypoints" in case:
         raise ValueError("case %s: coordinate waypoints need the Waypoints input" % case["name"])
     props = {
+        "Global": int(case.get("global", True)),
         "ClosedLoop": int(case.get("closed_loop", False)),
         "SplitLegs": int(case.get("split_legs", False)),
         "OutputInitialPath": int(case.get("output_initial_path", False)),
@@ -203,7 +205,8 @@ def plugin_properties(case):
 
 def case_problems(case, result):
     """What is wrong with a case's result regardless of its baseline: empty,
-    not locally shortest (unless it is the initial edge path), or missing
+    not locally shortest (unless it is the initial edge path), not certified
+    globally shortest in the global mode, or missing
     the case's through_vertex. A baseline is only written for a result
     without problems."""
     problems = []
@@ -213,6 +216,10 @@ def case_problems(case, result):
     locally = result.GetFieldData().GetArray("LocallyShortest")
     if not case.get("output_initial_path", False) and (locally is None or locally.GetValue(0) != 1):
         problems.append("the path is not locally shortest")
+    globally = result.GetFieldData().GetArray("GloballyShortest")
+    if (case.get("global", True) and not case.get("output_initial_path", False)
+            and (globally is None or globally.GetValue(0) != 1)):
+        problems.append("the path is not certified globally shortest")
     if "through_vertex" in case:
         types = result.GetPointData().GetArray("ElementType")
         ids = result.GetPointData().GetArray("ElementId")

@@ -375,10 +375,12 @@ TEST(SurfaceGeodesicPath, DataMeshesMatchTheCore)
           end = i;
         }
       }
+      geodesic::GeodesicOptions global;
+      global.global = true; // the filter's default
       geodesic::GeodesicResult core = CorePath(surface,
         { geodesic::SurfacePoint::atVertex(static_cast<int>(start)),
           geodesic::SurfacePoint::atVertex(static_cast<int>(end)) },
-        {});
+        global);
       vtkNew<vtkSurfaceGeodesicPath> filter;
       filter->SetInputConnection(triangles->GetOutputPort());
       filter->SetStartVertex(start);
@@ -396,6 +398,8 @@ TEST(SurfaceGeodesicPath, DataMeshesMatchTheCore)
       }
       CheckPathInvariants(path, surface);
       EXPECT_NEAR(FieldValue(path, "GeodesicLength"), core.length, 1e-12 * (1 + core.length));
+      EXPECT_TRUE(core.globallyShortest) << core.notGloballyShortestReason;
+      EXPECT_EQ(FieldValue(path, "GloballyShortest"), 1.0);
       EXPECT_LE(FieldValue(path, "GeodesicLength"), FieldValue(path, "InitialPathLength") + 1e-12);
       EXPECT_GE(FieldValue(path, "GeodesicLength"), std::sqrt(best) - 1e-12);
       ++tested;

@@ -38,12 +38,13 @@ enum ExitCode
 const char* const kUsage =
   R"(usage: geodesic-path MESH (--ids ID ID [ID ...] | --points X,Y,Z X,Y,Z [X,Y,Z ...])
                      [-o PATH] [--loop] [--max-iterations N] [--tolerance T]
-                     [--initial] [--split-legs]
+                     [--initial] [--split-legs] [--global | --local]
 
-Computes the exact locally-shortest geodesic path over the triangle mesh MESH
-(.vtp .vtk .stl .obj .ply) through the given waypoints, in order, with the VTK
-filter vtkSurfaceGeodesicPath, and prints one summary line:
-  length=L initial_length=L0 iterations=N locally_shortest=yes|no points=P
+Computes the shortest geodesic path over the triangle mesh MESH (.vtp .vtk
+.stl .obj .ply) through the given waypoints, in order, with the VTK filter
+vtkSurfaceGeodesicPath, and prints one summary line:
+  length=L initial_length=L0 iterations=N locally_shortest=yes|no
+  globally_shortest=yes|no points=P
 
   --ids ID ...          waypoints as 0-based point ids of the mesh (for .obj:
                         the `v` lines of the file; for .stl: the points of
@@ -54,7 +55,8 @@ filter vtkSurfaceGeodesicPath, and prints one summary line:
                         point data ArcLength, ElementType, ElementId,
                         ElementVertices, ParametricCoordinates and field data
                         GeodesicLength, InitialPathLength, Iterations,
-                        LocallyShortest; on failure an empty polydata
+                        LocallyShortest, GloballyShortest; on failure an
+                        empty polydata
   --loop                close the path back to the first waypoint
   --max-iterations N    cap on the relaxation passes (default 10000)
   --tolerance T         stop when a pass shortens the path by less than this
@@ -62,6 +64,10 @@ filter vtkSurfaceGeodesicPath, and prints one summary line:
                         until no path vertex can be bypassed)
   --initial             output the initial shortest edge path instead
   --split-legs          one polyline cell per leg between waypoints
+  --global              (the default) each leg the globally shortest path,
+                        certified by an exact search (globally_shortest=yes)
+  --local               only the local geodesic of Eberly's relaxation:
+                        faster, but not always the shortest path
   -h, --help            show this help
 
 Exit status: 0 success, 1 no path (the error says why), 2 usage error,
@@ -79,6 +85,7 @@ struct Options
   bool loop = false;
   bool initial = false;
   bool splitLegs = false;
+  bool global = true;
   int maxIterations = -1; // -1: the filter's default
   double tolerance = -1.0;
 };
@@ -194,6 +201,10 @@ int ParseArguments(int argc, char* argv[], Options& options)
     else if (arg == "--split-legs")
     {
       options.splitLegs = true;
+    }
+    else if (arg == "--global" || arg == "--local")
+    {
+      options.global = arg == "--global";
     }
     else if (arg == "--max-iterations")
     {
@@ -317,6 +328,7 @@ int main(int argc, char* argv[])
   filter->SetClosedLoop(options.loop);
   filter->SetOutputInitialPath(options.initial);
   filter->SetSplitLegs(options.splitLegs);
+  filter->SetGlobal(options.global);
   if (options.maxIterations >= 0)
   {
     filter->SetMaximumIterations(options.maxIterations);
@@ -361,10 +373,12 @@ int main(int argc, char* argv[])
     return PathFailed;
   }
 
-  std::printf("length=%.12g initial_length=%.12g iterations=%d locally_shortest=%s points=%lld\n",
+  std::printf("length=%.12g initial_length=%.12g iterations=%d locally_shortest=%s "
+              "globally_shortest=%s points=%lld\n",
     FieldValue(path, "GeodesicLength"), FieldValue(path, "InitialPathLength"),
     static_cast<int>(FieldValue(path, "Iterations")),
     FieldValue(path, "LocallyShortest") != 0.0 ? "yes" : "no",
+    FieldValue(path, "GloballyShortest") != 0.0 ? "yes" : "no",
     static_cast<long long>(path->GetNumberOfPoints()));
   return Success;
 }

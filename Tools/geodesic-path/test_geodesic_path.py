@@ -31,7 +31,7 @@ DATA = os.environ.get("SURFACEGEODESICS_DATA_DIR",
 OUT = os.environ.get("SURFACEGEODESICS_TEST_OUTPUT_DIR", "test-output")
 SHARED = os.environ.get("SURFACEGEODESICS_SHARED_DATA_DIR", "")
 SUMMARY = re.compile(r"^length=(\S+) initial_length=(\S+) iterations=(\d+) "
-                     r"locally_shortest=(yes|no) points=(\d+)$")
+                     r"locally_shortest=(yes|no) globally_shortest=(yes|no) points=(\d+)$")
 
 
 def run(*args):
@@ -43,8 +43,9 @@ def run(*args):
 def summary(stdout):
     match = SUMMARY.match(stdout.strip())
     assert match, "no summary line in %r" % stdout
-    length, initial, iterations, shortest, points = match.groups()
-    return float(length), float(initial), int(iterations), shortest == "yes", int(points)
+    length, initial, iterations, shortest, globally, points = match.groups()
+    return (float(length), float(initial), int(iterations), shortest == "yes", int(points),
+            globally == "yes")
 
 
 def read_vtp(path):
@@ -75,6 +76,7 @@ def filter_path(mesh_file, ids=None, points=None, **options):
         geodesic.AddWaypoint(*p)
     geodesic.SetClosedLoop(options.get("loop", False))
     geodesic.SetOutputInitialPath(options.get("initial", False))
+    geodesic.SetGlobal(not options.get("local", False))
     geodesic.Update()
     return geodesic.GetOutput()
 
@@ -177,8 +179,9 @@ class Paths(unittest.TestCase):
         path_file = out("path_" + os.path.basename(mesh))
         code, stdout, stderr = run(mesh, *tool_args, "-o", path_file)
         self.assertEqual(code, 0, stderr)
-        length, initial, iterations, shortest, points = summary(stdout)
+        length, initial, iterations, shortest, points, globally = summary(stdout)
         expected = filter_path(mesh, **filter_args)
+        self.assertEqual(globally, field(expected, "GloballyShortest") == 1)
         self.assertAlmostEqual(length, field(expected, "GeodesicLength"), delta=1e-10 * length)
         self.assertAlmostEqual(initial, field(expected, "InitialPathLength"), delta=1e-10 * initial)
         self.assertEqual(iterations, int(field(expected, "Iterations")))
@@ -221,6 +224,29 @@ class Paths(unittest.TestCase):
         edge = summary(stdout)
         self.assertAlmostEqual(edge[0], geodesic[1], delta=1e-10 * edge[0])
         self.assertLess(geodesic[0], edge[0])
+
+    def test_local_and_global_modes(self):
+        # Between these two picks on the terrain (the baseline case
+        # terrain_picked) the local geodesic, the one nearest to the shortest
+        # edge path, is 0.4% longer than the shortest path.
+        terrain = os.path.join(DATA, "terrain.vtp")
+        ends = ["1.2,1.5,2", "8.7,8.1,2"]
+        code, stdout, stderr = run(terrain, "--points", *ends, "--local")
+        self.assertEqual(code, 0, stderr)
+        local = summary(stdout)
+        code, stdout, stderr = run(terrain, "--points", *ends)
+        self.assertEqual(code, 0, stderr)
+        default = summary(stdout)
+        code, stdout, stderr = run(terrain, "--points", *ends, "--global")
+        self.assertEqual(code, 0, stderr)
+        self.assertEqual(summary(stdout), default)
+        self.assertTrue(local[3])
+        self.assertFalse(local[5])
+        self.assertTrue(default[3])
+        self.assertTrue(default[5])
+        self.assertLess(default[0], local[0] * (1 - 1e-3))
+        expected = filter_path(terrain, points=[(1.2, 1.5, 2), (8.7, 8.1, 2)], local=True)
+        self.assertAlmostEqual(local[0], field(expected, "GeodesicLength"), delta=1e-10 * local[0])
 
     def test_closed_loop_through_waypoints(self):
         torus = os.path.join(DATA, "torus.vtp")
@@ -339,11 +365,13 @@ class ObjVertexIds(unittest.TestCase):
                 path_file = out("path_spot_%d_%d.vtp" % (source, target))
                 code, stdout, stderr = run(mesh, "--ids", source, target, "-o", path_file)
                 self.assertEqual(code, 0, stderr)
-                length, initial, _, shortest, _ = summary(stdout)
-                # No path beats the exact shortest one (beyond float rounding).
-                self.assertGreaterEqual(length, exact * (1 - 1e-6))
+                length, initial, _, shortest, _, globally = summary(stdout)
+                # The exact shortest path, to the file's float32 rounding in
+                # VTK's OBJ reader.
+                self.assertAlmostEqual(length, exact, delta=1e-6 * exact)
                 self.assertLessEqual(length, initial * (1 + 1e-12))
                 self.assertTrue(shortest)
+                self.assertTrue(globally)
                 written = read_vtp(path_file)
                 first = written.GetPoint(0)
                 for a, b in zip(first, vertices[source]):

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 
 #include "edge_faces.h"
 #include "window_overlap.h"
@@ -599,17 +597,6 @@ ExactSearchResult ExactGeodesicSearch::shortestPath(const SurfacePoint& source,
   peakBytes_ = std::max(peakBytes_, windows_.capacity() * sizeof(Window) +
                                         heap_.capacity() * sizeof(Event));
   result.windows = static_cast<std::int64_t>(windows_.size());
-  if (getenv("EXACT_STATS")) {
-    std::vector<char> fromPseudo(windows_.size());
-    long long np = 0, emissions = 0;
-    for (std::size_t i = 0; i < windows_.size(); ++i) {
-      const int par = windows_[i].parent;
-      fromPseudo[i] = par <= -2 ? 1 : par == -1 ? 0 : fromPseudo[par];
-      np += fromPseudo[i];
-      emissions += par <= -2;
-    }
-    fprintf(stderr, "windows %zu pops %lld touched %zu of %d fromPseudo %lld emitted %lld\n", windows_.size(), (long long)pops, touched_.size(), mesh_.numVertices(), np, emissions);
-  }
   result.length = best_;
   if (result.cancelled) {
     result.reason = "cancelled by the caller";
