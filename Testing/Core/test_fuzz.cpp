@@ -22,6 +22,7 @@
 
 #include "geodesic/geodesic_solver.h"
 #include "path_invariants.h"
+#include "steiner_graph.h"
 #include "test_meshes.h"
 
 namespace geodesic {
@@ -246,6 +247,46 @@ SurfacePoint randomPoint(const TriangleMesh& mesh, GeodesicSolver& solver, Rando
   return s.ok() ? p : SurfacePoint::atVertex(mesh.faceVertices(0)[0]);
 }
 
+// The global length against independent bounds, leg by leg: at least the
+// straight line, at most the local mode's length and at most the shortest
+// path in a Steiner graph on the same faces (both are real surface paths);
+// every leg certified.
+std::string checkGlobal(const TriangleMesh& mesh, GeodesicSolver& solver,
+                        const std::vector<SurfacePoint>& ring, const GeodesicOptions& options,
+                        const GeodesicResult& r, long index) {
+  std::ostringstream why;
+  why.precision(17);
+  if (!r.globallyShortest) {
+    why << "not certified: " << r.notGloballyShortestReason;
+    return why.str();
+  }
+  GeodesicOptions local = options;
+  local.global = false;
+  local.closedLoop = false;
+  GeodesicOptions global = local;
+  global.global = true;
+  double straight = 0;
+  for (std::size_t i = 0; i + 1 < ring.size(); ++i) {
+    const GeodesicResult leg = solver.computePath({ring[i], ring[i + 1]}, global);
+    const GeodesicResult other = solver.computePath({ring[i], ring[i + 1]}, local);
+    const double line = distance(positionOf(mesh, ring[i]), positionOf(mesh, ring[i + 1]));
+    straight += line;
+    const double slack = 1e-12 * (1 + leg.length);
+    if (leg.length < line - slack) why << "leg " << i << " shorter than the straight line; ";
+    if (leg.length > other.length + slack) why << "leg " << i << " longer than the local mode; ";
+    // The Steiner graph is quadratic per face: on every fourth case.
+    if (index % 4 == 0) {
+      const double steiner = testing::steinerDistance(mesh, ring[i], ring[i + 1], 3);
+      if (leg.length > steiner + slack) {
+        why << "leg " << i << " " << leg.length << " longer than the Steiner graph's "
+            << steiner << "; ";
+      }
+    }
+  }
+  if (r.length < straight - 1e-12 * (1 + r.length)) why << "shorter than the straight lines";
+  return why.str();
+}
+
 struct Outcome {
   std::string failure;  // empty: every check passed
   bool converged = true;
@@ -286,8 +327,11 @@ Outcome runCase(unsigned master, long index, bool verbose) {
   const double tol = rng.uniform();
   options.lengthTolerance =
       tol < 0.1 ? 1e-6 : (tol < 0.12 ? std::numeric_limits<double>::quiet_NaN() : 0);
+  // Drawn last, so that every case keeps the mesh and query it had before.
+  options.global = rng.uniform() < 0.4;
   what << " | loop " << options.closedLoop << " cap " << options.maxIterations << " start "
-       << int(options.start) << " relax " << options.relax << " tol " << options.lengthTolerance;
+       << int(options.start) << " relax " << options.relax << " tol " << options.lengthTolerance
+       << " global " << options.global;
   if (verbose) std::printf("%s\n", what.str().c_str());
 
   const GeodesicResult r = solver.computePath(stops, options);
@@ -337,7 +381,10 @@ Outcome runCase(unsigned master, long index, bool verbose) {
   if (same) return fail("a leg from a point to itself was accepted");
   if (apart) return fail("a path joined two components");
   const int legs = static_cast<int>(ring.size()) - 1;
-  if (r.iterations > 2 * legs * std::max(0, options.maxIterations))
+  // Two relaxations per leg (two starts), and in the global mode the polish
+  // of a path the exact search found.
+  const int relaxationsPerLeg = options.global ? 3 : 2;
+  if (r.iterations > relaxationsPerLeg * legs * std::max(0, options.maxIterations))
     return fail("iteration cap exceeded");
   if (options.relax && r.locallyShortest) {
     const std::string notShortest = testing::checkLocallyShortest(mesh, r);
@@ -345,6 +392,10 @@ Outcome runCase(unsigned master, long index, bool verbose) {
   }
   out.converged = r.locallyShortest || !options.relax || options.maxIterations < 1000 ||
                   options.lengthTolerance > 0;
+  if (options.global && options.relax) {
+    const std::string broken = checkGlobal(mesh, solver, ring, options, r, index);
+    if (!broken.empty()) return fail(broken);
+  }
   // The solver's scratch memory must not leak state between queries.
   if (index % 8 == 0) {
     const GeodesicResult again = solver.computePath(stops, options);

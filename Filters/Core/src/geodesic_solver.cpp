@@ -109,18 +109,27 @@ GeodesicResult GeodesicSolver::computePath(const std::vector<SurfacePoint>& wayp
   const int numLegs = static_cast<int>(stops.size()) - 1;
   bool converged = true;
   bool certified = options.global && options.relax;
+  // Progress: each leg is an equal share; in the global mode its relaxation
+  // takes the first fifth of the share and the exact search the rest. The
+  // fractions reported never decrease.
+  double reported = 0;
+  const double relaxShare = options.global && options.relax ? 0.2 : 1.0;
+  auto report = [&](int legIndex, double within) {
+    reported = std::max(reported, (legIndex + std::min(1.0, within)) / numLegs);
+    return options.progress(reported);
+  };
   if (options.global && !options.relax) {
     result.notGloballyShortestReason = "relaxation disabled: this is the edge path";
   }
   // The exact search of one leg, bounded by the relaxed leg; replaces the leg
   // by a shorter path when there is one. False when cancelled.
   auto globalLeg = [&](const SurfacePoint& from, const SurfacePoint& to, int legIndex,
-                       int numLegs, std::vector<SurfacePoint>& leg) {
+                       std::vector<SurfacePoint>& leg) {
     ExactSearchOptions exactOptions;
     exactOptions.windowLimit = options.globalWindowLimit;
     if (options.progress) {
       exactOptions.progress = [&](double within) {
-        return options.progress((legIndex + within) / numLegs);
+        return report(legIndex, relaxShare + (1 - relaxShare) * within);
       };
     }
     const ExactSearchResult exact = work_->exact.shortestPath(
@@ -178,7 +187,7 @@ GeodesicResult GeodesicSolver::computePath(const std::vector<SurfacePoint>& wayp
       if (options.progress) {
         onPass = [&](int pass) {
           const double within = 1.0 - 1.0 / (1.0 + 0.1 * pass);  // unknown total: approach 1
-          return options.progress((legIndex + within) / numLegs);
+          return report(legIndex, relaxShare * within);
         };
       }
       auto relaxLeg = [&](std::vector<SurfacePoint>& path) {
@@ -212,7 +221,7 @@ GeodesicResult GeodesicSolver::computePath(const std::vector<SurfacePoint>& wayp
                 : "the iteration cap was reached; raise the maximum number of iterations";
       }
     }
-    if (options.global && options.relax && !globalLeg(from, to, legIndex, numLegs, leg)) {
+    if (options.global && options.relax && !globalLeg(from, to, legIndex, leg)) {
       return fail(Status::error(StatusCode::NotConverged, "cancelled by the caller"));
     }
     result.legStarts.push_back(static_cast<int>(result.points.size()));
@@ -220,7 +229,7 @@ GeodesicResult GeodesicSolver::computePath(const std::vector<SurfacePoint>& wayp
       result.points.push_back({leg[i], positionOf(mesh_, leg[i])});
     }
     if (legIndex > 0) --result.legStarts.back();  // the leg starts at the shared waypoint
-    if (options.progress && !options.progress(double(legIndex + 1) / numLegs)) {
+    if (options.progress && !report(legIndex, 1.0)) {
       return fail(Status::error(StatusCode::NotConverged, "cancelled by the caller"));
     }
   }

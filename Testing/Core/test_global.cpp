@@ -1,0 +1,374 @@
+// Global mode (GeodesicOptions::global): exact distances on developable
+// surfaces to 1e-12, the shorter way round where the local geodesic takes the
+// longer one, saddles and boundaries on the path, waypoints and loops, the
+// awkward meshes of the robustness tests, memory reuse, progress and
+// cancellation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "geodesic/geodesic_solver.h"
+#include "robustness_helpers.h"
+#include "steiner_graph.h"
+
+namespace geodesic {
+namespace {
+
+using testing::MeshArrays;
+using testing::Random;
+
+GeodesicOptions globalMode() {
+  GeodesicOptions options;
+  options.global = true;
+  return options;
+}
+
+struct Built {
+  TriangleMesh mesh;
+  explicit Built(const MeshArrays& arrays) {
+    EXPECT_TRUE(TriangleMesh::build(arrays.points, arrays.triangles, mesh).ok());
+  }
+};
+
+SurfacePoint randomFacePoint(const TriangleMesh& mesh, Random& random) {
+  const int f = std::min(mesh.numFaces() - 1, int(random.uniform() * mesh.numFaces()));
+  const double u = random.uniform(0.02, 0.96), v = random.uniform(0.02, 0.98 - u);
+  return SurfacePoint::inFace(f, 1 - u - v, u, v);
+}
+
+void expectCertified(const TriangleMesh& mesh, const std::vector<SurfacePoint>& stops,
+                     const GeodesicResult& r, bool closedLoop = false) {
+  testing::expectValid(mesh, stops, r, closedLoop);
+  EXPECT_TRUE(r.globallyShortest) << r.notGloballyShortestReason;
+}
+
+double aroundAngle(const Vec3& a, const Vec3& c) {
+  return std::fabs(std::remainder(std::atan2(a.y, a.x) - std::atan2(c.y, c.x), 2 * M_PI));
+}
+
+// Random pairs of `count` face points on `mesh`: the global length equals
+// `exact` to 1e-12, and is certified. Returns how many times the local mode
+// was longer than exact (by more than 1e-9 relative).
+template <class Exact>
+int expectExactPairs(const TriangleMesh& mesh, unsigned seed, int count, Exact exact) {
+  GeodesicSolver solver(mesh);
+  Random random(seed);
+  int localLonger = 0;
+  for (int i = 0; i < count; ++i) {
+    const SurfacePoint p = randomFacePoint(mesh, random), q = randomFacePoint(mesh, random);
+    const double e = exact(positionOf(mesh, p), positionOf(mesh, q));
+    if (!(e > 0)) continue;
+    const GeodesicResult global = solver.computePath({p, q}, globalMode());
+    SCOPED_TRACE(::testing::Message() << "pair " << i);
+    expectCertified(mesh, {p, q}, global);
+    EXPECT_NEAR(global.length, e, 1e-12 * e);
+    const GeodesicResult local = solver.computePath({p, q});
+    EXPECT_FALSE(local.globallyShortest);
+    EXPECT_LE(global.length, local.length * (1 + 1e-12));
+    localLonger += local.length > e * (1 + 1e-9);
+  }
+  return localLonger;
+}
+
+TEST(Global, PlaneGivesTheStraightSegment) {
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    Built b(testing::planeWithRandomInteriorVertices(16, seed));
+    expectExactPairs(b.mesh, seed, 20,
+                     [](const Vec3& a, const Vec3& c) { return distance(a, c); });
+  }
+}
+
+TEST(Global, CylinderTakesTheShorterWayRound) {
+  const double radius = 1.0, height = 3.0;
+  const int nAround = 40;
+  Built b(testing::cylinder(radius, height, nAround, 24, true));
+  // Any pair but the nearly antipodal ones (two ways of almost equal length).
+  expectExactPairs(b.mesh, 11, 40, [&](const Vec3& a, const Vec3& c) {
+    if (aroundAngle(a, c) > 0.98 * M_PI) return 0.0;
+    return testing::cylinderDistance(radius, nAround, a, c);
+  });
+  // Steep pairs almost half way round: the shortest edge path prefers the
+  // side where the grid's diagonals run along the helix, and the relaxation
+  // from it (Eberly's start) keeps that side, the longer way for some pairs;
+  // the global mode never does.
+  GeodesicSolver solver(b.mesh);
+  GeodesicOptions edgeStart;
+  edgeStart.start = StartPath::Edges;
+  int localLonger = 0, edgeStartLonger = 0;
+  for (int k = -6; k <= 6; ++k) {
+    if (k == 0) continue;
+    const double theta = (k > 0 ? 1 : -1) * (0.9 + 0.012 * std::abs(k)) * M_PI;
+    SurfacePoint p, q;
+    ASSERT_TRUE(solver.projectToSurface({radius, 0.05, 0.2}, p).ok());
+    ASSERT_TRUE(
+        solver.projectToSurface({radius * std::cos(theta), radius * std::sin(theta), 2.8}, q).ok());
+    const double exact =
+        testing::cylinderDistance(radius, nAround, positionOf(b.mesh, p), positionOf(b.mesh, q));
+    const GeodesicResult global = solver.computePath({p, q}, globalMode());
+    SCOPED_TRACE(::testing::Message() << "k = " << k);
+    expectCertified(b.mesh, {p, q}, global);
+    EXPECT_NEAR(global.length, exact, 1e-12 * exact);
+    localLonger += solver.computePath({p, q}).length > exact * (1 + 1e-9);
+    edgeStartLonger += solver.computePath({p, q}, edgeStart).length > exact * (1 + 1e-9);
+  }
+  std::printf("[cylinder] the local geodesic went the longer way for %d of 12 pairs (%d from the "
+              "edge path alone)\n", localLonger, edgeStartLonger);
+  EXPECT_GE(edgeStartLonger, 1);
+}
+
+// Shortest path in the plane from a to c around the open square [lo, hi]^2:
+// Dijkstra over a, c and the square's corners, joined where the segment
+// misses the square's interior.
+double aroundSquare(const Vec3& a, const Vec3& c, double lo, double hi) {
+  const Vec3 nodes[6] = {a, c, {lo, lo, 0}, {hi, lo, 0}, {hi, hi, 0}, {lo, hi, 0}};
+  auto blocked = [&](const Vec3& p, const Vec3& q) {
+    // Liang-Barsky clipping of the segment against the open square.
+    double t0 = 0, t1 = 1;
+    const double d[2] = {q.x - p.x, q.y - p.y}, s[2] = {p.x, p.y};
+    for (int k = 0; k < 2; ++k) {
+      if (d[k] == 0) {
+        if (!(s[k] > lo && s[k] < hi)) return false;
+        continue;
+      }
+      double ta = (lo - s[k]) / d[k], tb = (hi - s[k]) / d[k];
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+    return t1 - t0 > 1e-12;
+  };
+  double dist[6] = {0, 1e300, 1e300, 1e300, 1e300, 1e300};
+  bool done[6] = {};
+  for (int round = 0; round < 6; ++round) {
+    int u = -1;
+    for (int i = 0; i < 6; ++i) {
+      if (!done[i] && (u < 0 || dist[i] < dist[u])) u = i;
+    }
+    done[u] = true;
+    for (int v = 0; v < 6; ++v) {
+      if (!blocked(nodes[u], nodes[v])) {
+        dist[v] = std::min(dist[v], dist[u] + distance(nodes[u], nodes[v]));
+      }
+    }
+  }
+  return dist[1];
+}
+
+// [0, 4]^2 without [1.5, 2.5]^2, its cells split along (i, j)-(i+1, j+1)
+// below y = 2 and along the other diagonal above: edge paths heading up and
+// to the right are shorter below the hole. For end points where the way over
+// the top is a little shorter, the relaxation from the shortest edge path
+// (Eberly's start) stays below; the global mode takes the shorter way.
+TEST(Global, AroundAHoleTheShorterSide) {
+  MeshArrays m;
+  const int n = 16;
+  const double h = 4.0 / n;
+  for (int j = 0; j <= n; ++j) {
+    for (int i = 0; i <= n; ++i) testing::addPoint(m, i * h, j * h, 0);
+  }
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      if (i >= 6 && i < 10 && j >= 6 && j < 10) continue;  // the hole
+      const std::int64_t v00 = j * (n + 1) + i, v10 = v00 + 1, v01 = v00 + n + 1, v11 = v01 + 1;
+      testing::addGridCell(m, v00, v10, v01, v11, j < n / 2);
+    }
+  }
+  Built b(m);
+  GeodesicSolver solver(b.mesh);
+  GeodesicOptions edgeStart;
+  edgeStart.start = StartPath::Edges;
+  int localLonger = 0, edgeStartLonger = 0;
+  for (int k = 0; k <= 20; ++k) {
+    const Vec3 a{0.3, 1.2 + 0.04 * k, 0}, c{3.7, 2.9 + 0.02 * k, 0};
+    const double exact = aroundSquare(a, c, 1.5, 2.5);
+    SurfacePoint p, q;
+    ASSERT_TRUE(solver.projectToSurface(a, p).ok());
+    ASSERT_TRUE(solver.projectToSurface(c, q).ok());
+    SCOPED_TRACE(::testing::Message() << "k = " << k);
+    const GeodesicResult r = solver.computePath({p, q}, globalMode());
+    expectCertified(b.mesh, {p, q}, r);
+    EXPECT_NEAR(r.length, exact, 1e-12 * exact);
+    localLonger += solver.computePath({p, q}).length > exact * (1 + 1e-9);
+    edgeStartLonger += solver.computePath({p, q}, edgeStart).length > exact * (1 + 1e-9);
+  }
+  std::printf("[hole] the local geodesic went the longer way for %d of 21 pairs (%d from the "
+              "edge path alone)\n", localLonger, edgeStartLonger);
+  EXPECT_GE(edgeStartLonger, 1);
+}
+
+// The saddle z = x^2 - y^2: the shortest path between points on the y axis
+// (the valley) climbs over the saddle vertex at the origin.
+TEST(Global, ThroughTheSaddleVertex) {
+  Built b(testing::saddle(20));
+  GeodesicSolver solver(b.mesh);
+  const int centre = testing::saddleCentre(20);
+  SurfacePoint p, q;
+  ASSERT_TRUE(solver.projectToSurface({0, -0.8, -0.64}, p).ok());
+  ASSERT_TRUE(solver.projectToSurface({0, 0.8, -0.64}, q).ok());
+  const GeodesicResult local = solver.computePath({p, q});
+  const GeodesicResult global = solver.computePath({p, q}, globalMode());
+  expectCertified(b.mesh, {p, q}, global);
+  EXPECT_LE(global.length, local.length * (1 + 1e-12));
+  EXPECT_GE(global.length, distance(positionOf(b.mesh, p), positionOf(b.mesh, q)));
+  EXPECT_LE(global.length, testing::steinerDistance(b.mesh, p, q, 4) + 1e-12);
+  (void)centre;
+}
+
+TEST(Global, WaypointsAndClosedLoopsLegByLeg) {
+  Built b(testing::cylinder(1.0, 3.0, 40, 24, true));
+  GeodesicSolver solver(b.mesh);
+  Random random(3);
+  std::vector<SurfacePoint> stops;
+  for (int i = 0; i < 4; ++i) stops.push_back(randomFacePoint(b.mesh, random));
+  for (bool loop : {false, true}) {
+    GeodesicOptions options = globalMode();
+    options.closedLoop = loop;
+    const GeodesicResult r = solver.computePath(stops, options);
+    expectCertified(b.mesh, stops, r, loop);
+    double sum = 0;
+    const int legs = loop ? 4 : 3;
+    for (int i = 0; i < legs; ++i) {
+      const GeodesicResult leg =
+          solver.computePath({stops[i], stops[(i + 1) % 4]}, globalMode());
+      ASSERT_TRUE(leg.globallyShortest);
+      sum += leg.length;
+    }
+    EXPECT_NEAR(r.length, sum, 1e-12 * sum);
+    EXPECT_EQ(r.legStarts.size(), static_cast<std::size_t>(legs));
+  }
+}
+
+// Holes, a non-manifold book spine, an hourglass vertex, unwelded copies and
+// needles: certified paths that respect the invariants, and the same refusals
+// as the local mode.
+TEST(Global, AwkwardMeshesAsInTheLocalMode) {
+  Random random(29);
+  for (int variant = 0; variant < 4; ++variant) {
+    MeshArrays m = testing::planeWithRandomInteriorVertices(10, 7 + variant);
+    // Holes (faces removed), then one unwelded vertex and a flap on an edge.
+    for (int i = 0; i < 6; ++i) {
+      const int f = int(random.uniform() * m.numFaces());
+      m.triangles.erase(m.triangles.begin() + 3 * f, m.triangles.begin() + 3 * f + 3);
+    }
+    if (variant >= 1) {
+      const std::int64_t a = m.triangles[30], copy = m.numVertices();
+      testing::addPoint(m, m.points[3 * a], m.points[3 * a + 1], m.points[3 * a + 2]);
+      for (std::size_t k = 0; k < m.triangles.size(); k += 2) {
+        if (m.triangles[k] == a) m.triangles[k] = copy;
+      }
+    }
+    if (variant >= 2) {
+      const std::int64_t a = m.triangles[60], c = m.triangles[61];
+      const std::int64_t tip = m.numVertices();
+      testing::addPoint(m, m.points[3 * a], m.points[3 * a + 1], 0.3);
+      testing::addTriangle(m, a, c, tip);
+    }
+    if (variant >= 3) {  // a needle: a corner moved almost onto its opposite edge
+      const std::int64_t a = m.triangles[90], bb = m.triangles[91], c = m.triangles[92];
+      for (int k = 0; k < 3; ++k) {
+        const double foot = 0.5 * (m.points[3 * a + k] + m.points[3 * bb + k]);
+        m.points[3 * c + k] = foot + 1e-9 * (m.points[3 * c + k] - foot);
+      }
+    }
+    Built b(m);
+    GeodesicSolver solver(b.mesh);
+    for (int trial = 0; trial < 15; ++trial) {
+      const std::vector<SurfacePoint> stops = {randomFacePoint(b.mesh, random),
+                                               randomFacePoint(b.mesh, random)};
+      const GeodesicResult local = solver.computePath(stops);
+      const GeodesicResult global = solver.computePath(stops, globalMode());
+      SCOPED_TRACE(::testing::Message() << "variant " << variant << " trial " << trial);
+      ASSERT_EQ(local.status.code, global.status.code) << global.status.message;
+      if (!global.status.ok()) {
+        EXPECT_EQ(local.status.message, global.status.message);
+        EXPECT_TRUE(global.points.empty());
+        continue;
+      }
+      expectCertified(b.mesh, stops, global);
+      EXPECT_LE(global.length, local.length * (1 + 1e-12));
+      EXPECT_LE(global.length, testing::steinerDistance(b.mesh, stops[0], stops[1], 3) + 1e-12);
+    }
+  }
+}
+
+TEST(Global, RefusalsAreThoseOfTheLocalMode) {
+  const MeshArrays two = [] {
+    MeshArrays m = testing::unitSquare(2);
+    const std::int64_t base = m.numVertices();
+    testing::addPoint(m, 3, 0, 0);
+    testing::addPoint(m, 4, 0, 0);
+    testing::addPoint(m, 3, 1, 0);
+    testing::addTriangle(m, base, base + 1, base + 2);
+    return m;
+  }();
+  Built b(two);
+  GeodesicSolver solver(b.mesh);
+  const SurfacePoint inSquare = SurfacePoint::atVertex(0), apart = SurfacePoint::atVertex(9);
+  EXPECT_TRUE(testing::contains(
+      testing::refusal(solver, {inSquare, apart}, StatusCode::Disconnected, globalMode()),
+      "different connected components"));
+  testing::refusal(solver, {inSquare, inSquare}, StatusCode::InvalidEndpoint, globalMode());
+  testing::refusal(solver, {inSquare, SurfacePoint::atVertex(99)}, StatusCode::InvalidEndpoint,
+                   globalMode());
+}
+
+// Buffers are reused: the same queries again do not grow the solver's memory.
+TEST(Global, RepeatedQueriesDoNotGrowMemory) {
+  Built b(testing::cylinder(1.0, 3.0, 64, 40, false));
+  GeodesicSolver solver(b.mesh);
+  Random random(5);
+  std::vector<std::vector<SurfacePoint>> queries;
+  for (int i = 0; i < 8; ++i) {
+    queries.push_back({randomFacePoint(b.mesh, random), randomFacePoint(b.mesh, random)});
+  }
+  for (const auto& q : queries) ASSERT_TRUE(solver.computePath(q, globalMode()).status.ok());
+  const std::size_t after = solver.memoryBytes();
+  for (int round = 0; round < 3; ++round) {
+    for (const auto& q : queries) ASSERT_TRUE(solver.computePath(q, globalMode()).globallyShortest);
+  }
+  EXPECT_EQ(solver.memoryBytes(), after);
+  std::printf("[memory] %.1f bytes per triangle after %zu global queries, 3 rounds\n",
+              double(after) / b.mesh.numFaces(), queries.size() * 4);
+}
+
+// A long query reports progress through the callback and stops, with an
+// empty result, when the callback says so.
+TEST(Global, ProgressAndCancellation) {
+  Built b(testing::perturbed(testing::unitSquare(160), 0.002, 3));
+  GeodesicSolver solver(b.mesh);
+  const std::vector<SurfacePoint> stops = {SurfacePoint::atVertex(0),
+                                           SurfacePoint::atVertex(161 * 161 - 1)};
+  std::vector<double> fractions;
+  GeodesicOptions options = globalMode();
+  options.progress = [&](double f) {
+    fractions.push_back(f);
+    return true;
+  };
+  const GeodesicResult done = solver.computePath(stops, options);
+  ASSERT_TRUE(done.status.ok()) << done.status.message;
+  EXPECT_TRUE(done.globallyShortest);
+  // Several reports from the exact search (after the relaxation's fifth).
+  int searchReports = 0;
+  for (std::size_t i = 0; i < fractions.size(); ++i) {
+    EXPECT_GE(fractions[i], i ? fractions[i - 1] : 0.0);
+    EXPECT_LE(fractions[i], 1.0);
+    searchReports += fractions[i] > 0.2 && fractions[i] < 1;
+  }
+  EXPECT_GE(searchReports, 3);
+  EXPECT_EQ(fractions.back(), 1.0);
+  // Cancelled from inside the exact search.
+  double last = 0;
+  options.progress = [&](double f) {
+    last = f;
+    return f <= 0.3;
+  };
+  const GeodesicResult cancelled = solver.computePath(stops, options);
+  EXPECT_EQ(cancelled.status.code, StatusCode::NotConverged);
+  EXPECT_TRUE(testing::contains(cancelled.status.message, "cancelled"));
+  EXPECT_TRUE(cancelled.points.empty());
+  EXPECT_GT(last, 0.3);
+  EXPECT_LT(last, 1.0);
+}
+
+}  // namespace
+}  // namespace geodesic
