@@ -432,6 +432,13 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
     return !this->GetAbortExecute();
   };
   geodesic::GeodesicResult result = internals.Solver->computePath(waypoints, options);
+  if (this->GetAbortExecute())
+  {
+    // Cancelled (AbortExecuteOn() during the run): an empty output, as VTK's
+    // filters leave it; not an error.
+    output->Initialize();
+    return 1;
+  }
   if (result.status.code == geodesic::StatusCode::NotConverged)
   {
     vtkWarningMacro(<< "The path is not fully relaxed after " << result.iterations
