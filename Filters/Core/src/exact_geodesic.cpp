@@ -55,7 +55,9 @@ std::size_t ExactGeodesicSearch::memoryBytes() const {
   return peakBytes_ + pseudoSource_.capacity() +
          (vertexDistance_.capacity() + emittedDistance_.capacity()) * sizeof(double) +
          vertexOrigin_.capacity() * sizeof(Origin) + touched_.capacity() * sizeof(int) +
-         edgeHead_.capacity() * sizeof(int) + edgeStamp_.capacity() * sizeof(std::uint32_t);
+         edgeHead_.capacity() * sizeof(int) + edgeStamp_.capacity() * sizeof(std::uint32_t) +
+         edgeLength_.capacity() * sizeof(double) +
+         apexInFrame_.capacity() * sizeof(apexInFrame_[0]);
 }
 
 void ExactGeodesicSearch::classifyVertices() {
@@ -100,6 +102,17 @@ void ExactGeodesicSearch::classifyVertices() {
   for (int e = 0; e < mesh_.numEdges(); ++e) {
     const auto& ev = mesh_.edgeVertices(e);
     edgeLength_[e] = distance(mesh_.position(ev[0]), mesh_.position(ev[1]));
+  }
+  apexInFrame_.resize(3 * std::size_t(mesh_.numFaces()));
+  for (int f = 0; f < mesh_.numFaces(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int e = mesh_.faceEdge(f, k);
+      const auto& ev = mesh_.edgeVertices(e);
+      const Vec3& apex = mesh_.position(mesh_.faceVertices(f)[(k + 2) % 3]);
+      const Vec2 a = placeAbove(distance(apex, mesh_.position(ev[0])),
+                                distance(apex, mesh_.position(ev[1])), edgeLength_[e]);
+      apexInFrame_[3 * std::size_t(f) + k] = {a.x, a.y};
+    }
   }
   classified_ = true;
 }
@@ -212,7 +225,7 @@ void ExactGeodesicSearch::emit(int f, const Vec3& p, const SurfacePoint& where, 
     const double L = distance(p0, p1);
     const Vec2 s = placeAbove(distance(p, p0), distance(p, p1), L);
     if (!(s.y > 0)) continue;  // p lies on the edge's line
-    addWindow(e, f, 0, L, s.x, -s.y, sigma, emitter);
+    addWindow(e, mesh_.faceAcross(f, k), 0, L, s.x, -s.y, sigma, emitter);
   }
 }
 
@@ -320,12 +333,8 @@ bool ExactGeodesicSearch::trim(Window& w) const {
   return w.b0 <= w.b1;
 }
 
-void ExactGeodesicSearch::addWindow(int edge, int from, double b0, double b1, double sx,
+void ExactGeodesicSearch::addWindow(int edge, int face, double b0, double b1, double sx,
                                     double sy, double sigma, int parent) {
-  int face = TriangleMesh::kNone;
-  for (int k = 0; k < 3; ++k) {
-    if (mesh_.faceEdge(from, k) == edge) face = mesh_.faceAcross(from, k);
-  }
   const int id = static_cast<int>(windows_.size());
   windows_.push_back({b0, b1, sx, sy, sigma, edge, face, parent, -1});
   const auto& ev = mesh_.edgeVertices(edge);
@@ -383,16 +392,11 @@ void ExactGeodesicSearch::propagate(int id) {
   }
   const int f = w.face;
   const auto& ev = mesh_.edgeVertices(w.edge);
-  const auto& fv = mesh_.faceVertices(f);
-  int apex = fv[0];
-  for (int v : fv) {
-    if (v != ev[0] && v != ev[1]) apex = v;
-  }
-  const Vec3& p0 = mesh_.position(ev[0]);
-  const Vec3& p1 = mesh_.position(ev[1]);
-  const Vec3& pa = mesh_.position(apex);
-  const double L = distance(p0, p1);
-  const Vec2 a = placeAbove(distance(pa, p0), distance(pa, p1), L);
+  int slot = 0;
+  while (mesh_.faceEdge(f, slot) != w.edge) ++slot;
+  const int apex = mesh_.faceVertices(f)[(slot + 2) % 3];
+  const Vec2 a{apexInFrame_[3 * std::size_t(f) + slot][0], apexInFrame_[3 * std::size_t(f) + slot][1]};
+  const double L = edgeLength_[w.edge];
   if (!(a.y > 0)) return;  // a needle face flattened to its edge: nothing crosses it
   auto reachPoint = [&](const Vec2& q, const Origin& origin, bool isVertex) {
     // Through the window's ray to q, or to the nearer end of the window and
@@ -411,7 +415,8 @@ void ExactGeodesicSearch::propagate(int id) {
     return xq;
   };
   if (target_.kind == SurfacePoint::Kind::Face && target_.id == f) {
-    const Vec2 t = placeAbove(distance(targetPosition_, p0), distance(targetPosition_, p1), L);
+    const Vec2 t = placeAbove(distance(targetPosition_, mesh_.position(ev[0])),
+                              distance(targetPosition_, mesh_.position(ev[1])), L);
     if (t.y > 0) reachPoint(t, {id, 0, -1}, false);
   }
   const double xa = reachPoint(a, {id, 0, -1}, true);
@@ -445,7 +450,7 @@ void ExactGeodesicSearch::propagate(int id) {
     if (!(sy < 0)) continue;  // rays grazing the new edge only reach its ends
     double c0 = u0 * cl, c1 = u1 * cl;
     if (c0 > c1) std::swap(c0, c1);
-    addWindow(e, f, c0, c1, sx, sy, w.sigma, id);
+    addWindow(e, mesh_.faceAcross(f, k), c0, c1, sx, sy, w.sigma, id);
   }
 }
 

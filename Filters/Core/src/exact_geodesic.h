@@ -41,6 +41,7 @@
 // the true distance, and the trace-back reproduces it.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -120,8 +121,9 @@ class ExactGeodesicSearch {
   // Emits full-edge windows from point p (at distance sigma) of face f.
   void emit(int f, const Vec3& p, const SurfacePoint& where, double sigma, int emitter);
   void propagate(int w);
-  // Builds, filters and records a window on edge `edge` of face `from`.
-  void addWindow(int edge, int from, double b0, double b1, double sx, double sy, double sigma,
+  // Builds, filters and records a window on edge `edge` that propagates into
+  // `face` (kNone: nothing across).
+  void addWindow(int edge, int face, double b0, double b1, double sx, double sy, double sigma,
                  int parent);
   bool trim(Window& w) const;
   // Record d if it beats the vertex's (or the target's) distance; true if so.
@@ -141,6 +143,9 @@ class ExactGeodesicSearch {
   static constexpr std::uint8_t kSaddle = 1, kOtherPseudoSource = 2;
   std::vector<std::uint8_t> pseudoSource_;
   std::vector<double> edgeLength_;
+  // Per face f and edge slot k: the opposite corner in the frame of edge
+  // faceEdge(f, k) (its first vertex at the origin, the face at y > 0).
+  std::vector<std::array<double, 2>> apexInFrame_;
   bool classified_ = false;
 
   // Per query.
