@@ -31,10 +31,11 @@ std::string LengthAnnotation(vtkPolyData* path)
   }
   const double global = FieldValue(path, "GloballyShortest");
   const double local = FieldValue(path, "LocallyShortest");
+  // GloballyShortest is missing from outputs of older versions (files).
   const char* verdict = global == 1.0 ? "certified globally shortest"
+    : local != 1.0                    ? "not fully relaxed"
     : global == 0.0                   ? "locally shortest, not certified globally shortest"
-    : local == 1.0                    ? "locally shortest"
-                                      : "not fully relaxed";
+                                      : "locally shortest";
   char text[160];
   std::snprintf(text, sizeof(text), "Geodesic length: %.6g (%s)", length, verdict);
   return text;

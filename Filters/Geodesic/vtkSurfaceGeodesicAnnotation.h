@@ -12,7 +12,8 @@ class vtkTable;
 namespace vtksurfacegeodesics
 {
 
-// "Geodesic length: 0.701501 (locally shortest)" for a path output of the
+// "Geodesic length: 0.701501 (certified globally shortest)", or "(locally
+// shortest, not certified globally shortest)", ... for a path output of the
 // filter (field data GeodesicLength, LocallyShortest and, when present,
 // GloballyShortest), "" for an empty output.
 std::string LengthAnnotation(vtkPolyData* path);

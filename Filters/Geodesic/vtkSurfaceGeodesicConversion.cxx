@@ -326,6 +326,7 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopolo
   addField(vtkNew<vtkDoubleArray>(), "InitialPathLength", result.initialLength);
   addField(vtkNew<vtkIntArray>(), "Iterations", result.iterations);
   addField(vtkNew<vtkIntArray>(), "LocallyShortest", result.locallyShortest ? 1 : 0);
+  addField(vtkNew<vtkIntArray>(), "GloballyShortest", result.globallyShortest ? 1 : 0);
 }
 
 void BuildWaypointMarkers(

@@ -383,12 +383,20 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   options.lengthTolerance = this->ConvergenceTolerance;
   options.closedLoop = this->ClosedLoop;
   options.relax = !this->OutputInitialPath;
+  options.global = this->Global && !this->OutputInitialPath;
   options.progress = [this](double fraction) {
     this->UpdateProgress(0.05 + 0.9 * fraction);
     return !this->GetAbortExecute();
   };
   geodesic::GeodesicResult result =
     internals.Topology.Solver().computePath(endpoints.Waypoints, options);
+  if (this->GetAbortExecute())
+  {
+    // Cancelled (AbortExecuteOn() during the run): an empty output, as VTK's
+    // filters leave it; not an error.
+    output->Initialize();
+    return 1;
+  }
   if (result.status.code == geodesic::StatusCode::NotConverged)
   {
     vtkWarningMacro(<< "The path is not fully relaxed after " << result.iterations
@@ -403,6 +411,11 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   if (result.points.empty())
   {
     return fail("The geodesic core returned an empty path for " + endpoints.SourceName + ".");
+  }
+  if (options.global && !result.globallyShortest)
+  {
+    vtkWarningMacro(<< "The path is not certified globally shortest: "
+                    << result.notGloballyShortestReason << ".");
   }
 
   vtksurfacegeodesics::BuildPathOutput(result, internals.Topology, this->SplitLegs, output);
@@ -432,6 +445,7 @@ void vtkSurfaceGeodesicPath::PrintSelf(ostream& os, vtkIndent indent)
      << (this->Internals->Waypoints ? this->Internals->Waypoints->GetNumberOfPoints() : 0)
      << " points\n";
   os << indent << "ClosedLoop: " << this->ClosedLoop << "\n";
+  os << indent << "Global: " << this->Global << "\n";
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "OutputInitialPath: " << this->OutputInitialPath << "\n";

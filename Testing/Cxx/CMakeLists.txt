@@ -3,6 +3,7 @@ add_executable(geodesic_filter_tests
   TestSurfaceGeodesicInputs.cxx
   TestSurfaceGeodesicPath.cxx
   TestSurfaceGeodesicPathErrors.cxx
+  TestSurfaceGeodesicPathGlobal.cxx
   FilterTestUtilities.cxx
   FilterTestUtilities.h)
 target_link_libraries(geodesic_filter_tests PRIVATE

@@ -364,7 +364,7 @@ TEST(SurfaceGeodesicInputs, AnnotationAndMarkerPorts)
   filter->SetEndVertex(120);
   EXPECT_TRUE(filter->GetShowLengthAnnotation()) << "on by default";
   filter->Update();
-  EXPECT_EQ(AnnotationText(filter), "Geodesic length: 1.41421 (locally shortest)");
+  EXPECT_EQ(AnnotationText(filter), "Geodesic length: 1.41421 (certified globally shortest)");
   // Port 2 marks the start and the end.
   vtkPolyData* markers = filter->GetWaypointMarkersOutput();
   ASSERT_EQ(markers->GetNumberOfPoints(), 2);
@@ -376,6 +376,10 @@ TEST(SurfaceGeodesicInputs, AnnotationAndMarkerPorts)
   EXPECT_DOUBLE_EQ(start[1], -0.5);
   EXPECT_DOUBLE_EQ(end[0], 0.5);
   EXPECT_DOUBLE_EQ(end[1], 0.5);
+  filter->GlobalOff();
+  filter->Update();
+  EXPECT_EQ(AnnotationText(filter),
+    "Geodesic length: 1.41421 (locally shortest, not certified globally shortest)");
   filter->ShowLengthAnnotationOff();
   filter->Update();
   EXPECT_EQ(AnnotationText(filter), "");

@@ -102,11 +102,13 @@ add_test(NAME paraview.gui.ApplyAndPick
           "${_plugin_dir}" "${SURFACEGEODESICS_SHARED_DATA_DIR}/meshes/spot.obj"
           "${_output}/gui-apply" "${SURFACEGEODESICS_PYTHON_EXECUTABLE}"
           "$<TARGET_FILE:geodesic-path>")
+# RUN_SERIAL: its events wait fixed times for the driver, and its software
+# rendering would slow the timed core tests running beside it.
 set_tests_properties(paraview.gui.ApplyAndPick PROPERTIES
   LABELS paraview
   TIMEOUT 200
   SKIP_RETURN_CODE 77
-  RESOURCE_LOCK xvfb
+  RUN_SERIAL TRUE
   ENVIRONMENT "${_env}")
 
 set_tests_properties(paraview.mpi.SplitSurface paraview.xvfb.RenderPath paraview.gui.FiltersMenu
