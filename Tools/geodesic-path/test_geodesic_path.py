@@ -384,13 +384,18 @@ class ObjVertexIds(unittest.TestCase):
                          "shared real meshes are absent")
     def test_spot_in_double_precision(self):
         # The file's coordinates as doubles: the exact length on them, where
-        # VTK's OBJ reader (32-bit floats) was 8e-9 relative off.
-        path_file = out("path_spot_2492_1866.vtp")
-        code, stdout, stderr = run(os.path.join(SHARED, "meshes", "spot.obj"),
-                                   "--ids", 2492, 1866, "-o", path_file)
-        self.assertEqual(code, 0, stderr)
-        self.assertAlmostEqual(field(read_vtp(path_file), "GeodesicLength"),
-                               0.7015008350379591, delta=1e-12)
+        # VTK's OBJ reader (32-bit floats) was 8e-9 relative off. The local
+        # geodesic here is also the certified global one.
+        for mode in ("--local", "--global"):
+            with self.subTest(mode=mode):
+                path_file = out("path_spot_2492_1866%s.vtp" % mode.replace("-", "_"))
+                code, stdout, stderr = run(os.path.join(SHARED, "meshes", "spot.obj"),
+                                           "--ids", 2492, 1866, mode, "-o", path_file)
+                self.assertEqual(code, 0, stderr)
+                written = read_vtp(path_file)
+                self.assertAlmostEqual(field(written, "GeodesicLength"), 0.7015008350379591,
+                                       delta=1e-12)
+                self.assertEqual(field(written, "GloballyShortest"), mode == "--global")
 
 
 if __name__ == "__main__":
