@@ -18,7 +18,11 @@ add_test(NAME paraview.pvpython.SpherePath
 add_test(NAME paraview.pvbatch.SpherePath
   COMMAND "${SURFACEGEODESICS_PVBATCH}" --force-offscreen-rendering
           "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginSphere.py")
-set_tests_properties(paraview.pvpython.SpherePath paraview.pvbatch.SpherePath PROPERTIES
+add_test(NAME paraview.pvpython.Defaults
+  COMMAND "${SURFACEGEODESICS_PVPYTHON}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginDefaults.py")
+set_tests_properties(paraview.pvpython.SpherePath paraview.pvbatch.SpherePath
+                     paraview.pvpython.Defaults PROPERTIES
   LABELS paraview
   TIMEOUT 120
   ENVIRONMENT "${_env}")
