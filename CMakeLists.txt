@@ -48,7 +48,7 @@ if (SURFACEGEODESICS_BUILD_PLUGIN)
 else ()
   find_package(VTK REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersGeneral FiltersGeometry
-    FiltersSources IOXML IOGeometry IOLegacy IOPLY ParallelCore Python WrappingPythonCore)
+    FiltersSources ImagingCore IOXML IOGeometry IOLegacy IOPLY ParallelCore Python WrappingPythonCore)
   if (NOT VTK_PYTHON_VERSION)
     message(FATAL_ERROR "The VTK at ${VTK_DIR} was built without Python.")
   endif ()
