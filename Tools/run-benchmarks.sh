@@ -2,7 +2,8 @@
 # Benchmarks SurfaceGeodesics against the peers a user would pick instead
 # (issue 7), on the same meshes and vertex pairs in one run, and prints one
 # table (also written to BENCHMARKS.md at the top of the repository):
-#   ours            Tools/benchmark/bench_geodesic (C++, the VTK-free core)
+#   ours            Tools/benchmark/bench_geodesic (C++, the VTK-free core), local mode
+#   ours-global     the same in the certified global mode (bench_geodesic --global)
 #   meshlib         MeshLib computeGeodesicPath         (PyPI, in a venv)
 #   flipout         potpourri3d EdgeFlipGeodesicSolver  (PyPI, in a venv)
 #   mmp             pygeodesic exact MMP                (PyPI, in a venv)
@@ -39,7 +40,7 @@ data="${BENCH_DATA_DIR:-$root/../shared/data}"
 mesh_dir="${BENCH_MESH_DIR:-$data/meshes}"
 ref_csv="$data/reference/exact-vertex-pairs.csv"
 budget="${BENCH_BUDGET:-300}"
-methods="${BENCH_METHODS:-ours,meshlib,flipout,vtk-dijkstra,paraview-fmm,mmp}"
+methods="${BENCH_METHODS:-ours,ours-global,meshlib,flipout,vtk-dijkstra,paraview-fmm,mmp}"
 meshes="${BENCH_MESHES:-spot,stanford-bunny,nefertiti,bunny-1M,bunny-4M}"
 big_pairs="${BENCH_BIG_PAIRS:-20}"
 jobs="${BENCH_JOBS:-2}"
@@ -183,6 +184,14 @@ for mesh in ${meshes//,/ }; do
   if [ ! -f "$pairs" ]; then
     echo "run-benchmarks: $pairs is missing: run with the 'ours' method first" >&2
     exit 1
+  fi
+  if want ours-global; then
+    log "ours-global on $mesh"
+    "$bin/bench_geodesic" --mesh "$file" --mesh-name "$label" --pairs "$pairs" --global \
+      --budget "$budget" --json "$results/$mesh--ours-global.json" \
+      >"$logs/$mesh--ours-global.log" 2>&1 ||
+      echo "   ours-global on $mesh FAILED, see $logs/$mesh--ours-global.log"
+    grep -E "^(paths|global)" "$logs/$mesh--ours-global.log" | sed 's/^/   /'
   fi
   if want meshlib; then run meshlib "$mesh" "$file" "$pairs" \
     "$venv/bin/python" "$bench_src/bench_peers.py" --method meshlib; fi

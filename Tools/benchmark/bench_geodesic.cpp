@@ -4,11 +4,14 @@
 //
 //   bench_geodesic --mesh FILE.obj [--pairs PAIRS.csv [--mesh-name NAME]]
 //                  [--random N] [--seed S] [--vertex-limit M] [--write-pairs OUT.csv]
-//                  [--json OUT.json] [--start edges|faces|best] [--global] [--quiet]
+//                  [--json OUT.json] [--start edges|faces|best] [--global] [--budget S]
+//                  [--quiet]
 //
 // --global measures the certified global mode (GeodesicOptions::global): the
 // status column then says whether each path was certified, and the summary
-// gives the exact search's windows and peak memory.
+// gives the exact search's windows and peak memory. --budget S stops after
+// the path that ends S seconds into the timed paths; the rest are counted as
+// skipped.
 //
 // PAIRS.csv has a header with `source` and `target` columns (0-based vertex
 // ids of the file); when it also has a `mesh` column, only the rows naming
@@ -47,6 +50,7 @@ struct Args {
   long long vertexLimit = -1;
   bool quiet = false;
   bool global = false;
+  double budget = 0;  // seconds; 0: no limit
 };
 
 bool parseArgs(int argc, char** argv, Args& a) {
@@ -83,6 +87,9 @@ bool parseArgs(int argc, char** argv, Args& a) {
       a.quiet = true;
     } else if (k == "--global") {
       a.global = true;
+    } else if (k == "--budget") {
+      if (!value(v)) return false;
+      a.budget = std::stod(v);
     } else {
       std::fprintf(stderr, "bench_geodesic: unknown argument '%s'\n", k.c_str());
       return false;
@@ -142,7 +149,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "usage: %s --mesh FILE.obj [--pairs PAIRS.csv [--mesh-name NAME]] [--random N]"
                  " [--seed S] [--vertex-limit M] [--write-pairs OUT.csv] [--json OUT.json]"
-                 " [--start edges|faces|best] [--global] [--quiet]\n",
+                 " [--start edges|faces|best] [--global] [--budget S] [--quiet]\n",
                  argv[0]);
     return 2;
   }
@@ -215,7 +222,14 @@ int main(int argc, char** argv) {
               firstPathMs);
   if (!args.quiet) std::printf("%5s %9s %9s %10s %20s %20s %5s %s\n", "pair", "source", "target",
                                "time_ms", "length", "initial_length", "iter", "status");
+  const auto timedStart = Clock::now();
+  long long skipped = 0;
   for (std::size_t i = 0; i < pairs.size(); ++i) {
+    if (args.budget > 0 && secondsSince(timedStart) > args.budget) {
+      skipped = static_cast<long long>(pairs.size() - i);
+      std::printf("budget of %.0f s spent: %lld pairs skipped\n", args.budget, skipped);
+      break;
+    }
     t0 = Clock::now();
     const geodesic::GeodesicResult r =
         solver.computePath({geodesic::SurfacePoint::atVertex(pairs[i].source),
@@ -273,6 +287,7 @@ int main(int argc, char** argv) {
     info.peakRssBytes = peak;
     info.solverMemoryBytes = solverMemory;
     info.firstPathMs = firstPathMs;
+    info.skipped = skipped;
     if (!geodesic::bench::writeJson(args.json, info, records)) {
       std::fprintf(stderr, "bench_geodesic: cannot write %s\n", args.json.c_str());
       return 1;

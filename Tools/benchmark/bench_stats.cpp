@@ -125,7 +125,7 @@ bool writeJson(const std::string& path, const RunInfo& info,
       << ", \"memory_bytes\": " << info.memoryBytes << ", \"peak_rss_bytes\": " << info.peakRssBytes
       << ", \"solver_memory_bytes\": " << info.solverMemoryBytes
       << ", \"first_path_ms\": " << jsonNumber(info.firstPathMs)
-      << ", \"skipped\": 0, \"note\": \"\",\n \"pairs\": [";
+      << ", \"skipped\": " << info.skipped << ", \"note\": \"\",\n \"pairs\": [";
   for (std::size_t i = 0; i < records.size(); ++i) {
     const PathRecord& r = records[i];
     out << (i ? ",\n  " : "\n  ") << "{\"source\": " << r.pair.source

@@ -29,6 +29,7 @@ struct RunInfo {
   long long memoryBytes = -1, peakRssBytes = -1;
   long long solverMemoryBytes = -1;  // the solver's scratch memory after the paths
   double firstPathMs = -1;           // the untimed warm-up path (lazy setup included)
+  long long skipped = 0;             // pairs not run (time budget)
 };
 
 // Reads `source`,`target` columns; rows whose `mesh` column (if any) differs

@@ -20,6 +20,7 @@ import subprocess
 
 METHODS = [
     ("ours", "ours (SurfaceGeodesics)"),
+    ("ours-global", "ours, global mode (certified)"),
     ("meshlib", "MeshLib computeGeodesicPath"),
     ("flipout", "potpourri3d FlipOut"),
     ("vtk-dijkstra", "VTK Dijkstra (edges)"),
@@ -28,9 +29,14 @@ METHODS = [
 ]
 # Methods whose result is a path on the surface, so never shorter than the
 # exact length: candidates for the "best found" reference.
-SURFACE_PATHS = {"ours", "meshlib", "flipout", "vtk-dijkstra", "mmp"}
+SURFACE_PATHS = {"ours", "ours-global", "meshlib", "flipout", "vtk-dijkstra", "mmp"}
 WITHIN = 1e-6
+WITHIN_EXACT = 1e-9
 METHOD_NOTES = [
+    "ours, global mode: `GeodesicSolver::computePath` with `GeodesicOptions::global` (the "
+    "default of the VTK filter, the plugin and the CLI): the local geodesic first, then the "
+    "exact window propagation bounded by its length; `certified` counts the paths the search "
+    "proved shortest. Its time per path includes the local geodesic.",
     "ours: `GeodesicSolver::computePath` with default options (relaxation from both the "
     "edge path and the across-face start path, the shorter kept), vertex to vertex; setup is "
     "`TriangleMesh::build`. One untimed warm-up path first (as for MeshLib and FlipOut).",
@@ -117,6 +123,9 @@ def method_stats(data, refs):
         "excess_worst": max(excess) if excess else float("nan"),
         "excess_mean": sum(excess) / len(excess) if excess else float("nan"),
         "within": (sum(abs(e) <= WITHIN for e in excess) / len(excess)) if excess else float("nan"),
+        "within_exact": (sum(abs(e) <= WITHIN_EXACT for e in excess) / len(excess))
+        if excess else float("nan"),
+        "certified": sum(bool(p.get("certified")) for p in ok),
         "note": data.get("note", ""),
     }
 
@@ -125,6 +134,10 @@ def fmt(x, spec):
     if x is None or (isinstance(x, float) and math.isnan(x)):
         return "-"
     return format(x, spec)
+
+
+def percent(x):
+    return "-" if x is None or math.isnan(x) else "%.0f%%" % (100 * x)
 
 
 def fmt_excess(x):
@@ -140,8 +153,8 @@ def build_tables(runs, ref_csv, mesh_order):
     notes = []
     summary = {}
     header = ("| mesh | method | paths | median ms | p90 ms | median / ours | setup s "
-              "| excess median | excess worst | within 1e-6 |")
-    lines += [header, "|" + "---|" * 10]
+              "| excess median | excess worst | within 1e-6 | within 1e-9 |")
+    lines += [header, "|" + "---|" * 11]
     for mesh in mesh_order:
         refs = references(mesh, runs, ref_csv)
         if not refs and not any(m == mesh for m, _ in runs):
@@ -164,7 +177,7 @@ def build_tables(runs, ref_csv, mesh_order):
             s = method_stats(data, refs)
             summary[(mesh, method)] = s
             if s["done"] == 0:
-                lines.append("| %s | %s | 0/%d | skipped | | | | | | |" % (label, name, s["total"]))
+                lines.append("| %s | %s | 0/%d | skipped | | | | | | | |" % (label, name, s["total"]))
                 if s["note"]:
                     notes.append("%s, %s: %s" % (mesh, name, s["note"]))
                 continue
@@ -172,11 +185,10 @@ def build_tables(runs, ref_csv, mesh_order):
             if s["failed"]:
                 paths += " (%d failed)" % s["failed"]
             ratio = s["median"] / ours_median if ours_median and not math.isnan(ours_median) else None
-            lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 label, name, paths, fmt(s["median"], ".3g"), fmt(s["p90"], ".3g"),
                 fmt(ratio, ".3g"), fmt(s["setup"], ".3g"), fmt_excess(s["excess_median"]),
-                fmt_excess(s["excess_worst"]), fmt(100 * s["within"], ".0f") + "%"
-                if not math.isnan(s["within"]) else "-"))
+                fmt_excess(s["excess_worst"]), percent(s["within"]), percent(s["within_exact"])))
             if s["note"]:
                 notes.append("%s, %s: %s" % (mesh, name, s["note"]))
         if kinds == {"exact"} and mesh not in {m for m, _, _ in ref_csv} and \
@@ -206,6 +218,61 @@ def ours_table(runs, mesh_order):
             "%.0f" % ((solver + d["memory_bytes"]) / tris) if solver >= 0 else "-",
             d["peak_rss_bytes"] / 1e6))
     return lines
+
+
+def global_table(summary, runs, mesh_order):
+    """The global mode beside MMP and our local mode, with its memory."""
+    lines = ["| mesh | certified | median ms | p90 ms | MMP / global | global / local "
+             "| within 1e-9 | solver peak B/tri | peak RSS MB |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for mesh in mesh_order:
+        g, d = summary.get((mesh, "ours-global")), runs.get((mesh, "ours-global"))
+        if not g or not d:
+            continue
+        mmp, local = summary.get((mesh, "mmp")), summary.get((mesh, "ours"))
+
+        def ratio(a, b):
+            if not a or not b or a["done"] == 0 or b["done"] == 0:
+                return "-"
+            return "%.3g" % (a["median"] / b["median"])
+        solver = d.get("solver_memory_bytes", -1)
+        lines.append("| %s | %d/%d | %s | %s | %s | %s | %s | %s | %.0f |" % (
+            mesh.replace(".obj", ""), g["certified"], g["total"], fmt(g["median"], ".3g"),
+            fmt(g["p90"], ".3g"), ratio(mmp, g), ratio(g, local), percent(g["within_exact"]),
+            "%.0f" % (solver / d["triangles"]) if solver >= 0 else "-",
+            d["peak_rss_bytes"] / 1e6))
+    return lines
+
+
+def global_targets(summary, mesh_order):
+    out = []
+
+    def verdict(ok):
+        return "met" if ok else "MISSED"
+    for mesh in mesh_order:
+        g = summary.get((mesh, "ours-global"))
+        if not g:
+            continue
+        exact = g["within_exact"]
+        out.append("- 100%% of pairs within 1e-9 of exact and certified on %s: %s within, "
+                   "%d of %d certified: %s." % (
+                       mesh, percent(exact), g["certified"], g["total"],
+                       verdict(exact == 1 and g["certified"] == g["total"])))
+    for mesh in mesh_order:
+        g, mmp = summary.get((mesh, "ours-global")), summary.get((mesh, "mmp"))
+        if not g or not mmp or mmp["done"] == 0 or mesh.startswith("spot"):
+            continue
+        out.append("- Median per path at most 1/20 of MMP's on %s: %.3g ms vs MMP %.3g ms "
+                   "(MMP/global = %.1f): %s." % (mesh, g["median"], mmp["median"],
+                                                  mmp["median"] / g["median"],
+                                                  verdict(20 * g["median"] <= mmp["median"])))
+    for mesh in mesh_order:
+        g, local = summary.get((mesh, "ours-global")), summary.get((mesh, "ours"))
+        if not g or not local:
+            continue
+        out.append("- Stretch: at most 5 times our local mode on %s: global/local = %.2f: %s." % (
+            mesh, g["median"] / local["median"], verdict(g["median"] <= 5 * local["median"])))
+    return out
 
 
 def targets(summary, runs, big_mesh, mesh_order):
@@ -289,10 +356,14 @@ def main():
     table, notes, summary = build_tables(runs, ref_csv, order)
     ours = ours_table(runs, order)
     goals = targets(summary, runs, args.big_mesh, order)
+    global_lines = global_table(summary, runs, order)
+    global_goals = global_targets(summary, order)
     text = "\n".join(table) + "\n"
     print(text)
     print("\n".join(ours))
     print("\nTargets (issue 7):\n" + "\n".join(goals))
+    print("\n" + "\n".join(global_lines))
+    print("\nTargets (issue 11):\n" + "\n".join(global_goals))
     for n in notes:
         print("note: " + n)
     if args.write:
@@ -308,7 +379,7 @@ def main():
                "`setup s` is the one-off cost before the first path (our topology build, "
                "MeshLib's mesh, FlipOut's solver, MMP's mesh, VTK's adjacency). Excess is "
                "(length - exact) / exact; `within 1e-6` is the fraction of pairs whose "
-               "|excess| <= 1e-6.", ""]
+               "|excess| <= 1e-6 (`within 1e-9` likewise).", ""]
         md += table + [""]
         md += ["## Our setup and memory", "",
                "Topology build is `TriangleMesh::build`; the first path (an untimed warm-up, "
@@ -316,7 +387,15 @@ def main():
                "across faces), so build + first path bounds the real setup. Memory: "
                "`TriangleMesh::memoryBytes()` and `GeodesicSolver::memoryBytes()` after the "
                "paths; peak RSS is the whole process, input arrays included.", ""] + ours + [""]
+        md += ["## Global mode (certified shortest paths)", "",
+               "`certified`: paths the exact search proved globally shortest; `MMP / global`: "
+               "pygeodesic's exact MMP median over ours in the same run (above 1: ours is faster; "
+               "on the subdivided meshes MMP is skipped); `global / local`: the global mode's "
+               "median over the local mode's; `solver peak B/tri`: "
+               "`GeodesicSolver::memoryBytes()` after the paths (the exact search keeps its "
+               "largest buffers for the next query) per triangle.", ""] + global_lines + [""]
         md += ["## Targets of issue 7", ""] + goals + [""]
+        md += ["## Targets of issue 11", ""] + global_goals + [""]
         md += ["## Notes", ""] + ["- " + n for n in notes + METHOD_NOTES + args.extra_note] + [""]
         if args.analysis and os.path.exists(args.analysis):
             with open(args.analysis) as f:
