@@ -336,7 +336,7 @@ bool ExactGeodesicSearch::trim(Window& w) const {
 void ExactGeodesicSearch::addWindow(int edge, int face, double b0, double b1, double sx,
                                     double sy, double sigma, int parent) {
   const int id = static_cast<int>(windows_.size());
-  windows_.push_back({b0, b1, sx, sy, sigma, edge, face, parent, -1});
+  windows_.push_back({b0, b1, sx, sy, sigma, edge, face, parent, -1, -1, false});
   const auto& ev = mesh_.edgeVertices(edge);
   const double L = edgeLength_[edge];
   // Real paths: the ray to an end of the window, then along the edge.
@@ -377,12 +377,33 @@ void ExactGeodesicSearch::addWindow(int edge, int face, double b0, double b1, do
   Window& kept = windows_[id];
   kept.b0 = trimmed.b0;
   kept.b1 = trimmed.b1;
+  const double sameImage = 1e-12 * (std::fabs(sx) - sy + L + sigma);
+  const double touching = 1e-10 * L;
+  for (int o = edgeHead_[edge]; o != -1; o = windows_[o].next) {
+    Window& other = windows_[o];
+    if (other.propagated || other.face != face || !(other.b0 <= other.b1) ||
+        std::fabs(other.sx - sx) > sameImage || std::fabs(other.sy - sy) > sameImage ||
+        std::fabs(other.sigma - sigma) > sameImage ||
+        !(std::fabs(other.b1 - kept.b0) <= touching || std::fabs(kept.b1 - other.b0) <= touching)) {
+      continue;
+    }
+    other.b0 = std::min(other.b0, kept.b0);
+    other.b1 = std::max(other.b1, kept.b1);
+    kept.next = other.absorbed;
+    other.absorbed = id;
+    // Queued again with the merged part's bound when that is lower (the
+    // second pop of a propagated window is skipped).
+    push(key, o);
+    return;
+  }
   kept.next = edgeHead_[edge];
   edgeHead_[edge] = id;
   push(key, id);
 }
 
 void ExactGeodesicSearch::propagate(int id) {
+  if (windows_[id].propagated) return;  // queued again after a merge
+  windows_[id].propagated = true;
   Window w = windows_[id];
   if (!(w.b0 <= w.b1) || !trim(w)) return;
   if (w.b0 != windows_[id].b0 || w.b1 != windows_[id].b1) {
@@ -486,6 +507,13 @@ void ExactGeodesicSearch::traceWindow(int id, double x, std::vector<SurfacePoint
   // walk ends; the guard only protects against a corrupt state.
   std::size_t guard = 0;
   while (true) {
+    // The part of a merged window that holds x has the right parent.
+    for (int a = windows_[id].absorbed; a != -1; a = windows_[a].next) {
+      if (x >= windows_[a].b0 && x <= windows_[a].b1) {
+        id = a;
+        break;
+      }
+    }
     const Window& w = windows_[id];
     out.push_back(edgePoint(w.edge, x));
     if (w.parent < 0) {

@@ -24,7 +24,14 @@
 // bound is the certificate.
 //
 // Windows on the same edge are also trimmed against each other where one's
-// distance is smaller (window_overlap.h), as in MMP.
+// distance is smaller (window_overlap.h), as in MMP. Adjacent windows with the
+// same source image, into the same face, are merged: their rays were split
+// at a flat vertex (angle sum 2 pi: the unfoldings on both sides agree) and
+// form one cone again. Without this a window would split at every vertex it
+// passes and never join again, and the windows per edge would grow with the
+// number of vertices between the edge and the source (finely subdivided or
+// planar regions). Each absorbed window keeps its own parent for the
+// trace-back.
 //
 // Filtering (trimming) rule. Let d(X) be the length of a path found to vertex
 // X (an upper bound on its distance). On an edge X..Y, the part of a window
@@ -96,7 +103,9 @@ class ExactGeodesicSearch {
     // >= 0: the window it was propagated from; -1: emitted by the source
     // point; <= -2: emitted by pseudo-source vertex -2 - parent.
     int parent;
-    int next;  // the next window on the same edge, or -1
+    int next;      // the next window on the same edge (or in an absorbed list), or -1
+    int absorbed;  // windows merged into this one (a list through next), or -1
+    bool propagated;
   };
   // Where a recorded distance comes from: through window `window` at
   // abscissa x of its edge, then straight; or (window < 0) straight from the
