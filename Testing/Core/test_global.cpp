@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "geodesic/geodesic_solver.h"
+#include "obj_reader.h"
 #include "robustness_helpers.h"
 #include "steiner_graph.h"
 
@@ -288,6 +289,39 @@ TEST(Global, AwkwardMeshesAsInTheLocalMode) {
       EXPECT_LE(global.length, local.length * (1 + 1e-12));
       EXPECT_LE(global.length, testing::steinerDistance(b.mesh, stops[0], stops[1], 3) + 1e-12);
     }
+  }
+}
+
+// The shared meshes with non-manifold edges (beetle) and unwelded patches
+// (teapot), where present: random face points, certified paths no longer than
+// the local mode's and within the Steiner-graph bound.
+TEST(Global, SharedMeshesWithCutsAndBoundaries) {
+  for (const char* name : {"beetle.obj", "teapot.obj"}) {
+    std::vector<double> points;
+    std::vector<std::int64_t> triangles;
+    const std::string path = std::string(GEODESIC_SHARED_DATA_DIR) + "/meshes/" + name;
+    if (!testing::readObj(path, points, triangles)) {
+      std::printf("[shared] %s absent, skipped\n", path.c_str());
+      continue;
+    }
+    TriangleMesh mesh;
+    ASSERT_TRUE(TriangleMesh::build(points, triangles, mesh).ok());
+    GeodesicSolver solver(mesh);
+    Random random(23);
+    int ok = 0;
+    for (int i = 0; i < 200 && ok < 12; ++i) {
+      const std::vector<SurfacePoint> stops = {randomFacePoint(mesh, random),
+                                               randomFacePoint(mesh, random)};
+      const GeodesicResult local = solver.computePath(stops);
+      if (!local.status.ok()) continue;  // different pieces
+      SCOPED_TRACE(::testing::Message() << name << " pair " << i);
+      const GeodesicResult global = solver.computePath(stops, globalMode());
+      expectCertified(mesh, stops, global);
+      EXPECT_LE(global.length, local.length * (1 + 1e-12));
+      EXPECT_LE(global.length, testing::steinerDistance(mesh, stops[0], stops[1], 2) + 1e-12);
+      ++ok;
+    }
+    EXPECT_EQ(ok, 12);
   }
 }
 
