@@ -418,7 +418,6 @@ void ExactGeodesicSearch::propagate(int id) {
   const int apex = mesh_.faceVertices(f)[(slot + 2) % 3];
   const Vec2 a{apexInFrame_[3 * std::size_t(f) + slot][0], apexInFrame_[3 * std::size_t(f) + slot][1]};
   const double L = edgeLength_[w.edge];
-  if (!(a.y > 0)) return;  // a needle face flattened to its edge: nothing crosses it
   auto reachPoint = [&](const Vec2& q, const Origin& origin, bool isVertex) {
     // Through the window's ray to q, or to the nearer end of the window and
     // then straight to q (both real paths inside this face).
@@ -458,17 +457,14 @@ void ExactGeodesicSearch::propagate(int id) {
     const double apexU = cv[1] == apex ? 1.0 : 0.0;
     const double u0 = !left && lo == xa ? apexU : rayCrossing(w.sx, w.sy, lo, q0, q1);
     const double u1 = left && hi == xa ? apexU : rayCrossing(w.sx, w.sy, hi, q0, q1);
-    // The new frame: origin q0, x along the edge, the current face at y < 0.
+    // The new frame: origin q0, x along the edge, the source image at y < 0.
+    // The rays enter this face through w's edge and leave through this one,
+    // so their source lies on this face's side of it, whatever the face's
+    // shape (even flattened to a segment).
     const double ux = (q1.x - q0.x) / cl, uy = (q1.y - q0.y) / cl;
-    const Vec2 other = local(left ? ev[1] : ev[0]);
-    double nx = -uy, ny = ux;
-    if ((other.x - q0.x) * nx + (other.y - q0.y) * ny > 0) {
-      nx = -nx;
-      ny = -ny;
-    }
     const double sx = (w.sx - q0.x) * ux + (w.sy - q0.y) * uy;
-    const double sy = (w.sx - q0.x) * nx + (w.sy - q0.y) * ny;
-    if (!(sy < 0)) continue;  // rays grazing the new edge only reach its ends
+    const double sy = -std::fabs((w.sy - q0.y) * ux - (w.sx - q0.x) * uy);
+    if (!(sy < 0)) continue;  // rays along the new edge only reach its ends
     double c0 = u0 * cl, c1 = u1 * cl;
     if (c0 > c1) std::swap(c0, c1);
     addWindow(e, mesh_.faceAcross(f, k), c0, c1, sx, sy, w.sigma, id);
