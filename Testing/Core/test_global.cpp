@@ -117,21 +117,22 @@ TEST(Global, CylinderTakesTheShorterWayRound) {
   EXPECT_GE(edgeStartLonger, 1);
 }
 
-// Shortest path in the plane from a to c around the open square [lo, hi]^2:
-// Dijkstra over a, c and the square's corners, joined where the segment
-// misses the square's interior.
-double aroundSquare(const Vec3& a, const Vec3& c, double lo, double hi) {
-  const Vec3 nodes[6] = {a, c, {lo, lo, 0}, {hi, lo, 0}, {hi, hi, 0}, {lo, hi, 0}};
+// Shortest path in the plane from a to c around the open rectangle
+// [x0, x1] x [y0, y1]: Dijkstra over a, c and the corners, joined where the
+// segment misses the rectangle's interior.
+double aroundRectangle(const Vec3& a, const Vec3& c, double x0, double x1, double y0, double y1) {
+  const Vec3 nodes[6] = {a, c, {x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}};
   auto blocked = [&](const Vec3& p, const Vec3& q) {
     // Liang-Barsky clipping of the segment against the open square.
     double t0 = 0, t1 = 1;
     const double d[2] = {q.x - p.x, q.y - p.y}, s[2] = {p.x, p.y};
+    const double lo[2] = {x0, y0}, hi[2] = {x1, y1};
     for (int k = 0; k < 2; ++k) {
       if (d[k] == 0) {
-        if (!(s[k] > lo && s[k] < hi)) return false;
+        if (!(s[k] > lo[k] && s[k] < hi[k])) return false;
         continue;
       }
-      double ta = (lo - s[k]) / d[k], tb = (hi - s[k]) / d[k];
+      double ta = (lo[k] - s[k]) / d[k], tb = (hi[k] - s[k]) / d[k];
       if (ta > tb) std::swap(ta, tb);
       t0 = std::max(t0, ta);
       t1 = std::min(t1, tb);
@@ -153,6 +154,43 @@ double aroundSquare(const Vec3& a, const Vec3& c, double lo, double hi) {
     }
   }
   return dist[1];
+}
+
+// A long flat strip, 50 x 1 in 1000 x 20 cells with random diagonals, with a
+// rectangular hole across the straight line: the path crosses about 1,000
+// cells and turns at two corners of the hole. Windows split at every vertex
+// they pass and merge again behind it (the vertices are flat), so their
+// number stays proportional to the faces.
+TEST(Global, LongPathAroundAHoleInAFlatStrip) {
+  const int nx = 1000, ny = 20;
+  const double h = 1.0 / ny;
+  MeshArrays m;
+  for (int j = 0; j <= ny; ++j) {
+    for (int i = 0; i <= nx; ++i) testing::addPoint(m, i * h, j * h, 0);
+  }
+  Random random(8);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const bool diagonal = random.uniform() < 0.5;
+      if (i >= 490 && i < 510 && j >= 6 && j < 15) continue;  // the hole
+      const std::int64_t v00 = j * (nx + 1) + i, v10 = v00 + 1, v01 = v00 + nx + 1, v11 = v01 + 1;
+      testing::addGridCell(m, v00, v10, v01, v11, diagonal);
+    }
+  }
+  Built b(m);
+  GeodesicSolver solver(b.mesh);
+  const Vec3 p(0.02, 0.52, 0), q(nx * h - 0.02, 0.5, 0);
+  SurfacePoint a, c;
+  ASSERT_TRUE(solver.projectToSurface(p, a).ok());
+  ASSERT_TRUE(solver.projectToSurface(q, c).ok());
+  const GeodesicResult r = solver.computePath({a, c}, globalMode());
+  expectCertified(b.mesh, {a, c}, r);
+  const double exact = aroundRectangle(p, q, 490 * h, 510 * h, 6 * h, 15 * h);
+  // Unfolding a strip of a thousand triangles accumulates rounding.
+  EXPECT_NEAR(r.length, exact, 1e-11 * exact);
+  std::printf("[strip] %d faces, %lld windows\n", b.mesh.numFaces(),
+              static_cast<long long>(r.globalWindows));
+  EXPECT_LT(r.globalWindows, b.mesh.numFaces());
 }
 
 // [0, 4]^2 without [1.5, 2.5]^2, its cells split along (i, j)-(i+1, j+1)
@@ -181,7 +219,7 @@ TEST(Global, AroundAHoleTheShorterSide) {
   int localLonger = 0, edgeStartLonger = 0;
   for (int k = 0; k <= 20; ++k) {
     const Vec3 a{0.3, 1.2 + 0.04 * k, 0}, c{3.7, 2.9 + 0.02 * k, 0};
-    const double exact = aroundSquare(a, c, 1.5, 2.5);
+    const double exact = aroundRectangle(a, c, 1.5, 2.5, 1.5, 2.5);
     SurfacePoint p, q;
     ASSERT_TRUE(solver.projectToSurface(a, p).ok());
     ASSERT_TRUE(solver.projectToSurface(c, q).ok());

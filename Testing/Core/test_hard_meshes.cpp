@@ -165,33 +165,9 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// A long plane strip of nx x ny cells with perturbed interior vertices and
-// random diagonals: 2 nx ny triangles.
-MeshArrays strip(int nx, int ny, unsigned seed) {
-  MeshArrays m;
-  testing::Random rng(seed);
-  const double h = 1.0 / ny;
-  for (int j = 0; j <= ny; ++j) {
-    for (int i = 0; i <= nx; ++i) {
-      const bool interior = i > 0 && i < nx && j > 0 && j < ny;
-      // Separate statements: the order of evaluating arguments is unspecified.
-      const double x = (i + (interior ? rng.uniform(-0.2, 0.2) : 0)) * h;
-      const double y = (j + (interior ? rng.uniform(-0.2, 0.2) : 0)) * h;
-      addPoint(m, x, y, 0);
-    }
-  }
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      const std::int64_t v00 = j * (nx + 1) + i, v10 = v00 + 1, v01 = v00 + nx + 1, v11 = v01 + 1;
-      addGridCell(m, v00, v10, v01, v11, rng.uniform() < 0.5);
-    }
-  }
-  return m;
-}
-
 TEST(HardMeshes, VeryLongPathOnAFineStrip) {
   const int nx = 2000, ny = 30;
-  const MeshArrays arrays = strip(nx, ny, 5);
+  const MeshArrays arrays = testing::planeStrip(nx, ny, 5);
   const auto t0 = std::chrono::steady_clock::now();
   TriangleMesh mesh;
   ASSERT_TRUE(TriangleMesh::build(arrays.points, arrays.triangles, mesh).ok());

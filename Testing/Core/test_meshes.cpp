@@ -86,6 +86,28 @@ MeshArrays planeWithRandomInteriorVertices(int n, unsigned seed) {
   return m;
 }
 
+MeshArrays planeStrip(int nx, int ny, unsigned seed) {
+  MeshArrays m;
+  Random rng(seed);
+  const double h = 1.0 / ny;
+  for (int j = 0; j <= ny; ++j) {
+    for (int i = 0; i <= nx; ++i) {
+      const bool interior = i > 0 && i < nx && j > 0 && j < ny;
+      // Separate statements: the order of evaluating arguments is unspecified.
+      const double x = (i + (interior ? rng.uniform(-0.2, 0.2) : 0)) * h;
+      const double y = (j + (interior ? rng.uniform(-0.2, 0.2) : 0)) * h;
+      addPoint(m, x, y, 0);
+    }
+  }
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const std::int64_t v00 = j * (nx + 1) + i, v10 = v00 + 1, v01 = v00 + nx + 1, v11 = v01 + 1;
+      addGridCell(m, v00, v10, v01, v11, rng.uniform() < 0.5);
+    }
+  }
+  return m;
+}
+
 MeshArrays cylinder(double radius, double height, int nAround, int nHeight, bool open) {
   MeshArrays m;
   for (int i = 0; i <= nHeight; ++i) {

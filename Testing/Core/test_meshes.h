@@ -28,6 +28,10 @@ struct MeshArrays {
 // smallest triangle height is then above 0.1 cell.
 MeshArrays planeWithRandomInteriorVertices(int n, unsigned seed);
 
+// A plane strip [0, nx / ny] x [0, 1] of nx x ny cells, interior vertices
+// moved in-plane by up to 0.2 cell, random diagonals: 2 nx ny triangles.
+MeshArrays planeStrip(int nx, int ny, unsigned seed);
+
 // Lateral surface of the prism inscribed in the cylinder x^2 + y^2 = r^2,
 // 0 <= z <= height: nAround vertices per ring (the ring starts at angle 0),
 // nHeight + 1 rings, welded across the seam; nAround * (nHeight + 1)

@@ -20,6 +20,9 @@ constexpr double kSaddleExcess = 1e-11;
 // of the best length found are not explored (so the result is proven
 // shortest to this relative precision).
 constexpr double kCertifyMargin = 1e-12;
+// The queue's order leans this fraction of each window's straight-line bound
+// to the target towards its distance so far (see orderKey).
+constexpr double kTieBreak = 0.003;
 // Relative slack of the trimming test (beaten by more than rounding).
 constexpr double kTrimSlack = 1e-13;
 
@@ -64,6 +67,7 @@ void ExactGeodesicSearch::classifyVertices() {
   const int n = mesh_.numVertices();
   pseudoSource_.assign(n, 0);
   std::vector<double> angle(n, 0.0);
+  std::vector<int> boundaryEdges(n, 0);
   for (int f = 0; f < mesh_.numFaces(); ++f) {
     const auto& fv = mesh_.faceVertices(f);
     for (int k = 0; k < 3; ++k) {
@@ -71,7 +75,12 @@ void ExactGeodesicSearch::classifyVertices() {
       const Vec3 a = mesh_.position(fv[(k + 1) % 3]) - p;
       const Vec3 b = mesh_.position(fv[(k + 2) % 3]) - p;
       angle[fv[k]] += std::atan2(norm(cross(a, b)), dot(a, b));
-      if (mesh_.isCutEdge(mesh_.faceEdge(f, k))) {
+      const int e = mesh_.faceEdge(f, k);
+      if (!mesh_.isCutEdge(e)) continue;
+      if (mesh_.edgeFaces(e)[1] == TriangleMesh::kNone) {  // a boundary edge (one face)
+        ++boundaryEdges[fv[k]];
+        ++boundaryEdges[fv[(k + 1) % 3]];
+      } else {  // non-manifold: the sheets meet only along it
         pseudoSource_[fv[k]] = kOtherPseudoSource;
         pseudoSource_[fv[(k + 1) % 3]] = kOtherPseudoSource;
       }
@@ -79,12 +88,27 @@ void ExactGeodesicSearch::classifyVertices() {
   }
   for (int v = 0; v < n; ++v) {
     if (pseudoSource_[v] || mesh_.vertexFace(v) == TriangleMesh::kNone) continue;
-    const bool saddle = angle[v] > kTwoPi + kSaddleExcess;
-    // No cut edge at v: walk its fan; fewer faces than incident means several
-    // fans meet at v (a path can pass from one to another through v).
-    const int start = mesh_.vertexFace(v);
     const int incident = mesh_.incidentEnd(v) - mesh_.incidentBegin(v);
-    int f = start, entered = TriangleMesh::kNone, count = 0;
+    if (boundaryEdges[v] != 0 && boundaryEdges[v] != 2) {
+      pseudoSource_[v] = kOtherPseudoSource;  // several open fans meet here
+      continue;
+    }
+    // Walk v's fan from a face on the boundary (or any face when there is
+    // none) until it closes or ends at the boundary again; fewer faces than
+    // incident means several fans meet at v (a path can pass between them).
+    int start = mesh_.vertexFace(v), entered = TriangleMesh::kNone;
+    if (boundaryEdges[v] == 2) {
+      for (int i = mesh_.incidentBegin(v); i < mesh_.incidentEnd(v) && entered < 0; ++i) {
+        const int f = mesh_.incidentFace(i), c = mesh_.cornerOf(f, v);
+        for (int k : {c, (c + 2) % 3}) {
+          if (mesh_.faceAcross(f, k) == TriangleMesh::kNone) {
+            start = f;
+            entered = mesh_.faceEdge(f, k);
+          }
+        }
+      }
+    }
+    int f = start, count = 0;
     do {
       ++count;
       const int c = mesh_.cornerOf(f, v);
@@ -94,7 +118,12 @@ void ExactGeodesicSearch::classifyVertices() {
     } while (f != TriangleMesh::kNone && f != start && count <= incident);
     if (count != incident) {
       pseudoSource_[v] = kOtherPseudoSource;
-    } else if (saddle) {
+    } else if (boundaryEdges[v] == 2) {
+      // A boundary vertex bends shortest paths only where the surface turns
+      // around it by more than pi (a reflex corner); at or below pi no
+      // shortest path passes through it (rays beside it reach everything).
+      if (angle[v] > M_PI + kSaddleExcess) pseudoSource_[v] = kOtherPseudoSource;
+    } else if (angle[v] > kTwoPi + kSaddleExcess) {
       pseudoSource_[v] = kSaddle;
     }
   }
@@ -278,6 +307,13 @@ bool ExactGeodesicSearch::emitShadow(int v, double d) {
   return true;
 }
 
+double ExactGeodesicSearch::orderKey(const Window& w, double lowerBound) const {
+  const double nearest = w.sx < w.b0 ? length2(w.b0 - w.sx, w.sy)
+                         : w.sx > w.b1 ? length2(w.sx - w.b1, w.sy)
+                                       : -w.sy;
+  return lowerBound - kTieBreak * (lowerBound - w.sigma - nearest);
+}
+
 double ExactGeodesicSearch::lowerBoundTo(const Window& w) const {
   // Any path through the window reaches some p of its interval along a ray,
   // then goes on to the target T, which is at least |p T| away. Rotating T
@@ -289,7 +325,7 @@ double ExactGeodesicSearch::lowerBoundTo(const Window& w) const {
   const Vec3& p0 = mesh_.position(ev[0]);
   const Vec3 axis = mesh_.position(ev[1]) - p0;
   const Vec3 toTarget = targetPosition_ - p0;
-  const double L = norm(axis);
+  const double L = edgeLength_[w.edge];
   const double tx = dot(toTarget, axis) / L;
   const double ty = std::sqrt(std::max(0.0, norm2(toTarget) - tx * tx));
   const double xc = w.sx + (tx - w.sx) * (-w.sy) / (ty - w.sy);
@@ -393,12 +429,12 @@ void ExactGeodesicSearch::addWindow(int edge, int face, double b0, double b1, do
     other.absorbed = id;
     // Queued again with the merged part's bound when that is lower (the
     // second pop of a propagated window is skipped).
-    push(key, o);
+    push(orderKey(kept, key), o);
     return;
   }
   kept.next = edgeHead_[edge];
   edgeHead_[edge] = id;
-  push(key, id);
+  push(orderKey(kept, key), id);
 }
 
 void ExactGeodesicSearch::propagate(int id) {

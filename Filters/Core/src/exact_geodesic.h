@@ -139,6 +139,13 @@ class ExactGeodesicSearch {
   bool offerVertex(int v, double d, const Origin& origin);
   bool offerTarget(double d, const Origin& origin);
   double lowerBoundTo(const Window& w) const;
+  // The queue key: the lower bound less a small part (kTieBreak) of its
+  // straight-line part, still a lower bound (so the stopping rule holds).
+  // Every window crossing the straight line to the target has the same bound;
+  // without the tie-break A* runs down that line first, and the pieces of one
+  // cone that split at a flat vertex no longer meet while both are queued,
+  // so they never merge (48 times more windows on a long flat strip).
+  double orderKey(const Window& w, double lowerBound) const;
   void push(double key, int id);
   std::vector<SurfacePoint> trace() const;
   // Appends the path from window w's edge at abscissa x back to its emitter.
