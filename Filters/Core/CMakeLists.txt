@@ -3,6 +3,8 @@ add_library(geodesic_core STATIC
   src/closest_point.cpp
   src/edge_path.cpp
   src/exact_geodesic.cpp
+  src/exact_geodesic_mesh.cpp
+  src/exact_geodesic_trace.cpp
   src/window_overlap.cpp
   src/fan_minimizer.cpp
   src/fan_search.cpp

@@ -5,17 +5,18 @@
 #include <limits>
 
 #include "edge_faces.h"
+#include "unfolding.h"
 #include "window_overlap.h"
 
 namespace geodesic {
 namespace {
 
+using unfolding::length2;
+using unfolding::placeAbove;
+using unfolding::rayCrossing;
+using unfolding::Vec2;
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kTwoPi = 6.283185307179586;
-// A vertex whose angle sum exceeds 2 pi by more than this is a saddle. Below
-// it the shadow behind the vertex is narrower than 1e-11 rad: the distances
-// found there are longer than exact by at most 1e-11 of their length.
-constexpr double kSaddleExcess = 1e-11;
 // The certificate's margin: windows whose lower bound is within this fraction
 // of the best length found are not explored (so the result is proven
 // shortest to this relative precision).
@@ -25,30 +26,6 @@ constexpr double kCertifyMargin = 1e-12;
 constexpr double kTieBreak = 0.003;
 // Relative slack of the trimming test (beaten by more than rounding).
 constexpr double kTrimSlack = 1e-13;
-
-struct Vec2 {
-  double x, y;
-};
-
-// The point at distance d0 from (0, 0) and d1 from (L, 0), with y >= 0.
-Vec2 placeAbove(double d0, double d1, double L) {
-  const double x = (d0 * d0 - d1 * d1 + L * L) / (2 * L);
-  const double y2 = d0 * d0 - x * x;
-  return {x, y2 > 0 ? std::sqrt(y2) : 0.0};
-}
-
-double length2(double x, double y) { return std::sqrt(x * x + y * y); }
-
-// Where the line from the source image (sx, sy) through (x, 0) crosses the
-// segment q0 -> q1, as a fraction of the segment.
-double rayCrossing(double sx, double sy, double x, const Vec2& q0, const Vec2& q1) {
-  const double dx = x - sx, dy = -sy;
-  const double c0 = dx * (q0.y - sy) - dy * (q0.x - sx);
-  const double c1 = dx * (q1.y - sy) - dy * (q1.x - sx);
-  const double den = c0 - c1;
-  const double u = den != 0 ? c0 / den : 0.5;
-  return std::min(1.0, std::max(0.0, u));
-}
 
 }  // namespace
 
@@ -61,89 +38,6 @@ std::size_t ExactGeodesicSearch::memoryBytes() const {
          edgeHead_.capacity() * sizeof(int) + edgeStamp_.capacity() * sizeof(std::uint32_t) +
          edgeLength_.capacity() * sizeof(double) +
          apexInFrame_.capacity() * sizeof(apexInFrame_[0]);
-}
-
-void ExactGeodesicSearch::classifyVertices() {
-  const int n = mesh_.numVertices();
-  pseudoSource_.assign(n, 0);
-  std::vector<double> angle(n, 0.0);
-  std::vector<int> boundaryEdges(n, 0);
-  for (int f = 0; f < mesh_.numFaces(); ++f) {
-    const auto& fv = mesh_.faceVertices(f);
-    for (int k = 0; k < 3; ++k) {
-      const Vec3& p = mesh_.position(fv[k]);
-      const Vec3 a = mesh_.position(fv[(k + 1) % 3]) - p;
-      const Vec3 b = mesh_.position(fv[(k + 2) % 3]) - p;
-      angle[fv[k]] += std::atan2(norm(cross(a, b)), dot(a, b));
-      const int e = mesh_.faceEdge(f, k);
-      if (!mesh_.isCutEdge(e)) continue;
-      if (mesh_.edgeFaces(e)[1] == TriangleMesh::kNone) {  // a boundary edge (one face)
-        ++boundaryEdges[fv[k]];
-        ++boundaryEdges[fv[(k + 1) % 3]];
-      } else {  // non-manifold: the sheets meet only along it
-        pseudoSource_[fv[k]] = kOtherPseudoSource;
-        pseudoSource_[fv[(k + 1) % 3]] = kOtherPseudoSource;
-      }
-    }
-  }
-  for (int v = 0; v < n; ++v) {
-    if (pseudoSource_[v] || mesh_.vertexFace(v) == TriangleMesh::kNone) continue;
-    const int incident = mesh_.incidentEnd(v) - mesh_.incidentBegin(v);
-    if (boundaryEdges[v] != 0 && boundaryEdges[v] != 2) {
-      pseudoSource_[v] = kOtherPseudoSource;  // several open fans meet here
-      continue;
-    }
-    // Walk v's fan from a face on the boundary (or any face when there is
-    // none) until it closes or ends at the boundary again; fewer faces than
-    // incident means several fans meet at v (a path can pass between them).
-    int start = mesh_.vertexFace(v), entered = TriangleMesh::kNone;
-    if (boundaryEdges[v] == 2) {
-      for (int i = mesh_.incidentBegin(v); i < mesh_.incidentEnd(v) && entered < 0; ++i) {
-        const int f = mesh_.incidentFace(i), c = mesh_.cornerOf(f, v);
-        for (int k : {c, (c + 2) % 3}) {
-          if (mesh_.faceAcross(f, k) == TriangleMesh::kNone) {
-            start = f;
-            entered = mesh_.faceEdge(f, k);
-          }
-        }
-      }
-    }
-    int f = start, count = 0;
-    do {
-      ++count;
-      const int c = mesh_.cornerOf(f, v);
-      const int k = mesh_.faceEdge(f, c) != entered ? c : (c + 2) % 3;
-      entered = mesh_.faceEdge(f, k);
-      f = mesh_.faceAcross(f, k);
-    } while (f != TriangleMesh::kNone && f != start && count <= incident);
-    if (count != incident) {
-      pseudoSource_[v] = kOtherPseudoSource;
-    } else if (boundaryEdges[v] == 2) {
-      // A boundary vertex bends shortest paths only where the surface turns
-      // around it by more than pi (a reflex corner); at or below pi no
-      // shortest path passes through it (rays beside it reach everything).
-      if (angle[v] > M_PI + kSaddleExcess) pseudoSource_[v] = kOtherPseudoSource;
-    } else if (angle[v] > kTwoPi + kSaddleExcess) {
-      pseudoSource_[v] = kSaddle;
-    }
-  }
-  edgeLength_.resize(mesh_.numEdges());
-  for (int e = 0; e < mesh_.numEdges(); ++e) {
-    const auto& ev = mesh_.edgeVertices(e);
-    edgeLength_[e] = distance(mesh_.position(ev[0]), mesh_.position(ev[1]));
-  }
-  apexInFrame_.resize(3 * std::size_t(mesh_.numFaces()));
-  for (int f = 0; f < mesh_.numFaces(); ++f) {
-    for (int k = 0; k < 3; ++k) {
-      const int e = mesh_.faceEdge(f, k);
-      const auto& ev = mesh_.edgeVertices(e);
-      const Vec3& apex = mesh_.position(mesh_.faceVertices(f)[(k + 2) % 3]);
-      const Vec2 a = placeAbove(distance(apex, mesh_.position(ev[0])),
-                                distance(apex, mesh_.position(ev[1])), edgeLength_[e]);
-      apexInFrame_[3 * std::size_t(f) + k] = {a.x, a.y};
-    }
-  }
-  classified_ = true;
 }
 
 void ExactGeodesicSearch::reset(const SurfacePoint& source, const SurfacePoint& target,
@@ -256,55 +150,6 @@ void ExactGeodesicSearch::emit(int f, const Vec3& p, const SurfacePoint& where, 
     if (!(s.y > 0)) continue;  // p lies on the edge's line
     addWindow(e, mesh_.faceAcross(f, k), 0, L, s.x, -s.y, sigma, emitter);
   }
-}
-
-bool ExactGeodesicSearch::emitShadow(int v, double d) {
-  const Origin& origin = vertexOrigin_[v];
-  if (pseudoSource_[v] != kSaddle || !origin.straight || origin.window < 0) return false;
-  const Window& w = windows_[origin.window];
-  if (w.face == TriangleMesh::kNone || mesh_.cornerOf(w.face, v) < 0) return false;
-  const auto& ev = mesh_.edgeVertices(w.edge);
-  const Vec3& pv = mesh_.position(v);
-  auto cornerAngle = [&](const Vec3& a, const Vec3& b) {
-    const Vec3 u = a - pv, t = b - pv;
-    return std::atan2(norm(cross(u, t)), dot(u, t));
-  };
-  // Angles round v from the arrival direction (back along the ray, towards
-  // its crossing of w's edge), turning first through the spoke to ev[0].
-  const Vec3& p0 = mesh_.position(ev[0]);
-  const Vec3 crossing = p0 + (mesh_.position(ev[1]) - p0) * (origin.x / distance(p0, mesh_.position(ev[1])));
-  double total = 0;
-  for (int i = mesh_.incidentBegin(v); i < mesh_.incidentEnd(v); ++i) {
-    const int f = mesh_.incidentFace(i);
-    const int c = mesh_.cornerOf(f, v);
-    const auto& fv = mesh_.faceVertices(f);
-    total += cornerAngle(mesh_.position(fv[(c + 1) % 3]), mesh_.position(fv[(c + 2) % 3]));
-  }
-  const double slack = 1e-9;
-  const double shadowBegin = M_PI - slack, shadowEnd = total - M_PI + slack;
-  double theta = cornerAngle(crossing, p0);
-  int f = w.face, spokeTo = ev[0];
-  const int incident = mesh_.incidentEnd(v) - mesh_.incidentBegin(v);
-  for (int step = 0; step < incident && theta < shadowEnd; ++step) {
-    // Cross the spoke from v to spokeTo into the next face of the fan.
-    int next = TriangleMesh::kNone;
-    for (int k = 0; k < 3; ++k) {
-      const auto& e = mesh_.edgeVertices(mesh_.faceEdge(f, k));
-      if ((e[0] == v && e[1] == spokeTo) || (e[1] == v && e[0] == spokeTo)) {
-        next = mesh_.faceAcross(f, k);
-      }
-    }
-    if (next == TriangleMesh::kNone || next == w.face) return step > 0;
-    const auto& nv = mesh_.faceVertices(next);
-    const int c = mesh_.cornerOf(next, v);
-    const int far = nv[(c + 1) % 3] == spokeTo ? nv[(c + 2) % 3] : nv[(c + 1) % 3];
-    const double span = cornerAngle(mesh_.position(spokeTo), mesh_.position(far));
-    if (theta + span > shadowBegin) emit(next, pv, SurfacePoint::atVertex(v), d, -2 - v);
-    theta += span;
-    f = next;
-    spokeTo = far;
-  }
-  return true;
 }
 
 double ExactGeodesicSearch::orderKey(const Window& w, double lowerBound) const {
@@ -507,95 +352,11 @@ void ExactGeodesicSearch::propagate(int id) {
   }
 }
 
-SurfacePoint ExactGeodesicSearch::edgePoint(int edge, double x) const {
-  const double t = x / edgeLength_[edge];
-  const auto& ev = mesh_.edgeVertices(edge);
-  if (!(t > 0)) return SurfacePoint::atVertex(ev[0]);
-  if (!(t < 1)) return SurfacePoint::atVertex(ev[1]);
-  return SurfacePoint::onEdge(edge, t);
-}
-
-void ExactGeodesicSearch::traceEmitter(int emitter, std::vector<SurfacePoint>& out) const {
-  std::size_t guard = 0;
-  while (emitter != -1) {
-    const int v = -2 - emitter;
-    out.push_back(SurfacePoint::atVertex(v));
-    const Origin& o = vertexOrigin_[v];
-    if (o.window >= 0) {
-      traceWindow(o.window, o.x, out);
-      return;
-    }
-    emitter = o.emitter;
-    if (++guard > vertexOrigin_.size()) {
-      out.clear();
-      return;
-    }
-  }
-  out.push_back(source_);
-}
-
-void ExactGeodesicSearch::traceWindow(int id, double x, std::vector<SurfacePoint>& out) const {
-  // Each vertex passed is emitted again by a strictly closer origin, so the
-  // walk ends; the guard only protects against a corrupt state.
-  std::size_t guard = 0;
-  while (true) {
-    // The part of a merged window that holds x has the right parent.
-    for (int a = windows_[id].absorbed; a != -1; a = windows_[a].next) {
-      if (x >= windows_[a].b0 && x <= windows_[a].b1) {
-        id = a;
-        break;
-      }
-    }
-    const Window& w = windows_[id];
-    out.push_back(edgePoint(w.edge, x));
-    if (w.parent < 0) {
-      traceEmitter(w.parent, out);
-      return;
-    }
-    // The ray from this point back to the parent's source image crosses the
-    // parent's edge: express the point in the parent's frame.
-    const Window& p = windows_[w.parent];
-    const auto& pe = mesh_.edgeVertices(p.edge);
-    const auto& we = mesh_.edgeVertices(w.edge);
-    const Vec3& p0 = mesh_.position(pe[0]);
-    const Vec3& p1 = mesh_.position(pe[1]);
-    const double L = distance(p0, p1);
-    auto local = [&](int v) {
-      if (v == pe[0]) return Vec2{0, 0};
-      if (v == pe[1]) return Vec2{L, 0};
-      return placeAbove(distance(mesh_.position(v), p0), distance(mesh_.position(v), p1), L);
-    };
-    const Vec2 q0 = local(we[0]), q1 = local(we[1]);
-    const double wl = distance(mesh_.position(we[0]), mesh_.position(we[1]));
-    const double t = x / wl;
-    const Vec2 y{q0.x + t * (q1.x - q0.x), q0.y + t * (q1.y - q0.y)};
-    const double xp = y.y - p.sy != 0 ? y.x + (p.sx - y.x) * y.y / (y.y - p.sy) : y.x;
-    x = std::min(L, std::max(0.0, xp));
-    id = w.parent;
-    if (++guard > windows_.size()) {
-      out.clear();
-      return;
-    }
-  }
-}
-
-std::vector<SurfacePoint> ExactGeodesicSearch::trace() const {
-  std::vector<SurfacePoint> out{target_};
-  if (bestOrigin_.window >= 0) {
-    traceWindow(bestOrigin_.window, bestOrigin_.x, out);
-  } else {
-    traceEmitter(bestOrigin_.emitter, out);
-  }
-  if (out.empty()) return out;
-  std::reverse(out.begin(), out.end());
-  return out;
-}
-
 ExactSearchResult ExactGeodesicSearch::shortestPath(const SurfacePoint& source,
                                                     const SurfacePoint& target,
                                                     double upperBound,
                                                     const ExactSearchOptions& options) {
-  if (!classified_) classifyVertices();
+  if (!prepared_) prepareMesh();
   reset(source, target, upperBound);
   const std::int64_t limit =
       options.windowLimit > 0

@@ -120,7 +120,7 @@ class ExactGeodesicSearch {
     bool straight = false;
   };
 
-  void classifyVertices();
+  void prepareMesh();
   // Emits from pseudo-source v into the faces of its shadow only: the
   // directions more than pi (either way round) from the arrival direction,
   // which no ray passing beside v reaches (Mitchell-Mount-Papadimitriou).
@@ -162,7 +162,7 @@ class ExactGeodesicSearch {
   // Per face f and edge slot k: the opposite corner in the frame of edge
   // faceEdge(f, k) (its first vertex at the origin, the face at y > 0).
   std::vector<std::array<double, 2>> apexInFrame_;
-  bool classified_ = false;
+  bool prepared_ = false;
 
   // Per query.
   SurfacePoint source_, target_;
