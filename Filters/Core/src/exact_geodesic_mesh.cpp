@@ -106,9 +106,10 @@ void ExactGeodesicSearch::prepareMesh() {
 }
 
 bool ExactGeodesicSearch::emitShadow(int v, double d) {
-  const Origin& origin = vertexOrigin_[v];
+  // Copies: emitting adds windows (windows_ may reallocate) and distances.
+  const Origin origin = vertexOrigin_[v];
   if (pseudoSource_[v] != kSaddle || !origin.straight || origin.window < 0) return false;
-  const Window& w = windows_[origin.window];
+  const Window w = windows_[origin.window];
   if (w.face == TriangleMesh::kNone || mesh_.cornerOf(w.face, v) < 0) return false;
   const auto& ev = mesh_.edgeVertices(w.edge);
   const Vec3& pv = mesh_.position(v);
