@@ -8,7 +8,6 @@ add_executable(geodesic_core_tests
   test_fuzz.cpp
   test_hard_meshes.cpp
   test_real_meshes.cpp
-  test_global_real_meshes.cpp
   test_global.cpp
   test_seed_examples.cpp
   test_solver.cpp

@@ -9,7 +9,7 @@
 #include <cstdio>
 
 #include "geodesic/geodesic_solver.h"
-#include "obj_reader.h"
+#include "shared_data.h"
 #include "robustness_helpers.h"
 
 namespace geodesic {
@@ -325,15 +325,11 @@ TEST(BadMeshes, PathGoesAroundAHole) {
 // present: random end points of every kind, every result valid.
 TEST(BadMeshes, SharedMeshesWithCutsAndBoundaries) {
   for (const char* name : {"beetle.obj", "teapot.obj"}) {
-    std::vector<double> points;
-    std::vector<std::int64_t> triangles;
-    const std::string path = std::string(GEODESIC_SHARED_DATA_DIR) + "/meshes/" + name;
-    if (!testing::readObj(path, points, triangles)) {
-      std::printf("[shared] %s absent, skipped\n", path.c_str());
+    TriangleMesh mesh;
+    if (!testing::loadSharedMesh(name, mesh)) {
+      std::printf("[shared] %s absent or unusable, skipped\n", name);
       continue;
     }
-    TriangleMesh mesh;
-    ASSERT_TRUE(TriangleMesh::build(points, triangles, mesh).ok());
     GeodesicSolver solver(mesh);
     testing::Random rng(17);
     int ok = 0, apart = 0;

@@ -11,23 +11,10 @@ namespace {
 
 using testing::MeshArrays;
 using testing::Random;
+using testing::randomFacePoint;
+using Built = testing::BuiltMesh;
 
-struct Built {
-  TriangleMesh mesh;
-  explicit Built(const MeshArrays& arrays) {
-    EXPECT_TRUE(TriangleMesh::build(arrays.points, arrays.triangles, mesh).ok());
-  }
-};
 
-SurfacePoint randomFacePoint(const TriangleMesh& mesh, Random& random) {
-  const int f = std::min(mesh.numFaces() - 1, int(random.uniform() * mesh.numFaces()));
-  double u = random.uniform(0.05, 0.9), v = random.uniform(0.05, 0.9);
-  if (u + v > 0.95) {
-    u = 0.95 - u * 0.5;
-    v = 0.95 - u - 0.02;
-  }
-  return SurfacePoint::inFace(f, 1 - u - v, u, v);
-}
 
 TEST(Developable, PlaneWithRandomInteriorVerticesGivesEuclideanDistance) {
   for (unsigned seed = 1; seed <= 5; ++seed) {

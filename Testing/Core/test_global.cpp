@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "geodesic/geodesic_solver.h"
-#include "obj_reader.h"
+#include "shared_data.h"
 #include "robustness_helpers.h"
 #include "steiner_graph.h"
 
@@ -17,6 +17,8 @@ namespace {
 
 using testing::MeshArrays;
 using testing::Random;
+using testing::randomFacePoint;
+using Built = testing::BuiltMesh;
 
 GeodesicOptions globalMode() {
   GeodesicOptions options;
@@ -24,18 +26,7 @@ GeodesicOptions globalMode() {
   return options;
 }
 
-struct Built {
-  TriangleMesh mesh;
-  explicit Built(const MeshArrays& arrays) {
-    EXPECT_TRUE(TriangleMesh::build(arrays.points, arrays.triangles, mesh).ok());
-  }
-};
 
-SurfacePoint randomFacePoint(const TriangleMesh& mesh, Random& random) {
-  const int f = std::min(mesh.numFaces() - 1, int(random.uniform() * mesh.numFaces()));
-  const double u = random.uniform(0.02, 0.96), v = random.uniform(0.02, 0.98 - u);
-  return SurfacePoint::inFace(f, 1 - u - v, u, v);
-}
 
 void expectCertified(const TriangleMesh& mesh, const std::vector<SurfacePoint>& stops,
                      const GeodesicResult& r, bool closedLoop = false) {
@@ -335,15 +326,11 @@ TEST(Global, AwkwardMeshesAsInTheLocalMode) {
 // the local mode's and within the Steiner-graph bound.
 TEST(Global, SharedMeshesWithCutsAndBoundaries) {
   for (const char* name : {"beetle.obj", "teapot.obj"}) {
-    std::vector<double> points;
-    std::vector<std::int64_t> triangles;
-    const std::string path = std::string(GEODESIC_SHARED_DATA_DIR) + "/meshes/" + name;
-    if (!testing::readObj(path, points, triangles)) {
-      std::printf("[shared] %s absent, skipped\n", path.c_str());
+    TriangleMesh mesh;
+    if (!testing::loadSharedMesh(name, mesh)) {
+      std::printf("[shared] %s absent or unusable, skipped\n", name);
       continue;
     }
-    TriangleMesh mesh;
-    ASSERT_TRUE(TriangleMesh::build(points, triangles, mesh).ok());
     GeodesicSolver solver(mesh);
     Random random(23);
     int ok = 0;

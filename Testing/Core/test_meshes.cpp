@@ -1,6 +1,8 @@
 // Test mesh generators (see test_meshes.h).
 #include "test_meshes.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -313,6 +315,21 @@ MeshArrays perturbed(const MeshArrays& mesh, double amount, unsigned seed) {
   Random rng(seed);
   for (double& x : m.points) x += rng.uniform(-amount, amount);
   return m;
+}
+
+SurfacePoint randomFacePoint(const TriangleMesh& mesh, Random& random) {
+  const int f = std::min(mesh.numFaces() - 1, int(random.uniform() * mesh.numFaces()));
+  double u = random.uniform(0.05, 0.9), v = random.uniform(0.05, 0.9);
+  if (u + v > 0.95) {
+    u = 0.95 - u * 0.5;
+    v = 0.95 - u - 0.02;
+  }
+  return SurfacePoint::inFace(f, 1 - u - v, u, v);
+}
+
+BuiltMesh::BuiltMesh(const MeshArrays& arrays) {
+  const Status built = TriangleMesh::build(arrays.points, arrays.triangles, mesh);
+  if (!built.ok()) ADD_FAILURE() << "the test mesh does not build: " << built.message;
 }
 
 }  // namespace testing

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "geodesic/surface_point.h"
+#include "geodesic/triangle_mesh.h"
 #include "geodesic/vec3.h"
 
 namespace geodesic {
@@ -95,6 +97,18 @@ void addGridCell(MeshArrays& m, std::int64_t v00, std::int64_t v10, std::int64_t
 // A copy of `mesh` with every coordinate moved by a uniform random amount in
 // [-amount, amount].
 MeshArrays perturbed(const MeshArrays& mesh, double amount, unsigned seed);
+
+class Random;
+
+// A random face point away from the face's edges (weights of the three
+// corners at least 0.05).
+SurfacePoint randomFacePoint(const TriangleMesh& mesh, Random& random);
+
+// The topology of `arrays` (the build is asserted to succeed).
+struct BuiltMesh {
+  TriangleMesh mesh;
+  explicit BuiltMesh(const MeshArrays& arrays);
+};
 
 // Uniform double in [0, 1) from a seeded generator, identical on every
 // platform (std::uniform_real_distribution is not).

@@ -1,12 +1,18 @@
-// The exact lengths of fixed vertex pairs in ../shared/data/reference (empty
-// when the shared data is absent; tests then skip).
+// The shared real meshes (../shared/data/meshes) and the exact lengths of
+// fixed vertex pairs on them (../shared/data/reference); tests skip what is
+// absent.
 #pragma once
+
+#include <gtest/gtest.h>
 
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "geodesic/triangle_mesh.h"
+#include "obj_reader.h"
 
 namespace geodesic {
 namespace testing {
@@ -34,6 +40,17 @@ inline std::map<std::string, std::vector<ReferencePair>> readReferencePairs() {
         {std::stoi(fields[1]), std::stoi(fields[2]), std::stod(fields[3]), std::stod(fields[4])});
   }
   return byMesh;
+}
+
+// Reads meshes/<name> and builds it; false when the file is absent (an
+// unbuildable mesh fails the calling test).
+inline bool loadSharedMesh(const std::string& name, TriangleMesh& mesh) {
+  std::vector<double> points;
+  std::vector<std::int64_t> triangles;
+  if (!readObj(sharedDataDir() + "/meshes/" + name, points, triangles)) return false;
+  const Status built = TriangleMesh::build(points, triangles, mesh);
+  EXPECT_TRUE(built.ok()) << name << ": " << built.message;
+  return built.ok();
 }
 
 }  // namespace testing
