@@ -1,4 +1,4 @@
-# SurfaceGeodesics: exact locally-shortest geodesic paths on triangle meshes.
+# SurfaceGeodesics: exact shortest geodesic paths on triangle meshes, certified.
 #
 # One configure builds the VTK-free core (Filters/Core), the VTK module
 # SurfaceGeodesics::FiltersGeodesic (Filters/Geodesic) with its Python wrapping

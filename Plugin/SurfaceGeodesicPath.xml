@@ -5,12 +5,15 @@
                  label="Surface Geodesic Path">
       <Documentation
         short_help="Shortest path over a surface between picked points."
-        long_help="Computes the exact locally-shortest geodesic path over a triangulated surface through two or more points.">
+        long_help="Computes the shortest geodesic path over a triangulated surface through two or more points, certified globally shortest.">
         Computes the shortest path over the surface of the input through an
         ordered list of points, with the method of David Eberly, "Geodesics on
         Triangle Meshes" (2008): the shortest path along mesh edges is relaxed
         across the faces until no point on it can be bypassed, so the result
-        runs straight through faces instead of zig-zagging along edges.
+        runs straight through faces instead of zig-zagging along edges. With
+        Global on (the default) an exact search then proves that no shorter
+        path exists, or finds the one that is shorter (field data
+        GloballyShortest is 1 when proven).
         The endpoints are, in order of precedence: the points of the optional
         Waypoints input; else the Waypoint Ids, if any are given; else the
         Start Point and End Point, when Use Coordinates is on (the default:
@@ -24,7 +27,7 @@
         output is one polyline with the point arrays ArcLength, ElementType (0
         vertex, 1 edge, 2 face), ElementId, ElementVertices and
         ParametricCoordinates, and the field data GeodesicLength,
-        InitialPathLength, Iterations and LocallyShortest. The mesh topology
+        InitialPathLength, Iterations, LocallyShortest and GloballyShortest. The mesh topology
         is built once per input, so moving an endpoint only re-runs the path
         query. In parallel (pvserver or pvbatch under MPI) the pieces of the
         surface are gathered to the first rank, which computes the path on

@@ -1,7 +1,8 @@
 // geodesic-path: the SurfaceGeodesics pipeline on the command line.
 //
 // mesh file (.vtp .vtk .stl .obj .ply) -> vtkSurfaceGeodesicPath -> polyline
-// file (.vtp .vtk), plus a one-line summary on stdout. The path is the exact
+// file (.vtp .vtk), plus a one-line summary on stdout. The path is the
+// certified shortest path (the filter's global mode), or with --local the
 // locally-shortest geodesic of D. Eberly, "Geodesics on Triangle Meshes".
 #include "mesh_io.h"
 
