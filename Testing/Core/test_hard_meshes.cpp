@@ -185,8 +185,11 @@ TEST(HardMeshes, VeryLongPathOnAFineStrip) {
   EXPECT_GT(r.points.size(), 2000u);
   std::printf("[strip] %d faces, %zu path points, %d passes, %.3f s\n", mesh.numFaces(),
               r.points.size(), r.iterations, seconds);
+  // A hang guard, not a speed target (the benchmarks measure speed): about
+  // ten times what it takes alone on the CI machine, so that a second test
+  // running beside it under ctest -j2 does not fail it.
   if (timed()) {
-    EXPECT_LT(seconds, 3.0);
+    EXPECT_LT(seconds, 30.0);
   }
 }
 
@@ -211,8 +214,11 @@ TEST(HardMeshes, VeryLongHelixOnAFineCylinder) {
   EXPECT_GT(r.points.size(), 2000u);
   std::printf("[cylinder] %d faces, %zu path points, %d passes, %.3f s\n", mesh.numFaces(),
               r.points.size(), r.iterations, seconds);
+  // A hang guard, not a speed target (the benchmarks measure speed): about
+  // ten times what it takes alone on the CI machine, so that a second test
+  // running beside it under ctest -j2 does not fail it.
   if (timed()) {
-    EXPECT_LT(seconds, 3.0);
+    EXPECT_LT(seconds, 30.0);
   }
 }
 
