@@ -9,6 +9,9 @@
 #     -DVTK_DIR=/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk; builds the
 #     module and its Python wrapping, so that CI proves the module does not
 #     depend on ParaView.
+#   SURFACEGEODESICS_PYTHON_ONLY=ON: only the core and its Python extension
+#     surfacegeodesics._core (Python/), no VTK or ParaView; what
+#     `pip install .` (pyproject.toml, scikit-build-core) builds.
 cmake_minimum_required(VERSION 3.16)
 project(SurfaceGeodesics VERSION 1.0.0 LANGUAGES C CXX)
 
@@ -22,6 +25,16 @@ endif ()
 option(BUILD_SHARED_LIBS "Build shared libraries (required for Python and the plugin)" ON)
 option(SURFACEGEODESICS_BUILD_PLUGIN "Build the ParaView plugin (needs ParaView)" ON)
 option(BUILD_TESTING "Build the tests" ON)
+option(SURFACEGEODESICS_PYTHON_ONLY
+  "Build only the VTK-free core and its Python extension (the pip package)" OFF)
+
+if (SURFACEGEODESICS_PYTHON_ONLY)
+  # The pip wheel: VTK comes from the vtk wheel at run time, which ships no
+  # headers, so nothing here may look for VTK or ParaView.
+  add_subdirectory(Filters/Core)
+  add_subdirectory(Python)
+  return()
+endif ()
 
 get_filename_component(_surfacegeodesics_default_data "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
 set(SURFACEGEODESICS_SHARED_DATA_DIR "${_surfacegeodesics_default_data}" CACHE PATH
@@ -93,11 +106,17 @@ vtk_module_wrap_python(
   INSTALL_HEADERS     OFF
   BUILD_STATIC        OFF)
 set(SURFACEGEODESICS_PYTHONPATH "${CMAKE_BINARY_DIR}/${SURFACEGEODESICS_PYTHON_DESTINATION}")
-configure_file(
-  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Geodesic/surfacegeodesics/__init__.py"
-  "${SURFACEGEODESICS_PYTHONPATH}/surfacegeodesics/__init__.py" COPYONLY)
+# The package's Python files (Python/surfacegeodesics, shared with the pip
+# package) go beside the wrapped module; its __init__ picks the compiled
+# filter when it loads.
+file(GLOB _surfacegeodesics_python_files CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/Python/surfacegeodesics/*.py")
+foreach (_file IN LISTS _surfacegeodesics_python_files)
+  get_filename_component(_name "${_file}" NAME)
+  configure_file("${_file}" "${SURFACEGEODESICS_PYTHONPATH}/surfacegeodesics/${_name}" COPYONLY)
+endforeach ()
 install(
-  FILES       "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Geodesic/surfacegeodesics/__init__.py"
+  FILES       ${_surfacegeodesics_python_files}
   DESTINATION "${SURFACEGEODESICS_PYTHON_DESTINATION}/surfacegeodesics"
   COMPONENT   python)
 

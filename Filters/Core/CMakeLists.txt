@@ -4,6 +4,7 @@ add_library(geodesic_core STATIC
   src/edge_path.cpp
   src/fan_minimizer.cpp
   src/fan_search.cpp
+  src/front_end.cpp
   src/geodesic_solver.cpp
   src/path_relaxer.cpp
   src/sleeve_straightener.cpp

@@ -15,6 +15,8 @@
 #include "vtkPolygon.h"
 #include "vtkSmartPointer.h"
 
+#include "geodesic/front_end.h"
+
 namespace vtksurfacegeodesics
 {
 
@@ -37,9 +39,7 @@ bool ConvertSurface(vtkPolyData* input, SurfaceArrays& out, std::string& error)
   const vtkIdType numStrips = input ? input->GetNumberOfStrips() : 0;
   if (!input || numPoints == 0 || numPolys + numStrips == 0)
   {
-    error = "The input has no polygons or triangle strips (" + std::to_string(numPoints) +
-      " points, " + std::to_string(numPolys) + " polygons, " + std::to_string(numStrips) +
-      " strips): connect a surface mesh, or apply Extract Surface to a volume mesh first.";
+    error = geodesic::noSurfaceMessage(numPoints, numPolys, numStrips);
     return false;
   }
   out.NumberOfVerts = input->GetNumberOfVerts();
@@ -162,52 +162,23 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const geodesic::Tri
   parametric->SetNumberOfComponents(3);
   parametric->SetNumberOfTuples(n);
 
-  double arc = 0.0;
+  const geodesic::PathElements elements = geodesic::describePath(result, mesh);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    const geodesic::PathPoint& p = result.points[i];
-    points->SetPoint(i, p.position.x, p.position.y, p.position.z);
-    if (i > 0)
-    {
-      arc += geodesic::distance(result.points[i - 1].position, p.position);
-    }
-    arcLength->SetValue(i, arc);
-
-    const geodesic::SurfacePoint& where = p.where;
-    vtkIdType vertices[3] = { -1, -1, -1 };
-    double weights[3] = { 0.0, 0.0, 0.0 };
-    vtkIdType id = where.id;
-    int type = 0;
-    if (where.kind == geodesic::SurfacePoint::Kind::Vertex)
-    {
-      vertices[0] = where.id;
-      weights[0] = 1.0;
-    }
-    else if (where.kind == geodesic::SurfacePoint::Kind::Edge)
-    {
-      type = 1;
-      const auto& ev = mesh.edgeVertices(where.id);
-      vertices[0] = ev[0];
-      vertices[1] = ev[1];
-      weights[0] = 1.0 - where.edgeT();
-      weights[1] = where.edgeT();
-      id = triangleCell[mesh.inputTriangle(mesh.edgeFaces(where.id)[0])];
-    }
-    else
-    {
-      type = 2;
-      const auto& fv = mesh.faceVertices(where.id);
-      for (int k = 0; k < 3; ++k)
-      {
-        vertices[k] = fv[k];
-        weights[k] = where.coords[k];
-      }
-      id = triangleCell[mesh.inputTriangle(where.id)];
-    }
+    const geodesic::Vec3& x = result.points[i].position;
+    points->SetPoint(i, x.x, x.y, x.z);
+    arcLength->SetValue(i, elements.arcLength[i]);
+    const int type = elements.type[i];
     elementType->SetValue(i, type);
-    elementId->SetValue(i, id);
+    // Vertices keep their point id; edge and face points name the input cell.
+    elementId->SetValue(i, type == 0 ? elements.element[i] : triangleCell[elements.element[i]]);
+    vtkIdType vertices[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      vertices[k] = elements.vertices[i][k];
+    }
     elementVertices->SetTypedTuple(i, vertices);
-    parametric->SetTypedTuple(i, weights);
+    parametric->SetTypedTuple(i, elements.weights[i].data());
   }
 
   // One polyline, or one per leg; consecutive legs share their waypoint.

@@ -15,27 +15,16 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include "geodesic/front_end.h"
 #include "geodesic/geodesic_solver.h"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkSurfaceGeodesicPath);
 
-namespace
-{
-std::string FormatPoint(const double x[3])
-{
-  std::ostringstream s;
-  s << "(" << x[0] << ", " << x[1] << ", " << x[2] << ")";
-  return s.str();
-}
-} // namespace
 
 struct vtkSurfaceGeodesicPath::vtkInternals
 {
@@ -88,35 +77,12 @@ struct vtkSurfaceGeodesicPath::vtkInternals
         " polygons could not be ear-cut (self-intersecting or degenerate) and were split into "
         "fans; apply Triangulate upstream for control over the triangulation.");
     }
-    if (arrays.Points.size() / 3 > static_cast<std::size_t>(std::numeric_limits<int>::max()) ||
-      arrays.TriangleCell.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-    {
-      this->BuildError = "The input is too large for the geodesic core (more than 2^31 points "
-                         "or triangles): decimate or clip it first.";
-      return true;
-    }
     geodesic::Status status =
-      geodesic::TriangleMesh::build(arrays.Points, arrays.Triangles, this->Mesh);
+      geodesic::buildFrontEndMesh(arrays.Points, arrays.Triangles, this->Mesh, warnings);
     if (!status.ok())
     {
-      this->BuildError = "The input surface is not a valid triangle mesh: " + status.message;
+      this->BuildError = status.message;
       return true;
-    }
-    if (this->Mesh.numFaces() == 0)
-    {
-      this->BuildError = "All " + std::to_string(arrays.TriangleCell.size()) +
-        " triangles of the input are degenerate (zero area): there is no surface to follow.";
-      return true;
-    }
-    if (this->Mesh.droppedFaces() > 0)
-    {
-      warnings.push_back(std::to_string(this->Mesh.droppedFaces()) +
-        " degenerate triangles (zero area or repeated points) are ignored.");
-    }
-    if (this->Mesh.nonManifoldEdges() > 0)
-    {
-      warnings.push_back(std::to_string(this->Mesh.nonManifoldEdges()) +
-        " non-manifold edges are treated as cuts: the path may run along them, not across.");
     }
     this->TriangleCell = std::move(arrays.TriangleCell);
     this->Solver.reset(new geodesic::GeodesicSolver(this->Mesh));
@@ -126,43 +92,17 @@ struct vtkSurfaceGeodesicPath::vtkInternals
   bool AddVertex(vtkIdType id, const char* what, std::vector<geodesic::SurfacePoint>& out,
     std::string& error) const
   {
-    if (id < 0 || id >= this->Mesh.numVertices())
-    {
-      error = std::string(what) + " = " + std::to_string(id) +
-        " is not a point id of the input (valid ids: 0 to " +
-        std::to_string(this->Mesh.numVertices() - 1) + "): set a valid id" +
-        (id == -1 ? " (-1 means unset)" : "") + " or give coordinates instead.";
-      return false;
-    }
-    if (this->Mesh.vertexFace(static_cast<int>(id)) == geodesic::TriangleMesh::kNone)
-    {
-      error = std::string(what) + " = " + std::to_string(id) +
-        " is a point that no polygon uses: pick a point of the surface.";
-      return false;
-    }
-    out.push_back(geodesic::SurfacePoint::atVertex(static_cast<int>(id)));
-    return true;
+    geodesic::Status status = geodesic::addVertexWaypoint(this->Mesh, id, what, out);
+    error = status.message;
+    return status.ok();
   }
 
   bool AddCoordinate(const double x[3], const std::string& what,
     std::vector<geodesic::SurfacePoint>& out, std::string& error)
   {
-    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
-    {
-      error = what + " = " + FormatPoint(x) + " is not a finite coordinate: give a real point.";
-      return false;
-    }
-    geodesic::SurfacePoint point;
-    geodesic::Status status =
-      this->Solver->projectToSurface(geodesic::Vec3(x[0], x[1], x[2]), point);
-    if (!status.ok())
-    {
-      error = "Cannot project " + what + " = " + FormatPoint(x) + " to the surface: " +
-        status.message;
-      return false;
-    }
-    out.push_back(point);
-    return true;
+    geodesic::Status status = geodesic::addCoordinateWaypoint(*this->Solver, x, what, out);
+    error = status.message;
+    return status.ok();
   }
 
   bool AddPoints(vtkPoints* points, const std::string& what,
@@ -417,8 +357,7 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   }
   if (waypoints.size() < 2)
   {
-    return fail(source + " gives " + std::to_string(waypoints.size()) +
-      " waypoint; a path needs at least two.");
+    return fail(geodesic::tooFewWaypointsMessage(source, waypoints.size()));
   }
 
   geodesic::GeodesicOptions options;
@@ -433,13 +372,11 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   geodesic::GeodesicResult result = internals.Solver->computePath(waypoints, options);
   if (result.status.code == geodesic::StatusCode::NotConverged)
   {
-    vtkWarningMacro(<< "The path is not fully relaxed after " << result.iterations
-                    << " iterations: " << result.status.message
-                    << " Raise MaximumIterations or lower ConvergenceTolerance.");
+    vtkWarningMacro(<< geodesic::notConvergedWarning(result));
   }
   else if (!result.status.ok())
   {
-    return fail("Cannot compute a path through " + source + ": " + result.status.message);
+    return fail(geodesic::pathFailureMessage(source, result.status));
   }
   if (result.points.empty())
   {
@@ -461,8 +398,8 @@ void vtkSurfaceGeodesicPath::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "WaypointIds: "
      << (this->Internals->WaypointIds ? this->Internals->WaypointIds->GetNumberOfIds() : 0)
      << " ids\n";
-  os << indent << "StartPoint: " << FormatPoint(this->StartPoint) << "\n";
-  os << indent << "EndPoint: " << FormatPoint(this->EndPoint) << "\n";
+  os << indent << "StartPoint: " << geodesic::formatPoint(this->StartPoint) << "\n";
+  os << indent << "EndPoint: " << geodesic::formatPoint(this->EndPoint) << "\n";
   os << indent << "UseCoordinates: " << this->UseCoordinates << "\n";
   os << indent << "Waypoints: "
      << (this->Internals->Waypoints ? this->Internals->Waypoints->GetNumberOfPoints() : 0)

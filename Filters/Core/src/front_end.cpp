@@ -1,0 +1,143 @@
+#include "geodesic/front_end.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace geodesic {
+
+std::string noSurfaceMessage(long long numPoints, long long numPolygons, long long numStrips) {
+  return "The input has no polygons or triangle strips (" + std::to_string(numPoints) +
+         " points, " + std::to_string(numPolygons) + " polygons, " + std::to_string(numStrips) +
+         " strips): connect a surface mesh, or apply Extract Surface to a volume mesh first.";
+}
+
+Status buildFrontEndMesh(const std::vector<double>& points, const std::vector<std::int64_t>& triangles,
+                         TriangleMesh& mesh, std::vector<std::string>& warnings) {
+  const std::size_t numTriangles = triangles.size() / 3;
+  constexpr auto kMaxInt = static_cast<std::size_t>(std::numeric_limits<int>::max());
+  if (points.size() / 3 > kMaxInt || numTriangles > kMaxInt) {
+    return Status::error(StatusCode::InvalidMesh,
+                         "The input is too large for the geodesic core (more than 2^31 points "
+                         "or triangles): decimate or clip it first.");
+  }
+  Status status = TriangleMesh::build(points, triangles, mesh);
+  if (!status.ok()) {
+    return Status::error(status.code,
+                         "The input surface is not a valid triangle mesh: " + status.message);
+  }
+  if (mesh.numFaces() == 0) {
+    return Status::error(StatusCode::InvalidMesh,
+                         "All " + std::to_string(numTriangles) +
+                             " triangles of the input are degenerate (zero area): there is no "
+                             "surface to follow.");
+  }
+  if (mesh.droppedFaces() > 0) {
+    warnings.push_back(std::to_string(mesh.droppedFaces()) +
+                       " degenerate triangles (zero area or repeated points) are ignored.");
+  }
+  if (mesh.nonManifoldEdges() > 0) {
+    warnings.push_back(std::to_string(mesh.nonManifoldEdges()) +
+                       " non-manifold edges are treated as cuts: the path may run along them, "
+                       "not across.");
+  }
+  return Status::success();
+}
+
+std::string formatPoint(const double x[3]) {
+  std::ostringstream s;
+  s << "(" << x[0] << ", " << x[1] << ", " << x[2] << ")";
+  return s.str();
+}
+
+Status addVertexWaypoint(const TriangleMesh& mesh, long long id, const std::string& what,
+                         std::vector<SurfacePoint>& out) {
+  if (id < 0 || id >= mesh.numVertices()) {
+    return Status::error(StatusCode::InvalidEndpoint,
+                         what + " = " + std::to_string(id) +
+                             " is not a point id of the input (valid ids: 0 to " +
+                             std::to_string(mesh.numVertices() - 1) + "): set a valid id" +
+                             (id == -1 ? " (-1 means unset)" : "") +
+                             " or give coordinates instead.");
+  }
+  if (mesh.vertexFace(static_cast<int>(id)) == TriangleMesh::kNone) {
+    return Status::error(StatusCode::InvalidEndpoint,
+                         what + " = " + std::to_string(id) +
+                             " is a point that no polygon uses: pick a point of the surface.");
+  }
+  out.push_back(SurfacePoint::atVertex(static_cast<int>(id)));
+  return Status::success();
+}
+
+Status addCoordinateWaypoint(GeodesicSolver& solver, const double x[3], const std::string& what,
+                             std::vector<SurfacePoint>& out) {
+  if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2])) {
+    return Status::error(StatusCode::InvalidEndpoint,
+                         what + " = " + formatPoint(x) +
+                             " is not a finite coordinate: give a real point.");
+  }
+  SurfacePoint point;
+  Status status = solver.projectToSurface(Vec3(x[0], x[1], x[2]), point);
+  if (!status.ok()) {
+    return Status::error(status.code, "Cannot project " + what + " = " + formatPoint(x) +
+                                          " to the surface: " + status.message);
+  }
+  out.push_back(point);
+  return Status::success();
+}
+
+std::string tooFewWaypointsMessage(const std::string& source, std::size_t count) {
+  return source + " gives " + std::to_string(count) + " waypoint; a path needs at least two.";
+}
+
+std::string pathFailureMessage(const std::string& source, const Status& status) {
+  return "Cannot compute a path through " + source + ": " + status.message;
+}
+
+std::string notConvergedWarning(const GeodesicResult& result) {
+  return "The path is not fully relaxed after " + std::to_string(result.iterations) +
+         " iterations: " + result.status.message +
+         " Raise MaximumIterations or lower ConvergenceTolerance.";
+}
+
+PathElements describePath(const GeodesicResult& result, const TriangleMesh& mesh) {
+  PathElements out;
+  const std::size_t n = result.points.size();
+  out.type.resize(n);
+  out.element.resize(n);
+  out.vertices.assign(n, {{-1, -1, -1}});
+  out.weights.assign(n, {{0.0, 0.0, 0.0}});
+  out.arcLength.resize(n);
+  double arc = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const PathPoint& p = result.points[i];
+    if (i > 0) {
+      arc += distance(result.points[i - 1].position, p.position);
+    }
+    out.arcLength[i] = arc;
+    const SurfacePoint& where = p.where;
+    if (where.kind == SurfacePoint::Kind::Vertex) {
+      out.type[i] = 0;
+      out.element[i] = where.id;
+      out.vertices[i][0] = where.id;
+      out.weights[i][0] = 1.0;
+    } else if (where.kind == SurfacePoint::Kind::Edge) {
+      out.type[i] = 1;
+      const auto& ev = mesh.edgeVertices(where.id);
+      out.vertices[i] = {{ev[0], ev[1], -1}};
+      out.weights[i] = {{1.0 - where.edgeT(), where.edgeT(), 0.0}};
+      out.element[i] = mesh.inputTriangle(mesh.edgeFaces(where.id)[0]);
+    } else {
+      out.type[i] = 2;
+      const auto& fv = mesh.faceVertices(where.id);
+      for (int k = 0; k < 3; ++k) {
+        out.vertices[i][k] = fv[k];
+        out.weights[i][k] = where.coords[k];
+      }
+      out.element[i] = mesh.inputTriangle(where.id);
+    }
+  }
+  return out;
+}
+
+}  // namespace geodesic

@@ -1,0 +1,168 @@
+// surfacegeodesics._core: the geodesic core for Python (nanobind). One Mesh
+// object holds the topology and the solver, so that many queries reuse them;
+// the checks and sentences are those of geodesic/front_end.h, shared with the
+// VTK filter. Errors raise ValueError; the GIL is released while the core
+// works. The Python modules around it (surfacegeodesics.mesh, .vtk_filter)
+// give the user-facing API.
+#include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
+#include <nanobind/stl/array.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/tuple.h>
+#include <nanobind/stl/vector.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "geodesic/front_end.h"
+#include "geodesic/geodesic_solver.h"
+
+namespace nb = nanobind;
+
+namespace {
+
+using PointsIn = nb::ndarray<const double, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
+using TrianglesIn = nb::ndarray<const std::int64_t, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
+// (label for messages, is a coordinate, vertex id, coordinate)
+using Waypoint = std::tuple<std::string, bool, long long, std::array<double, 3>>;
+
+// A numpy array that owns `values` (moved to the heap), `columns` per row.
+template <typename T>
+nb::object toNumpy(std::vector<T>&& values, std::size_t columns) {
+  auto* owned = new std::vector<T>(std::move(values));
+  nb::capsule owner(owned, [](void* p) noexcept { delete static_cast<std::vector<T>*>(p); });
+  const std::size_t rows = columns ? owned->size() / columns : 0;
+  if (columns == 1) {
+    return nb::cast(nb::ndarray<nb::numpy, T>(owned->data(), {rows}, owner));
+  }
+  return nb::cast(nb::ndarray<nb::numpy, T>(owned->data(), {rows, columns}, owner));
+}
+
+template <typename T, std::size_t N>
+std::vector<T> flatten(const std::vector<std::array<T, N>>& rows) {
+  std::vector<T> flat;
+  flat.reserve(rows.size() * N);
+  for (const auto& row : rows) {
+    flat.insert(flat.end(), row.begin(), row.end());
+  }
+  return flat;
+}
+
+class Mesh {
+ public:
+  Mesh(PointsIn points, TrianglesIn triangles) {
+    std::vector<double> flatPoints(points.data(), points.data() + points.size());
+    std::vector<std::int64_t> flatTriangles(triangles.data(), triangles.data() + triangles.size());
+    geodesic::Status status;
+    {
+      nb::gil_scoped_release release;
+      status = geodesic::buildFrontEndMesh(flatPoints, flatTriangles, mesh_, warnings_);
+      if (status.ok()) {
+        solver_ = std::make_unique<geodesic::GeodesicSolver>(mesh_);
+      }
+    }
+    if (!status.ok()) {
+      throw nb::value_error(status.message.c_str());
+    }
+  }
+
+  int numVertices() const { return mesh_.numVertices(); }
+  int numFaces() const { return mesh_.numFaces(); }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  // The path through `waypoints`; `source` names them in errors, as the
+  // filter does ("StartVertex/EndVertex", "Waypoints", ...).
+  nb::dict compute(const std::vector<Waypoint>& waypoints, const std::string& source,
+                   bool closedLoop, bool relax, int maxIterations, double lengthTolerance,
+                   nb::object progress) {
+    std::vector<geodesic::SurfacePoint> points;
+    for (const Waypoint& w : waypoints) {
+      const std::string& label = std::get<0>(w);
+      geodesic::Status status =
+          std::get<1>(w) ? geodesic::addCoordinateWaypoint(*solver_, std::get<3>(w).data(), label, points)
+                         : geodesic::addVertexWaypoint(mesh_, std::get<2>(w), label, points);
+      if (!status.ok()) {
+        throw nb::value_error(status.message.c_str());
+      }
+    }
+    if (points.size() < 2) {
+      throw nb::value_error(geodesic::tooFewWaypointsMessage(source, points.size()).c_str());
+    }
+    geodesic::GeodesicOptions options;
+    options.maxIterations = maxIterations;
+    options.lengthTolerance = lengthTolerance;
+    options.closedLoop = closedLoop;
+    options.relax = relax;
+    if (!progress.is_none()) {
+      // Called from the solver without the GIL: take it for the callback.
+      options.progress = [progress](double fraction) {
+        nb::gil_scoped_acquire acquire;
+        return nb::cast<bool>(progress(fraction));
+      };
+    }
+    geodesic::GeodesicResult result;
+    {
+      nb::gil_scoped_release release;
+      result = solver_->computePath(points, options);
+    }
+    const bool notConverged = result.status.code == geodesic::StatusCode::NotConverged;
+    if (!result.status.ok() && !notConverged) {
+      throw nb::value_error(geodesic::pathFailureMessage(source, result.status).c_str());
+    }
+    if (result.points.empty()) {
+      throw nb::value_error(
+          ("The geodesic core returned an empty path for " + source + ".").c_str());
+    }
+    return toDict(result, notConverged);
+  }
+
+ private:
+  nb::dict toDict(const geodesic::GeodesicResult& result, bool notConverged) const {
+    geodesic::PathElements elements = geodesic::describePath(result, mesh_);
+    std::vector<double> positions;
+    positions.reserve(3 * result.points.size());
+    for (const geodesic::PathPoint& p : result.points) {
+      positions.insert(positions.end(), {p.position.x, p.position.y, p.position.z});
+    }
+    nb::dict d;
+    d["points"] = toNumpy(std::move(positions), 3);
+    d["element_type"] = toNumpy(std::move(elements.type), 1);
+    d["element"] = toNumpy(std::move(elements.element), 1);
+    d["element_vertices"] = toNumpy(flatten(elements.vertices), 3);
+    d["weights"] = toNumpy(flatten(elements.weights), 3);
+    d["arc_length"] = toNumpy(std::move(elements.arcLength), 1);
+    d["leg_starts"] = toNumpy(std::vector<std::int64_t>(result.legStarts.begin(), result.legStarts.end()), 1);
+    d["length"] = result.length;
+    d["initial_length"] = result.initialLength;
+    d["iterations"] = result.iterations;
+    d["locally_shortest"] = result.locallyShortest;
+    d["not_shortest_reason"] = result.notShortestReason;
+    d["warning"] = notConverged ? nb::cast(geodesic::notConvergedWarning(result)) : nb::none();
+    return d;
+  }
+
+  geodesic::TriangleMesh mesh_;
+  std::unique_ptr<geodesic::GeodesicSolver> solver_;  // refers to mesh_
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace
+
+NB_MODULE(_core, m) {
+  m.doc() = "The SurfaceGeodesics core (C++17) for Python; use surfacegeodesics.GeodesicMesh.";
+  m.def("no_surface_message", &geodesic::noSurfaceMessage,
+        "The filter's error for an input without polygons or strips.");
+  nb::class_<Mesh>(m, "Mesh")
+      .def(nb::init<PointsIn, TrianglesIn>(), nb::arg("points"), nb::arg("triangles"))
+      .def_prop_ro("num_vertices", &Mesh::numVertices)
+      .def_prop_ro("num_faces", &Mesh::numFaces)
+      .def_prop_ro("warnings", &Mesh::warnings)
+      .def("compute", &Mesh::compute, nb::arg("waypoints"), nb::arg("source"),
+           nb::arg("closed_loop"), nb::arg("relax"), nb::arg("max_iterations"),
+           nb::arg("length_tolerance"), nb::arg("progress").none());
+}

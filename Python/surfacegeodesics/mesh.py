@@ -1,0 +1,156 @@
+"""The numpy API: a triangle mesh built once, geodesic paths queried many times.
+
+    mesh = GeodesicMesh(points, faces)          # (N, 3) and (M, 3), or a flat cell array
+    path = mesh.path(0, 500)                    # vertex ids ...
+    path = mesh.path((0.5, 0, 0), (0, 0, 0.5))  # ... or points, projected to the surface
+    path.length, path.points, path.arc_length, path.locally_shortest
+
+Bad input raises ValueError with the sentences of the C++ filter (they come
+from the same code, geodesic/front_end.h).
+"""
+import dataclasses
+import numbers
+import warnings
+
+import numpy as np
+
+from . import _core
+
+# The C++ filter's limits (vtkSetClampMacro of MaximumIterations / ConvergenceTolerance).
+MAX_ITERATIONS = 2**31 - 1
+
+
+@dataclasses.dataclass
+class GeodesicPath:
+    """A path as arrays, one row per path point (see vtkSurfaceGeodesicPath.h).
+
+    element_type: 0 vertex, 1 edge, 2 face. element_id: the vertex id, or for
+    an edge or face point the row of `faces` of the face (or of a face
+    containing the edge). element_vertices: 3 vertex ids (-1 unused), weights:
+    their weights (point = sum of weights times vertex positions).
+    leg_starts: index of the first point of each leg. warning: why the
+    relaxation stopped early, if it did.
+    """
+
+    points: np.ndarray
+    element_type: np.ndarray
+    element_id: np.ndarray
+    element_vertices: np.ndarray
+    weights: np.ndarray
+    arc_length: np.ndarray
+    leg_starts: np.ndarray
+    length: float
+    initial_length: float
+    iterations: int
+    locally_shortest: bool
+    not_shortest_reason: str
+    warning: str = None
+
+    def __len__(self):
+        return len(self.points)
+
+
+def _is_vertex_id(value):
+    return isinstance(value, numbers.Integral) and not isinstance(value, bool)
+
+
+def triangles_from_faces(faces):
+    """(M, 3) vertex ids from an (M, 3) array or a flat VTK cell array of triangles."""
+    faces = np.asarray(faces)
+    if faces.size and not np.issubdtype(faces.dtype, np.integer):
+        raise ValueError("faces must hold integer vertex ids; got dtype %s." % faces.dtype)
+    if faces.ndim == 2 and faces.shape[1] == 3:
+        return np.ascontiguousarray(faces, dtype=np.int64)
+    if faces.ndim == 1:
+        flat = faces.astype(np.int64, copy=False)
+        if flat.size % 4 == 0 and np.all(flat[::4] == 3):
+            return np.ascontiguousarray(flat.reshape(-1, 4)[:, 1:])
+        raise ValueError("faces as a flat cell array must hold only triangles ([3, a, b, c, 3, ...]): "
+                         "triangulate the mesh first.")
+    raise ValueError("faces must be an (M, 3) array of vertex ids or a flat cell array; got shape %s."
+                     % (faces.shape,))
+
+
+class GeodesicMesh:
+    """The topology and solver of one triangle mesh, reused by every query."""
+
+    def __init__(self, points, faces, warn=True):
+        points = np.ascontiguousarray(points, dtype=np.float64)
+        if points.ndim != 2 or points.shape[1] != 3:
+            raise ValueError("points must be an (N, 3) array of coordinates; got shape %s."
+                             % (points.shape,))
+        triangles = triangles_from_faces(faces)
+        if len(triangles) == 0:
+            raise ValueError(_core.no_surface_message(len(points), 0, 0))
+        self._mesh = _core.Mesh(points, triangles)
+        # Dropped degenerate triangles, non-manifold edges (warn=False: only kept here).
+        self.warnings = list(self._mesh.warnings)
+        for warning in self.warnings if warn else ():
+            warnings.warn(warning, stacklevel=2)
+
+    @property
+    def n_points(self):
+        return self._mesh.num_vertices
+
+    @property
+    def n_faces(self):
+        """Faces used (degenerate ones are dropped)."""
+        return self._mesh.num_faces
+
+    def path(self, start, end, **options):
+        """The geodesic from start to end, each a vertex id or a point (x, y, z)."""
+        start_label = "StartVertex" if _is_vertex_id(start) else "StartPoint"
+        end_label = "EndVertex" if _is_vertex_id(end) else "EndPoint"
+        return self.compute([(start_label, start), (end_label, end)],
+                            start_label + "/" + end_label, **options)
+
+    def path_through(self, waypoints, closed_loop=False, **options):
+        """The geodesic through waypoints in order: vertex ids, points, or a mix;
+        closed_loop returns to the first."""
+        items = list(waypoints)
+        if items and all(_is_vertex_id(w) for w in items):
+            labelled, source = [("WaypointIds[%d]" % i, w) for i, w in enumerate(items)], "WaypointIds"
+        else:
+            labelled = [("WaypointIds[%d]" % i if _is_vertex_id(w) else "Waypoints point %d" % i, w)
+                        for i, w in enumerate(items)]
+            source = "Waypoints"
+        return self.compute(labelled, source, closed_loop=closed_loop, **options)
+
+    def distance(self, start, end, **options):
+        """Length of the geodesic from start to end."""
+        return self.path(start, end, **options).length
+
+    def compute(self, waypoints, source, closed_loop=False, max_iterations=10000,
+                convergence_tolerance=0.0, initial_path=False, progress=None, warn=True):
+        """The general query: waypoints as (name, vertex id or point) pairs,
+        named as errors call them ("StartVertex", "Waypoints point 2"), and
+        `source` naming them all ("StartVertex/EndVertex", "Waypoints").
+        progress(fraction) is called during long work; returning False
+        cancels. Returns a GeodesicPath; its `warning` says why the
+        relaxation stopped early, if it did (warn: also warnings.warn it)."""
+        max_iterations = min(max(int(max_iterations), 0), MAX_ITERATIONS)
+        convergence_tolerance = min(max(float(convergence_tolerance), 0.0), 1.0)
+        items = [_waypoint(label, value) for label, value in waypoints]
+        result = self._mesh.compute(items, source, bool(closed_loop), not initial_path,
+                                    max_iterations, convergence_tolerance, progress)
+        if result["warning"] and warn:
+            warnings.warn(result["warning"], RuntimeWarning, stacklevel=2)
+        return GeodesicPath(
+            points=result["points"], element_type=result["element_type"],
+            element_id=result["element"], element_vertices=result["element_vertices"],
+            weights=result["weights"], arc_length=result["arc_length"],
+            leg_starts=result["leg_starts"], length=result["length"],
+            initial_length=result["initial_length"], iterations=result["iterations"],
+            locally_shortest=result["locally_shortest"],
+            not_shortest_reason=result["not_shortest_reason"], warning=result["warning"])
+
+
+def _waypoint(label, value):
+    """(label, is a coordinate, vertex id, coordinate) for the extension."""
+    if _is_vertex_id(value):
+        return (label, False, int(value), (0.0, 0.0, 0.0))
+    coordinate = np.asarray(value, dtype=np.float64).ravel() if not isinstance(value, str) else None
+    if coordinate is None or coordinate.shape != (3,):
+        raise ValueError("%s = %r is neither a vertex id nor a point (x, y, z): give one of them."
+                         % (label, value))
+    return (label, True, -1, tuple(float(c) for c in coordinate))

@@ -1,0 +1,220 @@
+"""vtkSurfaceGeodesicPath in Python, for VTK from pip (the vtk wheel ships no
+headers, so the C++ module cannot be built against it). It has the C++
+class's properties, defaults, ports, output and error behaviour (see
+Filters/Geodesic/vtkSurfaceGeodesicPath.h): errors go to the ErrorEvent (or
+VTK's output window) and leave an empty output; the topology is built once
+per input and reused while only endpoints or options change.
+
+Not mirrored: the MPI gather of the C++ filter (pip VTK has no MPI
+controller), PrintSelf."""
+from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
+from vtkmodules.vtkCommonCore import (VTK_DOUBLE, vtkCommand, vtkIdList, vtkObject, vtkOutputWindow,
+                                      vtkPoints)
+from vtkmodules.vtkCommonDataModel import vtkPointSet, vtkPolyData
+from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
+
+from .mesh import GeodesicMesh
+from .vtk_surface import convert_surface, path_polydata
+from .vtk_properties import define_properties
+
+
+class _TopologyCache:
+    """The mesh of the last input, keyed on its address and modification time."""
+
+    def __init__(self):
+        self.key = None
+        self.mesh = None
+        self.triangle_cell = None
+        self.error = None
+
+    def update(self, polydata, warnings):
+        """Rebuilds for a new or modified input; returns True if it did."""
+        key = (polydata.__this__, polydata.GetMTime())
+        if key == self.key:
+            return False
+        self.key, self.mesh, self.triangle_cell, self.error = key, None, None, None
+        try:
+            surface = convert_surface(polydata)
+            if surface.n_verts + surface.n_lines > 0:
+                warnings.append("The input's %d vertex and %d line cells are ignored: only polygons "
+                                "and triangle strips define the surface." % (surface.n_verts, surface.n_lines))
+            if surface.skipped_cells > 0:
+                warnings.append("%d polygons or strips with fewer than 3 points are ignored."
+                                % surface.skipped_cells)
+            if surface.fan_triangulated > 0:
+                warnings.append("%d polygons could not be ear-cut (self-intersecting or degenerate) and "
+                                "were split into fans; apply Triangulate upstream for control over the "
+                                "triangulation." % surface.fan_triangulated)
+            self.mesh = GeodesicMesh(surface.points, surface.triangles, warn=False)
+            warnings.extend(self.mesh.warnings)
+            self.triangle_cell = surface.triangle_cell
+        except ValueError as error:
+            self.error = str(error)
+        return True
+
+
+@define_properties
+class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
+    """Exact locally-shortest geodesic path on a triangulated surface
+    (input port 0: vtkPolyData; optional port 1: a vtkPointSet of waypoints)."""
+
+    def __init__(self):
+        VTKPythonAlgorithmBase.__init__(self, nInputPorts=2, nOutputPorts=1, outputType="vtkPolyData")
+        self._values = dict(self._defaults)
+        self._waypoint_ids = None
+        self._waypoints = None
+        self._observed = {}
+        self._cache = _TopologyCache()
+        self._topology_build_count = 0
+        self._endpoint_source = 0
+
+    # Ports, and the vtkPolyDataAlgorithm conveniences the C++ class has.
+    def FillInputPortInformation(self, port, info):
+        if port == 0:
+            info.Set(vtkAlgorithm.INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData")
+        else:
+            info.Set(vtkAlgorithm.INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet")
+            info.Set(vtkAlgorithm.INPUT_IS_OPTIONAL(), 1)
+        return 1
+
+    def SetInputData(self, *args):
+        port, data = (0, args[0]) if len(args) == 1 else args
+        self.SetInputDataObject(port, data)
+
+    def GetOutput(self, port=0):
+        return self.GetOutputDataObject(port)
+
+    def GetInput(self, port=0):
+        return self.GetInputDataObject(port, 0) if self.GetNumberOfInputConnections(port) else None
+
+    def SetWaypointsConnection(self, output):
+        self.SetInputConnection(1, output)
+
+    def SetWaypointsData(self, data):
+        self.SetInputDataObject(1, data)
+
+    # Waypoint lists: changes to them modify the filter, like the C++ GetMTime.
+    def _observe(self, name, obj):
+        old = getattr(self, name)
+        if old is obj:
+            return
+        if old is not None:
+            old.RemoveObserver(self._observed.pop(name))
+        setattr(self, name, obj)
+        if obj is not None:
+            self._observed[name] = obj.AddObserver(vtkCommand.ModifiedEvent, lambda *_: self.Modified())
+        self.Modified()
+
+    def SetWaypointIds(self, ids):
+        self._observe("_waypoint_ids", ids)
+
+    def GetWaypointIds(self):
+        return self._waypoint_ids
+
+    def AddWaypointId(self, point_id):
+        if self._waypoint_ids is None:
+            self._observe("_waypoint_ids", vtkIdList())
+        self._waypoint_ids.InsertNextId(point_id)
+
+    def RemoveAllWaypointIds(self):
+        self._observe("_waypoint_ids", None)
+
+    def SetWaypoints(self, points):
+        self._observe("_waypoints", points)
+
+    def GetWaypoints(self):
+        return self._waypoints
+
+    def AddWaypoint(self, x, y, z):
+        if self._waypoints is None:
+            points = vtkPoints()
+            points.SetDataType(VTK_DOUBLE)
+            self._observe("_waypoints", points)
+        self._waypoints.InsertNextPoint(x, y, z)
+
+    def RemoveAllWaypoints(self):
+        self._observe("_waypoints", None)
+
+    def GetTopologyBuildCount(self):
+        return self._topology_build_count
+
+    def GetEndpointSource(self):
+        return self._endpoint_source
+
+    # Messages: vtkErrorMacro / vtkWarningMacro do this in C++.
+    def _report(self, event, kind, message):
+        text = "%s: In %s\n%s (%s): %s\n\n" % (kind, __file__, type(self).__name__, self.__this__, message)
+        if self.HasObserver(event):
+            self.InvokeEvent(event, text)
+        elif vtkObject.GetGlobalWarningDisplay():
+            window = vtkOutputWindow.GetInstance()
+            (window.DisplayErrorText if kind == "ERROR" else window.DisplayWarningText)(text)
+
+    def _fail(self, output, message):
+        self._report(vtkCommand.ErrorEvent, "ERROR", message)
+        output.Initialize()
+        return 1
+
+    def _waypoint_list(self, in_info):
+        """(source, [(name, id or point)]) in the documented order of precedence."""
+        if self.GetNumberOfInputConnections(1) > 0:
+            self._endpoint_source = 1
+            data = vtkPointSet.GetData(in_info[1], 0)
+            points = data.GetPoints() if data else None
+            if points is None or points.GetNumberOfPoints() == 0:
+                raise ValueError("The Waypoints input (port 1) has no points: give it at least two, "
+                                 "or disconnect it to use the other endpoint settings.")
+            return "the Waypoints input (port 1)", [("Waypoints input point %d" % i, points.GetPoint(i))
+                                                    for i in range(points.GetNumberOfPoints())]
+        if self._waypoints is not None and self._waypoints.GetNumberOfPoints() > 0:
+            self._endpoint_source = 2
+            return "Waypoints", [("Waypoints point %d" % i, self._waypoints.GetPoint(i))
+                                 for i in range(self._waypoints.GetNumberOfPoints())]
+        if self._waypoint_ids is not None and self._waypoint_ids.GetNumberOfIds() > 0:
+            self._endpoint_source = 3
+            return "WaypointIds", [("WaypointIds[%d]" % i, self._waypoint_ids.GetId(i))
+                                   for i in range(self._waypoint_ids.GetNumberOfIds())]
+        if self._values["UseCoordinates"]:
+            self._endpoint_source = 4
+            return "StartPoint/EndPoint", [("StartPoint", self._values["StartPoint"]),
+                                           ("EndPoint", self._values["EndPoint"])]
+        self._endpoint_source = 5
+        return "StartVertex/EndVertex", [("StartVertex", self._values["StartVertex"]),
+                                         ("EndVertex", self._values["EndVertex"])]
+
+    def _progress(self, fraction):
+        self.UpdateProgress(0.05 + 0.9 * fraction)
+        return not self.GetAbortExecute()
+
+    def RequestData(self, request, in_info, out_info):
+        output = vtkPolyData.GetData(out_info, 0)
+        output.Initialize()
+        self._endpoint_source = 0
+        # Every error leaves the output empty and returns 1, so that a bad
+        # endpoint does not break the pipeline downstream.
+        surface = vtkPolyData.GetData(in_info[0], 0)
+        if surface is None:
+            return self._fail(output, "No input surface: connect a vtkPolyData to input port 0.")
+        warnings = []
+        if self._cache.update(surface, warnings):
+            self._topology_build_count += 1
+            for warning in warnings:
+                self._report(vtkCommand.WarningEvent, "Warning", warning)
+        if self._cache.error:
+            return self._fail(output, self._cache.error)
+        self.UpdateProgress(0.05)
+        v = self._values
+        try:
+            source, waypoints = self._waypoint_list(in_info)
+            path = self._cache.mesh.compute(
+                waypoints, source, closed_loop=v["ClosedLoop"], max_iterations=v["MaximumIterations"],
+                convergence_tolerance=v["ConvergenceTolerance"], initial_path=v["OutputInitialPath"],
+                progress=self._progress, warn=False)
+        except ValueError as error:
+            return self._fail(output, str(error))
+        if path.warning:
+            self._report(vtkCommand.WarningEvent, "Warning", path.warning)
+        output.ShallowCopy(path_polydata(path, self._cache.triangle_cell, v["SplitLegs"]))
+        self.UpdateProgress(1.0)
+        return 1
+

@@ -1,0 +1,168 @@
+"""Conversions between VTK data and the core for the pure-Python filter: a
+vtkPolyData surface into points and triangles, and a computed path into the
+output polyline. They do what Filters/Geodesic/vtkSurfaceGeodesicConversion.cxx
+does for the C++ filter (that file needs VTK's headers, which the vtk wheel
+does not ship), in the same cell order, so both filters see the same mesh."""
+import dataclasses
+
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonCore import (VTK_DOUBLE, VTK_ID_TYPE, vtkDoubleArray, vtkIdList,
+                                      vtkIntArray, vtkPoints)
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData, vtkPolygon
+
+from . import _core
+
+
+@dataclasses.dataclass
+class SurfaceArrays:
+    points: np.ndarray          # (N, 3) float64, all input points so that ids match
+    triangles: np.ndarray       # (M, 3) int64
+    triangle_cell: np.ndarray   # (M,) input cell id of each triangle
+    n_verts: int = 0            # ignored vertex cells
+    n_lines: int = 0            # ignored line cells
+    fan_triangulated: int = 0   # polygons the ear cut rejected (fan used)
+    skipped_cells: int = 0      # polygons / strips with fewer than 3 points
+
+
+def _cells(cell_array):
+    """(offsets, connectivity) of a vtkCellArray as int64 numpy arrays."""
+    offsets = vtk_to_numpy(cell_array.GetOffsetsArray()).astype(np.int64, copy=False)
+    connectivity = vtk_to_numpy(cell_array.GetConnectivityArray()).astype(np.int64, copy=False)
+    return offsets, connectivity
+
+
+def _ear_cut(ids, points, polygon, local):
+    """Triangles of one polygon by vtkPolygon's ear cut, or None if it refuses."""
+    n = len(ids)
+    polygon.GetPointIds().SetNumberOfIds(n)
+    polygon.GetPoints().SetNumberOfPoints(n)
+    for k, point_id in enumerate(ids):
+        polygon.GetPointIds().SetId(k, int(point_id))
+        polygon.GetPoints().SetPoint(k, tuple(points[point_id]))
+    local.Reset()
+    if polygon.Triangulate(local) and local.GetNumberOfIds() == 3 * (n - 2):
+        return ids[[local.GetId(t) for t in range(local.GetNumberOfIds())]].reshape(-1, 3)
+    return None
+
+
+def _polygon_triangles(offsets, connectivity, first_cell, points, out):
+    sizes = np.diff(offsets)
+    triangles, cells = [], []
+    if np.all(sizes == 3):  # the common case, without a Python loop
+        out.triangles.append(connectivity.reshape(-1, 3))
+        out.triangle_cell.append(first_cell + np.arange(len(sizes), dtype=np.int64))
+        return
+    polygon, local = vtkPolygon(), vtkIdList()
+    for c, n in enumerate(sizes):
+        ids = connectivity[offsets[c]:offsets[c + 1]]
+        if n < 3:
+            out.skipped_cells += 1
+            continue
+        cell_triangles = ids.reshape(1, 3) if n == 3 else _ear_cut(ids, points, polygon, local)
+        if cell_triangles is None:
+            out.fan_triangulated += 1
+            cell_triangles = np.stack([np.full(n - 2, ids[0]), ids[1:-1], ids[2:]], axis=1)
+        triangles.append(cell_triangles)
+        cells.append(np.full(len(cell_triangles), first_cell + c, dtype=np.int64))
+    out.triangles.extend(triangles)
+    out.triangle_cell.extend(cells)
+
+
+def _strip_triangles(offsets, connectivity, first_cell, out):
+    for c in range(len(offsets) - 1):
+        ids = connectivity[offsets[c]:offsets[c + 1]]
+        n = len(ids)
+        if n < 3:
+            out.skipped_cells += 1
+            continue
+        k = np.arange(n - 2)
+        # Alternate the winding like vtkTriangleStrip::Decompose.
+        a = np.where(k % 2 == 0, ids[k], ids[k + 1])
+        b = np.where(k % 2 == 0, ids[k + 1], ids[k])
+        out.triangles.append(np.stack([a, b, ids[k + 2]], axis=1))
+        out.triangle_cell.append(np.full(n - 2, first_cell + c, dtype=np.int64))
+
+
+def convert_surface(polydata):
+    """SurfaceArrays of a vtkPolyData; raises ValueError when it has no surface."""
+    n_points = polydata.GetNumberOfPoints() if polydata else 0
+    n_polys = polydata.GetNumberOfPolys() if polydata else 0
+    n_strips = polydata.GetNumberOfStrips() if polydata else 0
+    if n_points == 0 or n_polys + n_strips == 0:
+        raise ValueError(_core.no_surface_message(n_points, n_polys, n_strips))
+    points = vtk_to_numpy(polydata.GetPoints().GetData()).astype(np.float64)
+    n_verts, n_lines = polydata.GetNumberOfVerts(), polydata.GetNumberOfLines()
+    collected = SurfaceArrays(points, [], [], n_verts, n_lines)
+    # Cell ids of vtkPolyData: verts, then lines, then polys, then strips.
+    if n_polys:
+        offsets, connectivity = _cells(polydata.GetPolys())
+        _polygon_triangles(offsets, connectivity, n_verts + n_lines, points, collected)
+    if n_strips:
+        offsets, connectivity = _cells(polydata.GetStrips())
+        _strip_triangles(offsets, connectivity, n_verts + n_lines + n_polys, collected)
+    if not collected.triangles:
+        raise ValueError("The input's %d polygons and strips all have fewer than 3 points: "
+                         "there is no surface to follow." % (n_polys + n_strips))
+    collected.triangles = np.ascontiguousarray(np.concatenate(collected.triangles), dtype=np.int64)
+    collected.triangle_cell = np.concatenate(collected.triangle_cell)
+    return collected
+
+
+def _named(array, name):
+    array.SetName(name)
+    return array
+
+
+def _field(array, name, value):
+    array.SetName(name)
+    array.SetNumberOfTuples(1)
+    array.SetTuple1(0, value)
+    return array
+
+
+def path_polydata(path, triangle_cell, split_legs):
+    """The filter's output for a surfacegeodesics.GeodesicPath: the polyline,
+    its point arrays and field data (see vtkSurfaceGeodesicPath.h)."""
+    n = len(path.points)
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(path.points, deep=True, array_type=VTK_DOUBLE))
+
+    starts = list(path.leg_starts) if split_legs else []
+    if not starts or starts[0] != 0:
+        starts.insert(0, 0)
+    ends = starts[1:] + [n - 1]
+    # Legs share their waypoint: leg i runs from starts[i] to ends[i] inclusive.
+    connectivity = np.concatenate([np.arange(s, e + 1) for s, e in zip(starts, ends)])
+    offsets = np.concatenate([[0], np.cumsum([e - s + 1 for s, e in zip(starts, ends)])])
+    lines = vtkCellArray()
+    lines.SetData(numpy_to_vtk(offsets.astype(np.int64), deep=True, array_type=VTK_ID_TYPE),
+                  numpy_to_vtk(connectivity.astype(np.int64), deep=True, array_type=VTK_ID_TYPE))
+
+    # Vertices keep their point id; edge and face points name the input cell.
+    element_id = np.where(path.element_type == 0, path.element_id,
+                          triangle_cell[np.where(path.element_type == 0, 0, path.element_id)])
+    output = vtkPolyData()
+    output.SetPoints(points)
+    output.SetLines(lines)
+    pd = output.GetPointData()
+    pd.AddArray(_named(numpy_to_vtk(path.arc_length, deep=True, array_type=VTK_DOUBLE), "ArcLength"))
+    element_type = vtkIntArray()
+    element_type.SetNumberOfTuples(n)
+    vtk_to_numpy(element_type)[:] = path.element_type
+    pd.AddArray(_named(element_type, "ElementType"))
+    pd.AddArray(_named(numpy_to_vtk(element_id.astype(np.int64), deep=True, array_type=VTK_ID_TYPE),
+                       "ElementId"))
+    pd.AddArray(_named(numpy_to_vtk(path.element_vertices, deep=True, array_type=VTK_ID_TYPE),
+                       "ElementVertices"))
+    pd.AddArray(_named(numpy_to_vtk(path.weights, deep=True, array_type=VTK_DOUBLE),
+                       "ParametricCoordinates"))
+    pd.SetActiveScalars("ArcLength")
+
+    fd = output.GetFieldData()
+    fd.AddArray(_field(vtkDoubleArray(), "GeodesicLength", path.length))
+    fd.AddArray(_field(vtkDoubleArray(), "InitialPathLength", path.initial_length))
+    fd.AddArray(_field(vtkIntArray(), "Iterations", path.iterations))
+    fd.AddArray(_field(vtkIntArray(), "LocallyShortest", 1 if path.locally_shortest else 0))
+    return output
+
