@@ -67,6 +67,9 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         self._cache = _TopologyCache()
         self._topology_build_count = 0
         self._endpoint_source = 0
+        # The message of the last run's error, None if it succeeded (Python
+        # only: the PyVista functions raise it).
+        self.last_error = None
 
     # Ports, and the vtkPolyDataAlgorithm conveniences the C++ class has.
     def FillInputPortInformation(self, port, info):
@@ -151,6 +154,7 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
             (window.DisplayErrorText if kind == "ERROR" else window.DisplayWarningText)(text)
 
     def _fail(self, output, message):
+        self.last_error = message
         self._report(vtkCommand.ErrorEvent, "ERROR", message)
         output.Initialize()
         return 1
@@ -190,6 +194,7 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         output = vtkPolyData.GetData(out_info, 0)
         output.Initialize()
         self._endpoint_source = 0
+        self.last_error = None
         # Every error leaves the output empty and returns 1, so that a bad
         # endpoint does not break the pipeline downstream.
         surface = vtkPolyData.GetData(in_info[0], 0)

@@ -32,6 +32,15 @@ def _cells(cell_array):
     return offsets, connectivity
 
 
+def _ear_cut_local_ids(polygon, local):
+    """vtkPolygon's ear cut into local ids: Triangulate(vtkIdList) up to VTK
+    9.3, which the C++ filter calls; TriangulateLocalIds(0, vtkIdList) in
+    later versions, whose wrapping no longer has that overload."""
+    if hasattr(polygon, "TriangulateLocalIds"):
+        return polygon.TriangulateLocalIds(0, local)
+    return polygon.Triangulate(local)
+
+
 def _ear_cut(ids, points, polygon, local):
     """Triangles of one polygon by vtkPolygon's ear cut, or None if it refuses."""
     n = len(ids)
@@ -41,7 +50,7 @@ def _ear_cut(ids, points, polygon, local):
         polygon.GetPointIds().SetId(k, int(point_id))
         polygon.GetPoints().SetPoint(k, tuple(points[point_id]))
     local.Reset()
-    if polygon.Triangulate(local) and local.GetNumberOfIds() == 3 * (n - 2):
+    if _ear_cut_local_ids(polygon, local) and local.GetNumberOfIds() == 3 * (n - 2):
         return ids[[local.GetId(t) for t in range(local.GetNumberOfIds())]].reshape(-1, 3)
     return None
 

@@ -10,6 +10,7 @@ import os
 import sys
 
 import baseline_cases as bc
+from surfacegeodesics import vtkSurfaceGeodesicPath
 from geodesic_compare_checks import Checks
 
 
@@ -31,7 +32,7 @@ def main():
         check.true(os.path.isfile(bc.mesh_file(case)), "%s: mesh %s exists" % (case["name"],
                                                                                case["mesh"]))
         try:
-            bc.configure_filter(bc.vtkSurfaceGeodesicPath(), case)  # one way of giving endpoints
+            bc.configure_filter(vtkSurfaceGeodesicPath(), case)  # one way of giving endpoints
         except ValueError as e:
             check.fail(str(e))
         if case["name"] in files:

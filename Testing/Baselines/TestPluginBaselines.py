@@ -15,6 +15,7 @@ from paraview.simple import LoadPlugin, XMLPolyDataReader
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import baseline_cases as bc  # noqa: E402
+from surfacegeodesics import vtkGeodesicPathComparison  # noqa: E402
 from geodesic_compare_checks import Checks  # noqa: E402
 
 
@@ -46,7 +47,7 @@ def main(name):
 
     # The plugin runs the same filter: identical to the Python wrapping.
     direct = bc.run_case(case)
-    exact = bc.vtkGeodesicPathComparison()
+    exact = vtkGeodesicPathComparison()
     exact.SetLengthTolerance(0.0)
     exact.SetHausdorffTolerance(0.0)
     exact.SetArcLengthTolerance(0.0)

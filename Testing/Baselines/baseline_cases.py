@@ -6,7 +6,10 @@ Shared by the tests (TestBaselines.py, TestPluginBaselines.py) and by the
 regeneration command (regenerate_baselines.py, via
 Tools/regenerate-baselines.sh), so that both read the same table.
 
-Needs `surfacegeodesics` on PYTHONPATH (the build's site-packages).
+Needs `surfacegeodesics` on PYTHONPATH (the build's site-packages). The pip
+package's tests (Testing/Pip) use load_cases, configure_filter and
+read_polydata with the pip package, which has no vtkGeodesicPathComparison:
+hence the imports inside run_case and make_comparison.
 """
 import json
 import os
@@ -15,8 +18,6 @@ import re
 from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand, vtkIdList, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
-
-from surfacegeodesics import vtkGeodesicPathComparison, vtkSurfaceGeodesicPath
 
 BASELINE_DIR = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(BASELINE_DIR))
@@ -149,6 +150,7 @@ def configure_filter(geodesic, case):
 
 def run_case(case):
     """The case's mesh through vtkSurfaceGeodesicPath: (the output, a copy)."""
+    from surfacegeodesics import vtkSurfaceGeodesicPath
     geodesic = configure_filter(vtkSurfaceGeodesicPath(), case)
     geodesic.SetInputData(read_polydata(mesh_file(case)))
     geodesic.Update()
@@ -165,6 +167,7 @@ def tolerances(defaults, case):
 
 def make_comparison(defaults, case):
     """A vtkGeodesicPathComparison with the case's tolerances."""
+    from surfacegeodesics import vtkGeodesicPathComparison
     t = tolerances(defaults, case)
     comparison = vtkGeodesicPathComparison()
     comparison.SetPointCountTolerance(t["point_count"])

@@ -1,0 +1,43 @@
+"""Runs the comparison cases and bad inputs of pip_cases.py through the C++
+vtkSurfaceGeodesicPath (the compiled module of the CMake build) and writes
+what it produced, for the pip package's tests to compare against:
+
+    PYTHONPATH=build/lib/python3.11/site-packages /usr/bin/python3 cxx_reference.py OUT_DIR
+
+OUT_DIR/paths.npz: "<case>/<array>" for each case's output arrays;
+OUT_DIR/messages.json: the errors and warnings of each bad input, and the
+filter's defaults.
+"""
+import json
+import os
+import sys
+
+import numpy as np
+
+import surfacegeodesics
+from surfacegeodesics import vtkSurfaceGeodesicPath
+
+import pip_cases
+
+
+def main(out_dir):
+    if surfacegeodesics.IMPLEMENTATION != "compiled":
+        sys.exit("cxx_reference.py: the compiled VTK module did not load (%s)" % surfacegeodesics.IMPLEMENTATION)
+    os.makedirs(out_dir, exist_ok=True)
+    arrays = {}
+    for case in pip_cases.comparison_cases():
+        _, output = pip_cases.run(vtkSurfaceGeodesicPath, case)
+        for name, values in pip_cases.output_arrays(output).items():
+            arrays["%s/%s" % (case["name"], name)] = values
+    np.savez(os.path.join(out_dir, "paths.npz"), **arrays)
+    messages = {}
+    for name in pip_cases.BAD_INPUTS:
+        errors, warnings, points = pip_cases.run_bad_input(vtkSurfaceGeodesicPath, name)
+        messages[name] = {"errors": errors, "warnings": warnings, "points": points}
+    with open(os.path.join(out_dir, "messages.json"), "w") as f:
+        json.dump({"bad_inputs": messages, "defaults": pip_cases.defaults(vtkSurfaceGeodesicPath)}, f, indent=1)
+    print("cxx_reference: %d cases, %d bad inputs -> %s" % (len(arrays) // 11, len(messages), out_dir))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])

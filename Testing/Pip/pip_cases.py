@@ -1,0 +1,213 @@
+"""The inputs on which the pip package's filter is compared with the C++
+filter: the baseline cases (Testing/Baselines/cases.json), paths between
+picked corners and vertex ids on every mesh of Data/, hand-made quad, strip
+and mixed-cell grids, and bad inputs. Both sides import this file: the
+reference run in /usr/bin/python3 with the compiled module
+(cxx_reference.py) and the tests in a pip virtual environment, so that they
+configure the filters the same way.
+"""
+import glob
+import math
+import os
+import sys
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "Testing", "Baselines"))
+import baseline_cases  # noqa: E402
+
+DATA_DIR = os.path.join(ROOT, "Data")
+POINT_ARRAYS = ("ArcLength", "ElementType", "ElementId", "ElementVertices", "ParametricCoordinates")
+FIELD_ARRAYS = ("GeodesicLength", "InitialPathLength", "Iterations", "LocallyShortest")
+
+
+def _grid_points(nx, ny):
+    x, y = np.meshgrid(np.linspace(-1, 1, nx), np.linspace(-1, 1, ny))
+    z = 0.2 * np.sin(2 * x) * np.cos(3 * y)
+    return np.stack([x.ravel(), y.ravel(), z.ravel()], axis=1)
+
+
+def _polydata(points, polys=(), strips=(), verts=(), lines=()):
+    data = vtkPolyData()
+    vtk_points = vtkPoints()
+    vtk_points.SetDataTypeToDouble()
+    for p in points:
+        vtk_points.InsertNextPoint(*p)
+    data.SetPoints(vtk_points)
+    for cells, setter in ((verts, data.SetVerts), (lines, data.SetLines), (polys, data.SetPolys),
+                          (strips, data.SetStrips)):
+        if len(cells):
+            array = vtkCellArray()
+            for cell in cells:
+                array.InsertNextCell(len(cell))
+                for i in cell:
+                    array.InsertCellPoint(int(i))
+            setter(array)
+    return data
+
+
+def grid_quads(nx=13, ny=9):
+    """Quads, and one hexagon (two quads merged) that the ear cut splits."""
+    quads = [[j * nx + i, j * nx + i + 1, (j + 1) * nx + i + 1, (j + 1) * nx + i]
+             for j in range(ny - 1) for i in range(nx - 1)]
+    first, second = quads[20], quads[21]
+    quads[20] = [first[0], first[1], second[1], second[2], first[2], first[3]]
+    del quads[21]
+    return _polydata(_grid_points(nx, ny), polys=quads)
+
+
+def grid_strips(nx=13, ny=9):
+    strips = [[v for i in range(nx) for v in ((j + 1) * nx + i, j * nx + i)] for j in range(ny - 1)]
+    return _polydata(_grid_points(nx, ny), strips=strips)
+
+
+def grid_mixed(nx=13, ny=9):
+    """Vertex and line cells (ignored, with a warning), triangles and quads:
+    cell ids of faces come after the verts and lines."""
+    half = (ny - 1) // 2
+    polys = [cell for j in range(half) for i in range(nx - 1) for cell in (
+        [j * nx + i, j * nx + i + 1, (j + 1) * nx + i], [j * nx + i + 1, (j + 1) * nx + i + 1, (j + 1) * nx + i])]
+    polys += [[j * nx + i, j * nx + i + 1, (j + 1) * nx + i + 1, (j + 1) * nx + i]
+              for j in range(half, ny - 1) for i in range(nx - 1)]
+    return _polydata(_grid_points(nx, ny), polys=polys, verts=[[0], [5]], lines=[[1, 2, 3]])
+
+
+GRIDS = {"grid_quads": grid_quads, "grid_strips": grid_strips, "grid_mixed": grid_mixed}
+# Grids with polygons of more than 3 points, which vtkPolygon ear-cuts.
+POLYGON_GRIDS = ("grid_quads", "grid_mixed")
+
+
+def comparison_cases():
+    """Every case as a dict in the format of cases.json (mesh: a Data/ file
+    or a name of GRIDS)."""
+    cases = list(baseline_cases.load_cases()[1])
+    for path in sorted(glob.glob(os.path.join(DATA_DIR, "*.vtp"))):
+        mesh = os.path.basename(path)
+        data = baseline_cases.read_polydata(path)
+        b = data.GetBounds()
+        name = os.path.splitext(mesh)[0]
+        cases.append({"name": "data_%s_corners" % name, "mesh": mesh,
+                      "start_point": [b[0], b[2], b[4]], "end_point": [b[1], b[3], b[5]]})
+        cases.append({"name": "data_%s_ids" % name, "mesh": mesh,
+                      "start_vertex": 0, "end_vertex": data.GetNumberOfPoints() // 2})
+    # Relaxation stopped early: by the iteration cap, by the length tolerance.
+    cases.append({"name": "terrain_capped", "mesh": "terrain.vtp", "start_vertex": 8085,
+                  "end_vertex": 3630, "maximum_iterations": 2})
+    cases.append({"name": "terrain_tolerance", "mesh": "terrain.vtp", "start_vertex": 8085,
+                  "end_vertex": 3630, "convergence_tolerance": 0.01})
+    for grid in GRIDS:
+        cases.append({"name": grid + "_corners", "mesh": grid, "start_vertex": 0, "end_vertex": 13 * 9 - 1})
+        cases.append({"name": grid + "_picked_loop", "mesh": grid, "closed_loop": True,
+                      "waypoints": [[-0.7, -0.6, 0.5], [0.8, -0.1, 0.3], [0.1, 0.7, -0.4]],
+                      "split_legs": True})
+    return cases
+
+
+def surface(case):
+    if case["mesh"] in GRIDS:
+        return GRIDS[case["mesh"]]()
+    return baseline_cases.read_polydata(baseline_cases.mesh_file(case))
+
+
+def run(filter_class, case):
+    """Runs the case through filter_class: (the filter, its output)."""
+    geodesic = baseline_cases.configure_filter(filter_class(), case)
+    geodesic.SetInputData(surface(case))
+    geodesic.Update()
+    return geodesic, geodesic.GetOutput()
+
+
+def output_arrays(output):
+    """The output as numpy arrays (points, cell sizes, point and field arrays)."""
+    lines = output.GetLines()
+    arrays = {"points": vtk_to_numpy(output.GetPoints().GetData()).copy() if output.GetPoints() else np.zeros((0, 3)),
+              "cell_sizes": np.diff(vtk_to_numpy(lines.GetOffsetsArray())) if lines else np.zeros(0)}
+    for name in POINT_ARRAYS:
+        array = output.GetPointData().GetArray(name)
+        arrays[name] = vtk_to_numpy(array).copy() if array else np.zeros(0)
+    for name in FIELD_ARRAYS:
+        array = output.GetFieldData().GetArray(name)
+        arrays[name] = np.array([array.GetTuple1(0)]) if array else np.zeros(0)
+    return arrays
+
+
+class Messages:
+    """The error and warning sentences a VTK object reports (without the
+    "ERROR: In file, line N / class (address):" prefix, which differs)."""
+
+    def __init__(self, obj):
+        self.errors, self.warnings = [], []
+        obj.AddObserver(vtkCommand.ErrorEvent, self._callback(self.errors))
+        obj.AddObserver(vtkCommand.WarningEvent, self._callback(self.warnings))
+
+    @staticmethod
+    def _callback(store):
+        def on_message(caller, event, text=None):
+            store.append(text.strip().split("): ", 1)[-1].strip())
+        on_message.CallDataType = VTK_STRING
+        return on_message
+
+
+def _two_triangles_apart():
+    return _polydata([(0, 0, 0), (1, 0, 0), (0, 1, 0), (5, 0, 0), (6, 0, 0), (5, 1, 0), (9, 9, 9)],
+                     polys=[[0, 1, 2], [3, 4, 5]])
+
+
+def _degenerate():
+    return _polydata([(0, 0, 0), (1, 0, 0), (2, 0, 0)], polys=[[0, 1, 2]])
+
+
+def _lines_only():
+    return _polydata([(0, 0, 0), (1, 0, 0)], lines=[[0, 1]])
+
+
+def _no_points():
+    return _polydata([])
+
+
+# name: (surface, settings applied to the filter)
+BAD_INPUTS = {
+    "lines_only": (_lines_only, lambda f: (f.SetStartVertex(0), f.SetEndVertex(1))),
+    "negative_vertex": (grid_quads, lambda f: (f.SetStartVertex(-5), f.SetEndVertex(1))),
+    "unset_vertex": (grid_quads, lambda f: f.SetEndVertex(3)),
+    "vertex_out_of_range": (grid_quads, lambda f: (f.AddWaypointId(0), f.AddWaypointId(5000))),
+    "unreferenced_vertex": (_two_triangles_apart, lambda f: (f.SetStartVertex(0), f.SetEndVertex(6))),
+    "different_components": (_two_triangles_apart, lambda f: (f.SetStartVertex(0), f.SetEndVertex(4))),
+    "nan_waypoint": (grid_quads, lambda f: (f.AddWaypoint(1, 0, 0), f.AddWaypoint(0, math.nan, 0))),
+    "infinite_start_point": (grid_quads, lambda f: (f.UseCoordinatesOn(), f.SetStartPoint(math.inf, 0, 0))),
+    "single_waypoint_id": (grid_quads, lambda f: f.AddWaypointId(3)),
+    "same_point_twice": (grid_quads, lambda f: (f.SetStartVertex(4), f.SetEndVertex(4))),
+    "all_degenerate": (_degenerate, lambda f: (f.SetStartVertex(0), f.SetEndVertex(2))),
+    "empty_waypoints_input": (grid_quads, lambda f: f.SetWaypointsData(_no_points())),
+    "warnings_mixed_cells": (grid_mixed, lambda f: (f.SetStartVertex(0), f.SetEndVertex(100))),
+}
+
+
+def run_bad_input(filter_class, name):
+    """(errors, warnings, number of output points) of a BAD_INPUTS case."""
+    make_surface, settings = BAD_INPUTS[name]
+    geodesic = filter_class()
+    messages = Messages(geodesic)
+    geodesic.SetInputData(make_surface())
+    settings(geodesic)
+    geodesic.Update()
+    return messages.errors, messages.warnings, geodesic.GetOutput().GetNumberOfPoints()
+
+
+# The C++ class's settable properties (Get<name>), compared for their defaults.
+PROPERTY_NAMES = ("StartVertex", "EndVertex", "StartPoint", "EndPoint", "UseCoordinates",
+                  "ClosedLoop", "MaximumIterations", "ConvergenceTolerance", "OutputInitialPath",
+                  "SplitLegs", "TopologyBuildCount", "EndpointSource")
+
+
+def defaults(filter_class):
+    geodesic = filter_class()
+    values = {name: getattr(geodesic, "Get" + name)() for name in PROPERTY_NAMES}
+    values["InputPorts"] = geodesic.GetNumberOfInputPorts()
+    values["OutputPorts"] = geodesic.GetNumberOfOutputPorts()
+    return {k: list(v) if isinstance(v, tuple) else v for k, v in values.items()}

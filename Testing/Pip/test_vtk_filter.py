@@ -1,0 +1,138 @@
+"""The pure-Python vtkSurfaceGeodesicPath (pip VTK) against the C++ filter on
+the same inputs: outputs, defaults, errors and warnings; and its pipeline
+behaviour (topology cache, waypoint lists, ports)."""
+import math
+
+import numpy as np
+import pytest
+from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
+from vtkmodules.vtkFiltersSources import vtkLineSource, vtkSphereSource
+
+import surfacegeodesics
+from surfacegeodesics.vtk_filter import vtkSurfaceGeodesicPath
+
+import pip_cases
+from conftest import assert_same_output
+
+CASES = {case["name"]: case for case in pip_cases.comparison_cases()}
+
+
+def test_the_package_uses_the_python_filter_with_pip_vtk():
+    assert surfacegeodesics.IMPLEMENTATION == "python"
+    assert surfacegeodesics.vtkSurfaceGeodesicPath is vtkSurfaceGeodesicPath
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_same_output_as_the_cxx_filter(name, cxx_reference):
+    geodesic, output = pip_cases.run(vtkSurfaceGeodesicPath, CASES[name])
+    actual = pip_cases.output_arrays(output)
+    assert_same_output(actual, cxx_reference.arrays(name), name,
+                       any_corner_order=CASES[name]["mesh"] in pip_cases.POLYGON_GRIDS)
+    assert output.GetPointData().GetScalars().GetName() == "ArcLength"
+    assert geodesic.GetTopologyBuildCount() == 1
+
+
+def test_same_defaults_and_ports(cxx_reference):
+    assert pip_cases.defaults(vtkSurfaceGeodesicPath) == cxx_reference.defaults
+
+
+@pytest.mark.parametrize("name", sorted(pip_cases.BAD_INPUTS))
+def test_same_errors_and_warnings(name, cxx_reference):
+    errors, warnings, points = pip_cases.run_bad_input(vtkSurfaceGeodesicPath, name)
+    expected = cxx_reference.bad_inputs[name]
+    assert errors == expected["errors"]
+    assert warnings == expected["warnings"]
+    assert points == expected["points"]
+
+
+def test_clamped_options():
+    geodesic = vtkSurfaceGeodesicPath()
+    geodesic.SetMaximumIterations(-3)
+    geodesic.SetConvergenceTolerance(2.5)
+    assert geodesic.GetMaximumIterations() == 0
+    assert geodesic.GetConvergenceTolerance() == 1.0
+
+
+def sphere_pipeline():
+    sphere = vtkSphereSource()
+    sphere.SetThetaResolution(32)
+    sphere.SetPhiResolution(16)
+    geodesic = vtkSurfaceGeodesicPath()
+    geodesic.SetInputConnection(sphere.GetOutputPort())
+    return sphere, geodesic
+
+
+def length(geodesic):
+    return geodesic.GetOutput().GetFieldData().GetArray("GeodesicLength").GetValue(0)
+
+
+def fresh_length(sphere, start, end):
+    """The same query through a new filter (no cache)."""
+    geodesic = vtkSurfaceGeodesicPath()
+    geodesic.SetInputConnection(sphere.GetOutputPort())
+    geodesic.UseCoordinatesOn()
+    geodesic.SetStartPoint(start)
+    geodesic.SetEndPoint(end)
+    geodesic.Update()
+    return length(geodesic)
+
+
+def test_topology_is_cached_until_the_input_changes():
+    sphere, geodesic = sphere_pipeline()
+    geodesic.SetStartVertex(0)
+    geodesic.SetEndVertex(100)
+    geodesic.Update()
+    geodesic.SetEndVertex(200)
+    geodesic.Update()
+    geodesic.UseCoordinatesOn()
+    geodesic.SetStartPoint(0.5, 0, 0)
+    geodesic.SetEndPoint((0, 0.5, 0))
+    geodesic.Update()
+    assert geodesic.GetTopologyBuildCount() == 1
+    assert length(geodesic) == pytest.approx(math.pi / 4, rel=1e-2)
+    sphere.SetRadius(2.0)
+    geodesic.Update()
+    assert geodesic.GetTopologyBuildCount() == 2
+    assert length(geodesic) == fresh_length(sphere, (0.5, 0, 0), (0, 0.5, 0))
+    assert length(geodesic) > 3
+
+
+def test_editing_a_waypoint_list_reexecutes():
+    sphere, geodesic = sphere_pipeline()
+    ids = vtkIdList()
+    ids.InsertNextId(0)
+    ids.InsertNextId(100)
+    geodesic.SetWaypointIds(ids)
+    geodesic.Update()
+    assert geodesic.GetEndpointSource() == 3
+    before = length(geodesic)
+    ids.InsertNextId(300)  # through the list the caller holds, as in C++
+    ids.Modified()
+    geodesic.Update()
+    assert length(geodesic) > before
+    points = vtkPoints()
+    points.InsertNextPoint(0.5, 0, 0)
+    points.InsertNextPoint(0, 0, 0.5)
+    geodesic.SetWaypoints(points)
+    geodesic.Update()
+    assert geodesic.GetEndpointSource() == 2
+    geodesic.RemoveAllWaypoints()
+    geodesic.RemoveAllWaypointIds()
+    geodesic.Update()
+    assert geodesic.GetEndpointSource() == 5
+    assert geodesic.GetOutput().GetNumberOfPoints() == 0  # StartVertex -1: an error
+
+
+def test_waypoints_input_port_takes_precedence():
+    sphere, geodesic = sphere_pipeline()
+    line = vtkLineSource()
+    line.SetPoint1(0.5, 0, 0)
+    line.SetPoint2(0, 0.5, 0)
+    line.SetResolution(1)
+    geodesic.SetWaypointsConnection(line.GetOutputPort())
+    geodesic.AddWaypointId(0)
+    geodesic.AddWaypointId(5)
+    geodesic.Update()
+    assert geodesic.GetEndpointSource() == 1
+    assert length(geodesic) == pytest.approx(math.pi / 4, rel=1e-2)
+    np.testing.assert_allclose(geodesic.GetOutput().GetPoint(0), (0.5, 0, 0), atol=1e-2)
