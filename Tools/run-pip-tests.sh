@@ -77,7 +77,7 @@ print("Python %d.%d.%d" % sys.version_info[:3], "vtk", vtk.__version__, "numpy",
 
 make_venv py311-vtk-newest "$python311" "$wheel311[test]" "vtk==$vtk_newest"
 run_pytest py311-vtk-newest
-make_venv py311-vtk-oldest "$python311" "$wheel311" "vtk==$vtk_oldest" "numpy==1.26.*" "pyvista==0.44.*" pytest
+make_venv py311-vtk-oldest "$python311" "$wheel311" "vtk==$vtk_oldest" "numpy==1.26.*" "pyvista==0.44.*" pytest tqdm
 run_pytest py311-vtk-oldest
 
 if python312="$(find_python 3.12)"; then

@@ -114,11 +114,12 @@ class Mesh {
     if (!result.status.ok() && !notConverged) {
       throw nb::value_error(geodesic::pathFailureMessage(source, result.status).c_str());
     }
+    nb::dict d = toDict(result, notConverged);
     if (result.points.empty()) {
-      throw nb::value_error(
-          ("The geodesic core returned an empty path for " + source + ".").c_str());
+      // Cancelled: the caller reports the warning, then this error, as the filter does.
+      d["error"] = "The geodesic core returned an empty path for " + source + ".";
     }
-    return toDict(result, notConverged);
+    return d;
   }
 
  private:
@@ -155,6 +156,10 @@ class Mesh {
 
 NB_MODULE(_core, m) {
   m.doc() = "The SurfaceGeodesics core (C++17) for Python; use surfacegeodesics.GeodesicMesh.";
+  // A filter held by a VTK or ParaView pipeline still owns its Mesh when
+  // the interpreter exits (pvpython does not free its proxies): not a leak
+  // worth a warning.
+  nb::set_leak_warnings(false);
   m.def("no_surface_message", &geodesic::noSurfaceMessage,
         "The filter's error for an input without polygons or strips.");
   nb::class_<Mesh>(m, "Mesh")

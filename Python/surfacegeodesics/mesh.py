@@ -126,7 +126,7 @@ class GeodesicMesh:
         named as errors call them ("StartVertex", "Waypoints point 2"), and
         `source` naming them all ("StartVertex/EndVertex", "Waypoints").
         progress(fraction) is called during long work; returning False
-        cancels. Returns a GeodesicPath; its `warning` says why the
+        cancels (ValueError, whose .warning says so). Returns a GeodesicPath; its `warning` says why the
         relaxation stopped early, if it did (warn: also warnings.warn it)."""
         max_iterations = min(max(int(max_iterations), 0), MAX_ITERATIONS)
         convergence_tolerance = min(max(float(convergence_tolerance), 0.0), 1.0)
@@ -135,6 +135,10 @@ class GeodesicMesh:
                                     max_iterations, convergence_tolerance, progress)
         if result["warning"] and warn:
             warnings.warn(result["warning"], RuntimeWarning, stacklevel=2)
+        if "error" in result:  # cancelled by progress
+            error = ValueError(result["error"])
+            error.warning = result["warning"]
+            raise error
         return GeodesicPath(
             points=result["points"], element_type=result["element_type"],
             element_id=result["element"], element_vertices=result["element_vertices"],

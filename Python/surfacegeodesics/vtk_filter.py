@@ -216,6 +216,8 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
                 convergence_tolerance=v["ConvergenceTolerance"], initial_path=v["OutputInitialPath"],
                 progress=self._progress, warn=False)
         except ValueError as error:
+            if getattr(error, "warning", None):  # cancelled: the C++ filter warns first too
+                self._report(vtkCommand.WarningEvent, "Warning", error.warning)
             return self._fail(output, str(error))
         if path.warning:
             self._report(vtkCommand.WarningEvent, "Warning", path.warning)

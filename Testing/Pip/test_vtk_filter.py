@@ -94,7 +94,7 @@ def test_topology_is_cached_until_the_input_changes():
     geodesic.Update()
     assert geodesic.GetTopologyBuildCount() == 2
     assert length(geodesic) == fresh_length(sphere, (0.5, 0, 0), (0, 0.5, 0))
-    assert length(geodesic) > 3
+    assert length(geodesic) > 2.5  # the sphere of radius 2
 
 
 def test_editing_a_waypoint_list_reexecutes():

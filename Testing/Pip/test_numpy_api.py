@@ -1,0 +1,122 @@
+"""The numpy API (GeodesicMesh): the same paths as the C++ filter, vertex ids,
+points, waypoints, loops and options, and ValueError with the filter's
+sentences."""
+import math
+import warnings
+
+import numpy as np
+import pytest
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+from surfacegeodesics import GeodesicMesh, GeodesicPath
+
+import pip_cases
+from conftest import assert_same_output
+
+CASES = {case["name"]: case for case in pip_cases.comparison_cases()}
+
+
+def mesh_of(case_name):
+    """GeodesicMesh of a triangle-only case mesh, and that mesh."""
+    data = pip_cases.surface(CASES[case_name])
+    points = vtk_to_numpy(data.GetPoints().GetData())
+    faces = vtk_to_numpy(data.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    return GeodesicMesh(points, faces), data
+
+
+def as_filter_arrays(path):
+    """A GeodesicPath in the filter's array names (faces: cell id = row)."""
+    return {"points": path.points, "cell_sizes": np.array([len(path)]),
+            "GeodesicLength": [path.length], "InitialPathLength": [path.initial_length],
+            "Iterations": [path.iterations], "LocallyShortest": [int(path.locally_shortest)],
+            "ArcLength": path.arc_length, "ElementType": path.element_type,
+            "ElementId": path.element_id, "ElementVertices": path.element_vertices,
+            "ParametricCoordinates": path.weights}
+
+
+@pytest.mark.parametrize("name", ["sphere_vertices", "terrain_picked", "torus_closed_loop",
+                                  "sphere_initial_path", "terrain_capped", "plane_with_hole_around"])
+def test_same_paths_as_the_cxx_filter(name, cxx_reference):
+    case = CASES[name]
+    mesh, _ = mesh_of(name)
+    options = dict(max_iterations=case.get("maximum_iterations", 10000),
+                   initial_path=case.get("output_initial_path", False))
+    if "start_vertex" in case:
+        path = mesh.path(case["start_vertex"], case["end_vertex"], **options)
+    elif "start_point" in case:
+        path = mesh.path(case["start_point"], case["end_point"], **options)
+    else:
+        path = mesh.path_through(np.array(case["waypoint_ids"]), closed_loop=case.get("closed_loop", False),
+                                 **options)
+    assert isinstance(path, GeodesicPath)
+    assert_same_output(as_filter_arrays(path), cxx_reference.arrays(name), name)
+
+
+def test_mesh_is_reused_for_many_queries():
+    mesh, data = mesh_of("data_sphere_ids")
+    assert (mesh.n_points, mesh.n_faces) == (data.GetNumberOfPoints(), data.GetNumberOfPolys())
+    lengths = [mesh.distance(0, v) for v in range(1, 200, 20)]
+    assert all(0 < d <= math.pi + 1e-9 for d in lengths)
+    path = mesh.path_through([0, (0.0, 1.0, 0.0), 500], closed_loop=True)
+    assert len(path.leg_starts) == 3 and path.points[0].tolist() == path.points[-1].tolist()
+    np.testing.assert_allclose(path.arc_length[-1], path.length, rtol=1e-12)
+
+
+def test_flat_cell_array_faces():
+    points = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.2]], float)
+    flat = np.array([3, 0, 1, 2, 3, 1, 3, 2])
+    path = GeodesicMesh(points, flat).path(0, 3)
+    two_d = GeodesicMesh(points, flat.reshape(-1, 4)[:, 1:]).path(0, 3)
+    assert path.length == two_d.length and path.length > 0
+    with pytest.raises(ValueError, match="must hold only triangles"):
+        GeodesicMesh(points, [4, 0, 1, 3, 2])
+
+
+SQUARE = (np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0], [5, 5, 5]], float),
+          np.array([[0, 1, 2], [1, 3, 2]]))
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda m: m.path(0, 7), "EndVertex = 7 is not a point id of the input (valid ids: 0 to 4): "
+                             "set a valid id or give coordinates instead."),
+    (lambda m: m.path(-1, 3), "StartVertex = -1 is not a point id of the input (valid ids: 0 to 4): "
+                              "set a valid id (-1 means unset) or give coordinates instead."),
+    (lambda m: m.path(0, 4), "EndVertex = 4 is a point that no polygon uses: pick a point of the surface."),
+    (lambda m: m.path((0, math.nan, 0), 3), "StartPoint = (0, nan, 0) is not a finite coordinate: "
+                                            "give a real point."),
+    (lambda m: m.path_through([2]), "WaypointIds gives 1 waypoint; a path needs at least two."),
+    (lambda m: m.path(1, 1), "Cannot compute a path through StartVertex/EndVertex: points 0 and 1 are "
+                             "the same surface point"),
+    (lambda m: m.path_through([0, (1, 1, 0), "x"]), "Waypoints point 2 = 'x' is neither a vertex id "
+                                                    "nor a point"),
+])
+def test_bad_queries_raise_value_error(call, message):
+    with pytest.raises(ValueError) as error:
+        call(GeodesicMesh(*SQUARE))
+    assert str(error.value).startswith(message)
+
+
+def test_bad_meshes_raise_value_error():
+    with pytest.raises(ValueError, match=r"^points must be an \(N, 3\) array"):
+        GeodesicMesh(np.zeros((4, 2)), [[0, 1, 2]])
+    with pytest.raises(ValueError, match="^The input surface is not a valid triangle mesh: "):
+        GeodesicMesh(SQUARE[0], [[0, 1, 9]])
+    with pytest.raises(ValueError, match=r"^The input has no polygons or triangle strips \(5 points"):
+        GeodesicMesh(SQUARE[0], np.zeros((0, 3), int))
+    with pytest.raises(ValueError, match="integer vertex ids"):
+        GeodesicMesh(SQUARE[0], [[0.0, 1.0, 2.0]])
+
+
+def test_warnings_and_progress():
+    points = np.vstack([SQUARE[0], [[0, 0, 0]]])
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        mesh = GeodesicMesh(points, [[0, 1, 2], [1, 3, 2], [0, 1, 5]])
+    assert any("degenerate triangles" in str(w.message) for w in caught)
+    seen = []
+    mesh.path(0, 3, progress=lambda f: seen.append(f) or True)
+    assert seen and all(0 <= f <= 1 for f in seen)
+    with pytest.raises(ValueError, match="^The geodesic core returned an empty path for StartVertex/EndVertex") \
+            as error, pytest.warns(RuntimeWarning, match="cancelled by the caller"):
+        mesh.path(0, 3, progress=lambda f: False)
+    assert "cancelled by the caller" in error.value.warning
