@@ -8,7 +8,10 @@
 #     ParaView's bundled VTK config) in build-vtk/ and runs its Python tests,
 #     so that the module never silently depends on ParaView;
 #  4. builds the core and its GoogleTest suite with AddressSanitizer and
-#     UndefinedBehaviorSanitizer in build-sanitizers/ and runs it.
+#     UndefinedBehaviorSanitizer in build-sanitizers/ and runs it;
+#  5. builds the pip package's wheel and runs its tests in virtual
+#     environments with pip vtk and pyvista (Tools/run-pip-tests.sh,
+#     build-pip/), comparing with the C++ filter of step 2.
 # Exits non-zero if any step or test fails.
 # Overrides: SURFACEGEODESICS_BUILD_DIR, SURFACEGEODESICS_BUILD_VTK_DIR,
 # SURFACEGEODESICS_JOBS (default 2).
@@ -36,6 +39,9 @@ cmake --build "$build_vtk" -j "$jobs"
 
 echo "== Sanitizer build of the core (ASan + UBSan)"
 "$root/Tools/run-sanitizers.sh" || status=1
+
+echo "== pip package (pyproject.toml) with pip vtk and pyvista"
+SURFACEGEODESICS_BUILD_DIR="$build" "$root/Tools/run-pip-tests.sh" || status=1
 
 if [ "$status" -ne 0 ]; then
   echo "run-tests: some tests FAILED" >&2

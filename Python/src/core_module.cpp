@@ -78,8 +78,8 @@ class Mesh {
   // The path through `waypoints`; `source` names them in errors, as the
   // filter does ("StartVertex/EndVertex", "Waypoints", ...).
   nb::dict compute(const std::vector<Waypoint>& waypoints, const std::string& source,
-                   bool closedLoop, bool relax, int maxIterations, double lengthTolerance,
-                   nb::object progress) {
+                   bool closedLoop, bool relax, bool global, int maxIterations,
+                   double lengthTolerance, nb::object progress) {
     std::vector<geodesic::SurfacePoint> points;
     for (const Waypoint& w : waypoints) {
       const std::string& label = std::get<0>(w);
@@ -98,6 +98,7 @@ class Mesh {
     options.lengthTolerance = lengthTolerance;
     options.closedLoop = closedLoop;
     options.relax = relax;
+    options.global = global && relax;  // as the filter: no global mode for the initial path
     if (!progress.is_none()) {
       // Called from the solver without the GIL: take it for the callback.
       options.progress = [progress](double fraction) {
@@ -115,6 +116,9 @@ class Mesh {
       throw nb::value_error(geodesic::pathFailureMessage(source, result.status).c_str());
     }
     nb::dict d = toDict(result, notConverged);
+    d["global_warning"] = options.global && !result.globallyShortest
+                              ? nb::cast(geodesic::notGloballyShortestWarning(result))
+                              : nb::none();
     if (result.points.empty()) {
       // Cancelled: the caller reports the warning, then this error, as the filter does.
       d["error"] = "The geodesic core returned an empty path for " + source + ".";
@@ -143,6 +147,8 @@ class Mesh {
     d["iterations"] = result.iterations;
     d["locally_shortest"] = result.locallyShortest;
     d["not_shortest_reason"] = result.notShortestReason;
+    d["globally_shortest"] = result.globallyShortest;
+    d["not_globally_shortest_reason"] = result.notGloballyShortestReason;
     d["warning"] = notConverged ? nb::cast(geodesic::notConvergedWarning(result)) : nb::none();
     return d;
   }
@@ -168,6 +174,6 @@ NB_MODULE(_core, m) {
       .def_prop_ro("num_faces", &Mesh::numFaces)
       .def_prop_ro("warnings", &Mesh::warnings)
       .def("compute", &Mesh::compute, nb::arg("waypoints"), nb::arg("source"),
-           nb::arg("closed_loop"), nb::arg("relax"), nb::arg("max_iterations"),
+           nb::arg("closed_loop"), nb::arg("relax"), nb::arg("global_"), nb::arg("max_iterations"),
            nb::arg("length_tolerance"), nb::arg("progress").none());
 }

@@ -28,8 +28,10 @@ class GeodesicPath:
     an edge or face point the row of `faces` of the face (or of a face
     containing the edge). element_vertices: 3 vertex ids (-1 unused), weights:
     their weights (point = sum of weights times vertex positions).
-    leg_starts: index of the first point of each leg. warning: why the
-    relaxation stopped early, if it did.
+    leg_starts: index of the first point of each leg. globally_shortest:
+    the global mode certified every leg as the shortest path between its
+    ends. warnings: why the relaxation stopped early, why the global mode
+    could not certify the path, if so (the filter's warnings).
     """
 
     points: np.ndarray
@@ -44,7 +46,9 @@ class GeodesicPath:
     iterations: int
     locally_shortest: bool
     not_shortest_reason: str
-    warning: str = None
+    globally_shortest: bool
+    not_globally_shortest_reason: str
+    warnings: list = dataclasses.field(default_factory=list)
 
     def __len__(self):
         return len(self.points)
@@ -120,21 +124,26 @@ class GeodesicMesh:
         """Length of the geodesic from start to end."""
         return self.path(start, end, **options).length
 
-    def compute(self, waypoints, source, closed_loop=False, max_iterations=10000,
+    def compute(self, waypoints, source, closed_loop=False, global_=True, max_iterations=10000,
                 convergence_tolerance=0.0, initial_path=False, progress=None, warn=True):
         """The general query: waypoints as (name, vertex id or point) pairs,
         named as errors call them ("StartVertex", "Waypoints point 2"), and
         `source` naming them all ("StartVertex/EndVertex", "Waypoints").
+        global_ (default True, as the C++ filter's Global): make every leg
+        the globally shortest path and certify it; False: the local
+        geodesic of the relaxation only (faster).
         progress(fraction) is called during long work; returning False
-        cancels (ValueError, whose .warning says so). Returns a GeodesicPath; its `warning` says why the
-        relaxation stopped early, if it did (warn: also warnings.warn it)."""
+        cancels (ValueError, whose .warning says so). Returns a GeodesicPath,
+        whose `warnings` the filter would report (warn: also warnings.warn
+        them)."""
         max_iterations = min(max(int(max_iterations), 0), MAX_ITERATIONS)
         convergence_tolerance = min(max(float(convergence_tolerance), 0.0), 1.0)
         items = [_waypoint(label, value) for label, value in waypoints]
-        result = self._mesh.compute(items, source, bool(closed_loop), not initial_path,
+        result = self._mesh.compute(items, source, bool(closed_loop), not initial_path, bool(global_),
                                     max_iterations, convergence_tolerance, progress)
-        if result["warning"] and warn:
-            warnings.warn(result["warning"], RuntimeWarning, stacklevel=2)
+        messages = [m for m in (result["warning"], result["global_warning"]) if m]
+        for message in messages if warn else ():
+            warnings.warn(message, RuntimeWarning, stacklevel=2)
         if "error" in result:  # cancelled by progress
             error = ValueError(result["error"])
             error.warning = result["warning"]
@@ -146,7 +155,10 @@ class GeodesicMesh:
             leg_starts=result["leg_starts"], length=result["length"],
             initial_length=result["initial_length"], iterations=result["iterations"],
             locally_shortest=result["locally_shortest"],
-            not_shortest_reason=result["not_shortest_reason"], warning=result["warning"])
+            not_shortest_reason=result["not_shortest_reason"],
+            globally_shortest=result["globally_shortest"],
+            not_globally_shortest_reason=result["not_globally_shortest_reason"],
+            warnings=messages)
 
 
 def _waypoint(label, value):

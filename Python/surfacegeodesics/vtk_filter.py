@@ -212,15 +212,16 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         try:
             source, waypoints = self._waypoint_list(in_info)
             path = self._cache.mesh.compute(
-                waypoints, source, closed_loop=v["ClosedLoop"], max_iterations=v["MaximumIterations"],
+                waypoints, source, closed_loop=v["ClosedLoop"], global_=v["Global"],
+                max_iterations=v["MaximumIterations"],
                 convergence_tolerance=v["ConvergenceTolerance"], initial_path=v["OutputInitialPath"],
                 progress=self._progress, warn=False)
         except ValueError as error:
             if getattr(error, "warning", None):  # cancelled: the C++ filter warns first too
                 self._report(vtkCommand.WarningEvent, "Warning", error.warning)
             return self._fail(output, str(error))
-        if path.warning:
-            self._report(vtkCommand.WarningEvent, "Warning", path.warning)
+        for warning in path.warnings:
+            self._report(vtkCommand.WarningEvent, "Warning", warning)
         output.ShallowCopy(path_polydata(path, self._cache.triangle_cell, v["SplitLegs"]))
         self.UpdateProgress(1.0)
         return 1

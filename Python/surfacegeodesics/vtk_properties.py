@@ -12,6 +12,7 @@ PROPERTIES = {
     "EndPoint": ((0.0, 0.0, 0.0), tuple, None),
     "UseCoordinates": (False, bool, None),
     "ClosedLoop": (False, bool, None),
+    "Global": (True, bool, None),
     "MaximumIterations": (10000, int, (0, MAX_ITERATIONS)),
     "ConvergenceTolerance": (0.0, float, (0.0, 1.0)),
     "OutputInitialPath": (False, bool, None),

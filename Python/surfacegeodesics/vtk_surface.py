@@ -173,5 +173,6 @@ def path_polydata(path, triangle_cell, split_legs):
     fd.AddArray(_field(vtkDoubleArray(), "InitialPathLength", path.initial_length))
     fd.AddArray(_field(vtkIntArray(), "Iterations", path.iterations))
     fd.AddArray(_field(vtkIntArray(), "LocallyShortest", 1 if path.locally_shortest else 0))
+    fd.AddArray(_field(vtkIntArray(), "GloballyShortest", 1 if path.globally_shortest else 0))
     return output
 

@@ -23,7 +23,7 @@ import baseline_cases  # noqa: E402
 
 DATA_DIR = os.path.join(ROOT, "Data")
 POINT_ARRAYS = ("ArcLength", "ElementType", "ElementId", "ElementVertices", "ParametricCoordinates")
-FIELD_ARRAYS = ("GeodesicLength", "InitialPathLength", "Iterations", "LocallyShortest")
+FIELD_ARRAYS = ("GeodesicLength", "InitialPathLength", "Iterations", "LocallyShortest", "GloballyShortest")
 
 
 def _grid_points(nx, ny):
@@ -95,6 +95,11 @@ def comparison_cases():
                       "start_point": [b[0], b[2], b[4]], "end_point": [b[1], b[3], b[5]]})
         cases.append({"name": "data_%s_ids" % name, "mesh": mesh,
                       "start_vertex": 0, "end_vertex": data.GetNumberOfPoints() // 2})
+    # The local mode (Global off) beside the default global one.
+    cases.append({"name": "terrain_picked_local", "mesh": "terrain.vtp", "global": False,
+                  "start_point": [1.2, 1.5, 2.0], "end_point": [8.7, 8.1, 2.0]})
+    cases.append({"name": "sphere_waypoints_local", "mesh": "sphere.vtp", "global": False,
+                  "waypoints": [[1.1, 0.2, 0.3], [0.1, 1.05, -0.4], [-0.6, 0.3, 0.9]]})
     # Relaxation stopped early: by the iteration cap, by the length tolerance.
     cases.append({"name": "terrain_capped", "mesh": "terrain.vtp", "start_vertex": 8085,
                   "end_vertex": 3630, "maximum_iterations": 2})
@@ -201,13 +206,15 @@ def run_bad_input(filter_class, name):
 
 # The C++ class's settable properties (Get<name>), compared for their defaults.
 PROPERTY_NAMES = ("StartVertex", "EndVertex", "StartPoint", "EndPoint", "UseCoordinates",
-                  "ClosedLoop", "MaximumIterations", "ConvergenceTolerance", "OutputInitialPath",
+                  "ClosedLoop", "Global", "MaximumIterations", "ConvergenceTolerance", "OutputInitialPath",
                   "SplitLegs", "TopologyBuildCount", "EndpointSource")
 
 
 def defaults(filter_class):
     geodesic = filter_class()
-    values = {name: getattr(geodesic, "Get" + name)() for name in PROPERTY_NAMES}
+    # A property one of the filters lacks shows as missing in the comparison.
+    values = {name: getattr(geodesic, "Get" + name)() for name in PROPERTY_NAMES
+              if hasattr(geodesic, "Get" + name)}
     values["InputPorts"] = geodesic.GetNumberOfInputPorts()
     values["OutputPorts"] = geodesic.GetNumberOfOutputPorts()
     return {k: list(v) if isinstance(v, tuple) else v for k, v in values.items()}

@@ -29,18 +29,20 @@ def as_filter_arrays(path):
     return {"points": path.points, "cell_sizes": np.array([len(path)]),
             "GeodesicLength": [path.length], "InitialPathLength": [path.initial_length],
             "Iterations": [path.iterations], "LocallyShortest": [int(path.locally_shortest)],
+            "GloballyShortest": [int(path.globally_shortest)],
             "ArcLength": path.arc_length, "ElementType": path.element_type,
             "ElementId": path.element_id, "ElementVertices": path.element_vertices,
             "ParametricCoordinates": path.weights}
 
 
 @pytest.mark.parametrize("name", ["sphere_vertices", "terrain_picked", "torus_closed_loop",
-                                  "sphere_initial_path", "terrain_capped", "plane_with_hole_around"])
+                                  "sphere_initial_path", "terrain_capped", "plane_with_hole_around",
+                                  "terrain_picked_local"])
 def test_same_paths_as_the_cxx_filter(name, cxx_reference):
     case = CASES[name]
     mesh, _ = mesh_of(name)
     options = dict(max_iterations=case.get("maximum_iterations", 10000),
-                   initial_path=case.get("output_initial_path", False))
+                   initial_path=case.get("output_initial_path", False), global_=case.get("global", True))
     if "start_vertex" in case:
         path = mesh.path(case["start_vertex"], case["end_vertex"], **options)
     elif "start_point" in case:
@@ -120,3 +122,15 @@ def test_warnings_and_progress():
             as error, pytest.warns(RuntimeWarning, match="cancelled by the caller"):
         mesh.path(0, 3, progress=lambda f: False)
     assert "cancelled by the caller" in error.value.warning
+
+
+def test_global_and_local_modes():
+    mesh, _ = mesh_of("data_terrain_corners")
+    case = CASES["data_terrain_corners"]
+    certified = mesh.path(case["start_point"], case["end_point"])  # global_=True by default
+    local = mesh.path(case["start_point"], case["end_point"], global_=False)
+    assert certified.globally_shortest and certified.locally_shortest
+    assert not local.globally_shortest and local.not_globally_shortest_reason
+    assert certified.length <= local.length * (1 + 1e-12)
+    initial = mesh.path(case["start_point"], case["end_point"], initial_path=True)
+    assert not initial.globally_shortest and initial.length >= local.length

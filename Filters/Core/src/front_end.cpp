@@ -100,6 +100,10 @@ std::string notConvergedWarning(const GeodesicResult& result) {
          " Raise MaximumIterations or lower ConvergenceTolerance.";
 }
 
+std::string notGloballyShortestWarning(const GeodesicResult& result) {
+  return "The path is not certified globally shortest: " + result.notGloballyShortestReason + ".";
+}
+
 PathElements describePath(const GeodesicResult& result, const TriangleMesh& mesh) {
   PathElements out;
   const std::size_t n = result.points.size();

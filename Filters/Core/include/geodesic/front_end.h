@@ -50,6 +50,9 @@ std::string pathFailureMessage(const std::string& source, const Status& status);
 // The warning when the relaxation stopped at its cap.
 std::string notConvergedWarning(const GeodesicResult& result);
 
+// The warning when the global mode could not certify the path.
+std::string notGloballyShortestWarning(const GeodesicResult& result);
+
 // Where each point of a path lies, as the filter outputs it: `type` 0 vertex,
 // 1 edge, 2 face; `element` the vertex id, or for an edge or face point the
 // input triangle index (TriangleMesh::inputTriangle) of the face or of a face
