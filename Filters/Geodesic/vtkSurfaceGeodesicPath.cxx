@@ -385,8 +385,7 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   }
   if (options.global && !result.globallyShortest)
   {
-    vtkWarningMacro(<< "The path is not certified globally shortest: "
-                    << result.notGloballyShortestReason << ".");
+    vtkWarningMacro(<< geodesic::notGloballyShortestWarning(result));
   }
 
   vtksurfacegeodesics::BuildPathOutput(

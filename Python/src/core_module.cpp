@@ -116,9 +116,8 @@ class Mesh {
       throw nb::value_error(geodesic::pathFailureMessage(source, result.status).c_str());
     }
     nb::dict d = toDict(result, notConverged);
-    d["global_warning"] = options.global && !result.globallyShortest
-                              ? nb::cast(geodesic::notGloballyShortestWarning(result))
-                              : nb::none();
+    const bool uncertified = options.global && !result.globallyShortest && !result.points.empty();
+    d["global_warning"] = uncertified ? nb::cast(geodesic::notGloballyShortestWarning(result)) : nb::none();
     if (result.points.empty()) {
       // Cancelled: the caller reports the warning, then this error, as the filter does.
       d["error"] = "The geodesic core returned an empty path for " + source + ".";

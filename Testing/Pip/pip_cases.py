@@ -95,9 +95,7 @@ def comparison_cases():
                       "start_point": [b[0], b[2], b[4]], "end_point": [b[1], b[3], b[5]]})
         cases.append({"name": "data_%s_ids" % name, "mesh": mesh,
                       "start_vertex": 0, "end_vertex": data.GetNumberOfPoints() // 2})
-    # The local mode (Global off) beside the default global one.
-    cases.append({"name": "terrain_picked_local", "mesh": "terrain.vtp", "global": False,
-                  "start_point": [1.2, 1.5, 2.0], "end_point": [8.7, 8.1, 2.0]})
+    # The local mode (Global off) beside the default global one (and cases.json's terrain_picked_local).
     cases.append({"name": "sphere_waypoints_local", "mesh": "sphere.vtp", "global": False,
                   "waypoints": [[1.1, 0.2, 0.3], [0.1, 1.05, -0.4], [-0.6, 0.3, 0.9]]})
     # Relaxation stopped early: by the iteration cap, by the length tolerance.
