@@ -6,7 +6,7 @@
 # alternate for BENCH_ROUNDS rounds (default 5) so that both see the same
 # machine load; each pair's fastest time counts. Writes
 # Data/images/pip-benchmark.png and prints the summary. Not part of the tests.
-#   BENCH_DATA_DIR (default ../shared/data), BENCH_GLOBAL=on|off (default:
+#   BENCH_DATA_DIR (default ../shared/data), BENCH_FIGURE (default the PNG above), BENCH_GLOBAL=on|off (default:
 #   the filters' default), BENCH_ROUNDS.
 set -euo pipefail
 
@@ -31,4 +31,4 @@ for round in $(seq "$rounds"); do
     --method cxx-filter --out "$results/nefertiti-cxx-$round.json" "${common[@]}"
   "$venv/bin/python" bench_filter.py --method pip-filter --out "$results/nefertiti-pip-$round.json" "${common[@]}"
 done
-"$venv/bin/python" make_pip_figure.py "$root/Data/images/pip-benchmark.png" "$results"/nefertiti-*.json
+"$venv/bin/python" make_pip_figure.py "${BENCH_FIGURE:-$root/Data/images/pip-benchmark.png}" "$results"/nefertiti-*.json
