@@ -27,7 +27,7 @@ import surfacegeodesics  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pip_cases  # noqa: E402
 
-PROPERTIES = ("UseCoordinates", "StartVertex", "EndVertex", "StartPoint", "EndPoint", "ClosedLoop",
+PROPERTIES = ("Global", "UseCoordinates", "StartVertex", "EndVertex", "StartPoint", "EndPoint", "ClosedLoop",
               "OutputInitialPath", "SplitLegs", "MaximumIterations", "ConvergenceTolerance", "WaypointIds")
 
 

@@ -29,7 +29,7 @@ def plugin_report():
 def test_plugin_uses_the_python_filter_with_the_cxx_plugins_defaults(plugin_report):
     assert plugin_report["implementation"] == "python"
     defaults, bounds = plugin_report["defaults"], plugin_report["bounds"]
-    assert defaults["UseCoordinates"] == 1
+    assert defaults["UseCoordinates"] == 1 and defaults["Global"] == 1
     assert (defaults["StartVertex"], defaults["EndVertex"]) == (0, 1)
     assert defaults["StartPoint"] == bounds[0::2] and defaults["EndPoint"] == bounds[1::2]
     assert (defaults["MaximumIterations"], defaults["ConvergenceTolerance"]) == (10000, 0)
