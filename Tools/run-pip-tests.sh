@@ -39,9 +39,11 @@ find_python() {
 make_venv() {
   local name="$1" python="$2"
   shift 2
+  local started=$SECONDS
   rm -rf "$out/$name"
   "$python" -m venv "$out/$name"
   "$out/$name/bin/python" -m pip install -q "$@"
+  echo "$name: installed in $((SECONDS - started)) s"
 }
 
 # build_wheel PYTHON: `pip wheel .` into $out/wheels; prints the wheel's path.
@@ -75,15 +77,36 @@ print("Python %d.%d.%d" % sys.version_info[:3], "vtk", vtk.__version__, "numpy",
   (cd "$root/Testing/Pip" && "$out/$name/bin/python" -m pytest -q -p no:cacheprovider "$root/Testing/Pip") || status=1
 }
 
+# The downloads and the 3.12 build overlap: the oldest environment and the
+# 3.12 wheel + environment are made in the background (logs in $out/*.log)
+# while the newest 3.11 environment is made and tested in the foreground.
+make_venv py311-vtk-oldest "$python311" "$wheel311" "vtk==$vtk_oldest" "numpy==1.26.*" \
+  "pyvista==0.44.*" pytest tqdm > "$out/py311-vtk-oldest.log" 2>&1 &
+oldest_job=$!
+python312="$(find_python 3.12 || true)"
+if [ -n "$python312" ]; then
+  (wheel312="$(build_wheel "$python312")" &&
+    make_venv py312-vtk-newest "$python312" "$wheel312[test]" "vtk==$vtk_newest") > "$out/py312-vtk-newest.log" 2>&1 &
+  py312_job=$!
+fi
+
 make_venv py311-vtk-newest "$python311" "$wheel311[test]" "vtk==$vtk_newest"
 run_pytest py311-vtk-newest
-make_venv py311-vtk-oldest "$python311" "$wheel311" "vtk==$vtk_oldest" "numpy==1.26.*" "pyvista==0.44.*" pytest tqdm
-run_pytest py311-vtk-oldest
 
-if python312="$(find_python 3.12)"; then
-  wheel312="$(build_wheel "$python312")"
-  make_venv py312-vtk-newest "$python312" "$wheel312[test]" "vtk==$vtk_newest"
-  run_pytest py312-vtk-newest
+# run_after_job JOB NAME: the tests of the environment a background job made.
+run_after_job() {
+  if wait "$1"; then
+    cat "$out/$2.log"
+    run_pytest "$2"
+  else
+    cat "$out/$2.log" >&2
+    echo "run-pip-tests: making $2 failed" >&2
+    status=1
+  fi
+}
+run_after_job "$oldest_job" py311-vtk-oldest
+if [ -n "$python312" ]; then
+  run_after_job "$py312_job" py312-vtk-newest
 else
   echo "run-pip-tests: no Python 3.12 with venv on this machine: its run is skipped" >&2
 fi
