@@ -5,47 +5,27 @@
 #include <limits>
 
 #include "edge_faces.h"
+#include "unfolding.h"
 #include "window_overlap.h"
 
 namespace geodesic {
 namespace {
 
+using unfolding::length2;
+using unfolding::placeAbove;
+using unfolding::rayCrossing;
+using unfolding::Vec2;
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kTwoPi = 6.283185307179586;
-// A vertex whose angle sum exceeds 2 pi by more than this is a saddle. Below
-// it the shadow behind the vertex is narrower than 1e-11 rad: the distances
-// found there are longer than exact by at most 1e-11 of their length.
-constexpr double kSaddleExcess = 1e-11;
 // The certificate's margin: windows whose lower bound is within this fraction
 // of the best length found are not explored (so the result is proven
 // shortest to this relative precision).
 constexpr double kCertifyMargin = 1e-12;
+// The queue's order leans this fraction of each window's straight-line bound
+// to the target towards its distance so far (see orderKey).
+constexpr double kTieBreak = 0.003;
 // Relative slack of the trimming test (beaten by more than rounding).
 constexpr double kTrimSlack = 1e-13;
-
-struct Vec2 {
-  double x, y;
-};
-
-// The point at distance d0 from (0, 0) and d1 from (L, 0), with y >= 0.
-Vec2 placeAbove(double d0, double d1, double L) {
-  const double x = (d0 * d0 - d1 * d1 + L * L) / (2 * L);
-  const double y2 = d0 * d0 - x * x;
-  return {x, y2 > 0 ? std::sqrt(y2) : 0.0};
-}
-
-double length2(double x, double y) { return std::sqrt(x * x + y * y); }
-
-// Where the line from the source image (sx, sy) through (x, 0) crosses the
-// segment q0 -> q1, as a fraction of the segment.
-double rayCrossing(double sx, double sy, double x, const Vec2& q0, const Vec2& q1) {
-  const double dx = x - sx, dy = -sy;
-  const double c0 = dx * (q0.y - sy) - dy * (q0.x - sx);
-  const double c1 = dx * (q1.y - sy) - dy * (q1.x - sx);
-  const double den = c0 - c1;
-  const double u = den != 0 ? c0 / den : 0.5;
-  return std::min(1.0, std::max(0.0, u));
-}
 
 }  // namespace
 
@@ -55,53 +35,9 @@ std::size_t ExactGeodesicSearch::memoryBytes() const {
   return peakBytes_ + pseudoSource_.capacity() +
          (vertexDistance_.capacity() + emittedDistance_.capacity()) * sizeof(double) +
          vertexOrigin_.capacity() * sizeof(Origin) + touched_.capacity() * sizeof(int) +
-         edgeHead_.capacity() * sizeof(int) + edgeStamp_.capacity() * sizeof(std::uint32_t);
-}
-
-void ExactGeodesicSearch::classifyVertices() {
-  const int n = mesh_.numVertices();
-  pseudoSource_.assign(n, 0);
-  std::vector<double> angle(n, 0.0);
-  for (int f = 0; f < mesh_.numFaces(); ++f) {
-    const auto& fv = mesh_.faceVertices(f);
-    for (int k = 0; k < 3; ++k) {
-      const Vec3& p = mesh_.position(fv[k]);
-      const Vec3 a = mesh_.position(fv[(k + 1) % 3]) - p;
-      const Vec3 b = mesh_.position(fv[(k + 2) % 3]) - p;
-      angle[fv[k]] += std::atan2(norm(cross(a, b)), dot(a, b));
-      if (mesh_.isCutEdge(mesh_.faceEdge(f, k))) {
-        pseudoSource_[fv[k]] = kOtherPseudoSource;
-        pseudoSource_[fv[(k + 1) % 3]] = kOtherPseudoSource;
-      }
-    }
-  }
-  for (int v = 0; v < n; ++v) {
-    if (pseudoSource_[v] || mesh_.vertexFace(v) == TriangleMesh::kNone) continue;
-    const bool saddle = angle[v] > kTwoPi + kSaddleExcess;
-    // No cut edge at v: walk its fan; fewer faces than incident means several
-    // fans meet at v (a path can pass from one to another through v).
-    const int start = mesh_.vertexFace(v);
-    const int incident = mesh_.incidentEnd(v) - mesh_.incidentBegin(v);
-    int f = start, entered = TriangleMesh::kNone, count = 0;
-    do {
-      ++count;
-      const int c = mesh_.cornerOf(f, v);
-      const int k = mesh_.faceEdge(f, c) != entered ? c : (c + 2) % 3;
-      entered = mesh_.faceEdge(f, k);
-      f = mesh_.faceAcross(f, k);
-    } while (f != TriangleMesh::kNone && f != start && count <= incident);
-    if (count != incident) {
-      pseudoSource_[v] = kOtherPseudoSource;
-    } else if (saddle) {
-      pseudoSource_[v] = kSaddle;
-    }
-  }
-  edgeLength_.resize(mesh_.numEdges());
-  for (int e = 0; e < mesh_.numEdges(); ++e) {
-    const auto& ev = mesh_.edgeVertices(e);
-    edgeLength_[e] = distance(mesh_.position(ev[0]), mesh_.position(ev[1]));
-  }
-  classified_ = true;
+         edgeHead_.capacity() * sizeof(int) + edgeStamp_.capacity() * sizeof(std::uint32_t) +
+         edgeLength_.capacity() * sizeof(double) +
+         apexInFrame_.capacity() * sizeof(apexInFrame_[0]);
 }
 
 void ExactGeodesicSearch::reset(const SurfacePoint& source, const SurfacePoint& target,
@@ -212,57 +148,15 @@ void ExactGeodesicSearch::emit(int f, const Vec3& p, const SurfacePoint& where, 
     const double L = distance(p0, p1);
     const Vec2 s = placeAbove(distance(p, p0), distance(p, p1), L);
     if (!(s.y > 0)) continue;  // p lies on the edge's line
-    addWindow(e, f, 0, L, s.x, -s.y, sigma, emitter);
+    addWindow(e, mesh_.faceAcross(f, k), 0, L, s.x, -s.y, sigma, emitter);
   }
 }
 
-bool ExactGeodesicSearch::emitShadow(int v, double d) {
-  const Origin& origin = vertexOrigin_[v];
-  if (pseudoSource_[v] != kSaddle || !origin.straight || origin.window < 0) return false;
-  const Window& w = windows_[origin.window];
-  if (w.face == TriangleMesh::kNone || mesh_.cornerOf(w.face, v) < 0) return false;
-  const auto& ev = mesh_.edgeVertices(w.edge);
-  const Vec3& pv = mesh_.position(v);
-  auto cornerAngle = [&](const Vec3& a, const Vec3& b) {
-    const Vec3 u = a - pv, t = b - pv;
-    return std::atan2(norm(cross(u, t)), dot(u, t));
-  };
-  // Angles round v from the arrival direction (back along the ray, towards
-  // its crossing of w's edge), turning first through the spoke to ev[0].
-  const Vec3& p0 = mesh_.position(ev[0]);
-  const Vec3 crossing = p0 + (mesh_.position(ev[1]) - p0) * (origin.x / distance(p0, mesh_.position(ev[1])));
-  double total = 0;
-  for (int i = mesh_.incidentBegin(v); i < mesh_.incidentEnd(v); ++i) {
-    const int f = mesh_.incidentFace(i);
-    const int c = mesh_.cornerOf(f, v);
-    const auto& fv = mesh_.faceVertices(f);
-    total += cornerAngle(mesh_.position(fv[(c + 1) % 3]), mesh_.position(fv[(c + 2) % 3]));
-  }
-  const double slack = 1e-9;
-  const double shadowBegin = M_PI - slack, shadowEnd = total - M_PI + slack;
-  double theta = cornerAngle(crossing, p0);
-  int f = w.face, spokeTo = ev[0];
-  const int incident = mesh_.incidentEnd(v) - mesh_.incidentBegin(v);
-  for (int step = 0; step < incident && theta < shadowEnd; ++step) {
-    // Cross the spoke from v to spokeTo into the next face of the fan.
-    int next = TriangleMesh::kNone;
-    for (int k = 0; k < 3; ++k) {
-      const auto& e = mesh_.edgeVertices(mesh_.faceEdge(f, k));
-      if ((e[0] == v && e[1] == spokeTo) || (e[1] == v && e[0] == spokeTo)) {
-        next = mesh_.faceAcross(f, k);
-      }
-    }
-    if (next == TriangleMesh::kNone || next == w.face) return step > 0;
-    const auto& nv = mesh_.faceVertices(next);
-    const int c = mesh_.cornerOf(next, v);
-    const int far = nv[(c + 1) % 3] == spokeTo ? nv[(c + 2) % 3] : nv[(c + 1) % 3];
-    const double span = cornerAngle(mesh_.position(spokeTo), mesh_.position(far));
-    if (theta + span > shadowBegin) emit(next, pv, SurfacePoint::atVertex(v), d, -2 - v);
-    theta += span;
-    f = next;
-    spokeTo = far;
-  }
-  return true;
+double ExactGeodesicSearch::orderKey(const Window& w, double lowerBound) const {
+  const double nearest = w.sx < w.b0 ? length2(w.b0 - w.sx, w.sy)
+                         : w.sx > w.b1 ? length2(w.sx - w.b1, w.sy)
+                                       : -w.sy;
+  return lowerBound - kTieBreak * (lowerBound - w.sigma - nearest);
 }
 
 double ExactGeodesicSearch::lowerBoundTo(const Window& w) const {
@@ -276,7 +170,7 @@ double ExactGeodesicSearch::lowerBoundTo(const Window& w) const {
   const Vec3& p0 = mesh_.position(ev[0]);
   const Vec3 axis = mesh_.position(ev[1]) - p0;
   const Vec3 toTarget = targetPosition_ - p0;
-  const double L = norm(axis);
+  const double L = edgeLength_[w.edge];
   const double tx = dot(toTarget, axis) / L;
   const double ty = std::sqrt(std::max(0.0, norm2(toTarget) - tx * tx));
   const double xc = w.sx + (tx - w.sx) * (-w.sy) / (ty - w.sy);
@@ -320,14 +214,10 @@ bool ExactGeodesicSearch::trim(Window& w) const {
   return w.b0 <= w.b1;
 }
 
-void ExactGeodesicSearch::addWindow(int edge, int from, double b0, double b1, double sx,
+void ExactGeodesicSearch::addWindow(int edge, int face, double b0, double b1, double sx,
                                     double sy, double sigma, int parent) {
-  int face = TriangleMesh::kNone;
-  for (int k = 0; k < 3; ++k) {
-    if (mesh_.faceEdge(from, k) == edge) face = mesh_.faceAcross(from, k);
-  }
   const int id = static_cast<int>(windows_.size());
-  windows_.push_back({b0, b1, sx, sy, sigma, edge, face, parent, -1});
+  windows_.push_back({b0, b1, sx, sy, sigma, edge, face, parent, -1, -1, false});
   const auto& ev = mesh_.edgeVertices(edge);
   const double L = edgeLength_[edge];
   // Real paths: the ray to an end of the window, then along the edge.
@@ -368,12 +258,33 @@ void ExactGeodesicSearch::addWindow(int edge, int from, double b0, double b1, do
   Window& kept = windows_[id];
   kept.b0 = trimmed.b0;
   kept.b1 = trimmed.b1;
+  const double sameImage = 1e-12 * (std::fabs(sx) - sy + L + sigma);
+  const double touching = 1e-10 * L;
+  for (int o = edgeHead_[edge]; o != -1; o = windows_[o].next) {
+    Window& other = windows_[o];
+    if (other.propagated || other.face != face || !(other.b0 <= other.b1) ||
+        std::fabs(other.sx - sx) > sameImage || std::fabs(other.sy - sy) > sameImage ||
+        std::fabs(other.sigma - sigma) > sameImage ||
+        !(std::fabs(other.b1 - kept.b0) <= touching || std::fabs(kept.b1 - other.b0) <= touching)) {
+      continue;
+    }
+    other.b0 = std::min(other.b0, kept.b0);
+    other.b1 = std::max(other.b1, kept.b1);
+    kept.next = other.absorbed;
+    other.absorbed = id;
+    // Queued again with the merged part's bound when that is lower (the
+    // second pop of a propagated window is skipped).
+    push(orderKey(kept, key), o);
+    return;
+  }
   kept.next = edgeHead_[edge];
   edgeHead_[edge] = id;
-  push(key, id);
+  push(orderKey(kept, key), id);
 }
 
 void ExactGeodesicSearch::propagate(int id) {
+  if (windows_[id].propagated) return;  // queued again after a merge
+  windows_[id].propagated = true;
   Window w = windows_[id];
   if (!(w.b0 <= w.b1) || !trim(w)) return;
   if (w.b0 != windows_[id].b0 || w.b1 != windows_[id].b1) {
@@ -383,17 +294,11 @@ void ExactGeodesicSearch::propagate(int id) {
   }
   const int f = w.face;
   const auto& ev = mesh_.edgeVertices(w.edge);
-  const auto& fv = mesh_.faceVertices(f);
-  int apex = fv[0];
-  for (int v : fv) {
-    if (v != ev[0] && v != ev[1]) apex = v;
-  }
-  const Vec3& p0 = mesh_.position(ev[0]);
-  const Vec3& p1 = mesh_.position(ev[1]);
-  const Vec3& pa = mesh_.position(apex);
-  const double L = distance(p0, p1);
-  const Vec2 a = placeAbove(distance(pa, p0), distance(pa, p1), L);
-  if (!(a.y > 0)) return;  // a needle face flattened to its edge: nothing crosses it
+  int slot = 0;
+  while (mesh_.faceEdge(f, slot) != w.edge) ++slot;
+  const int apex = mesh_.faceVertices(f)[(slot + 2) % 3];
+  const Vec2 a{apexInFrame_[3 * std::size_t(f) + slot][0], apexInFrame_[3 * std::size_t(f) + slot][1]};
+  const double L = edgeLength_[w.edge];
   auto reachPoint = [&](const Vec2& q, const Origin& origin, bool isVertex) {
     // Through the window's ray to q, or to the nearer end of the window and
     // then straight to q (both real paths inside this face).
@@ -411,7 +316,8 @@ void ExactGeodesicSearch::propagate(int id) {
     return xq;
   };
   if (target_.kind == SurfacePoint::Kind::Face && target_.id == f) {
-    const Vec2 t = placeAbove(distance(targetPosition_, p0), distance(targetPosition_, p1), L);
+    const Vec2 t = placeAbove(distance(targetPosition_, mesh_.position(ev[0])),
+                              distance(targetPosition_, mesh_.position(ev[1])), L);
     if (t.y > 0) reachPoint(t, {id, 0, -1}, false);
   }
   const double xa = reachPoint(a, {id, 0, -1}, true);
@@ -432,105 +338,25 @@ void ExactGeodesicSearch::propagate(int id) {
     const double apexU = cv[1] == apex ? 1.0 : 0.0;
     const double u0 = !left && lo == xa ? apexU : rayCrossing(w.sx, w.sy, lo, q0, q1);
     const double u1 = left && hi == xa ? apexU : rayCrossing(w.sx, w.sy, hi, q0, q1);
-    // The new frame: origin q0, x along the edge, the current face at y < 0.
+    // The new frame: origin q0, x along the edge, the source image at y < 0.
+    // The rays enter this face through w's edge and leave through this one,
+    // so their source lies on this face's side of it, whatever the face's
+    // shape (even flattened to a segment).
     const double ux = (q1.x - q0.x) / cl, uy = (q1.y - q0.y) / cl;
-    const Vec2 other = local(left ? ev[1] : ev[0]);
-    double nx = -uy, ny = ux;
-    if ((other.x - q0.x) * nx + (other.y - q0.y) * ny > 0) {
-      nx = -nx;
-      ny = -ny;
-    }
     const double sx = (w.sx - q0.x) * ux + (w.sy - q0.y) * uy;
-    const double sy = (w.sx - q0.x) * nx + (w.sy - q0.y) * ny;
-    if (!(sy < 0)) continue;  // rays grazing the new edge only reach its ends
+    const double sy = -std::fabs((w.sy - q0.y) * ux - (w.sx - q0.x) * uy);
+    if (!(sy < 0)) continue;  // rays along the new edge only reach its ends
     double c0 = u0 * cl, c1 = u1 * cl;
     if (c0 > c1) std::swap(c0, c1);
-    addWindow(e, f, c0, c1, sx, sy, w.sigma, id);
+    addWindow(e, mesh_.faceAcross(f, k), c0, c1, sx, sy, w.sigma, id);
   }
-}
-
-SurfacePoint ExactGeodesicSearch::edgePoint(int edge, double x) const {
-  const double t = x / edgeLength_[edge];
-  const auto& ev = mesh_.edgeVertices(edge);
-  if (!(t > 0)) return SurfacePoint::atVertex(ev[0]);
-  if (!(t < 1)) return SurfacePoint::atVertex(ev[1]);
-  return SurfacePoint::onEdge(edge, t);
-}
-
-void ExactGeodesicSearch::traceEmitter(int emitter, std::vector<SurfacePoint>& out) const {
-  std::size_t guard = 0;
-  while (emitter != -1) {
-    const int v = -2 - emitter;
-    out.push_back(SurfacePoint::atVertex(v));
-    const Origin& o = vertexOrigin_[v];
-    if (o.window >= 0) {
-      traceWindow(o.window, o.x, out);
-      return;
-    }
-    emitter = o.emitter;
-    if (++guard > vertexOrigin_.size()) {
-      out.clear();
-      return;
-    }
-  }
-  out.push_back(source_);
-}
-
-void ExactGeodesicSearch::traceWindow(int id, double x, std::vector<SurfacePoint>& out) const {
-  // Each vertex passed is emitted again by a strictly closer origin, so the
-  // walk ends; the guard only protects against a corrupt state.
-  std::size_t guard = 0;
-  while (true) {
-    const Window& w = windows_[id];
-    out.push_back(edgePoint(w.edge, x));
-    if (w.parent < 0) {
-      traceEmitter(w.parent, out);
-      return;
-    }
-    // The ray from this point back to the parent's source image crosses the
-    // parent's edge: express the point in the parent's frame.
-    const Window& p = windows_[w.parent];
-    const auto& pe = mesh_.edgeVertices(p.edge);
-    const auto& we = mesh_.edgeVertices(w.edge);
-    const Vec3& p0 = mesh_.position(pe[0]);
-    const Vec3& p1 = mesh_.position(pe[1]);
-    const double L = distance(p0, p1);
-    auto local = [&](int v) {
-      if (v == pe[0]) return Vec2{0, 0};
-      if (v == pe[1]) return Vec2{L, 0};
-      return placeAbove(distance(mesh_.position(v), p0), distance(mesh_.position(v), p1), L);
-    };
-    const Vec2 q0 = local(we[0]), q1 = local(we[1]);
-    const double wl = distance(mesh_.position(we[0]), mesh_.position(we[1]));
-    const double t = x / wl;
-    const Vec2 y{q0.x + t * (q1.x - q0.x), q0.y + t * (q1.y - q0.y)};
-    const double xp = y.y - p.sy != 0 ? y.x + (p.sx - y.x) * y.y / (y.y - p.sy) : y.x;
-    x = std::min(L, std::max(0.0, xp));
-    id = w.parent;
-    if (++guard > windows_.size()) {
-      out.clear();
-      return;
-    }
-  }
-}
-
-std::vector<SurfacePoint> ExactGeodesicSearch::trace() const {
-  std::vector<SurfacePoint> out{target_};
-  if (bestOrigin_.window >= 0) {
-    traceWindow(bestOrigin_.window, bestOrigin_.x, out);
-  } else {
-    traceEmitter(bestOrigin_.emitter, out);
-  }
-  if (out.empty()) return out;
-  std::reverse(out.begin(), out.end());
-  return out;
 }
 
 ExactSearchResult ExactGeodesicSearch::shortestPath(const SurfacePoint& source,
                                                     const SurfacePoint& target,
                                                     double upperBound,
                                                     const ExactSearchOptions& options) {
-  if (!classified_) classifyVertices();
+  if (!prepared_) prepareMesh();
   reset(source, target, upperBound);
   const std::int64_t limit =
       options.windowLimit > 0

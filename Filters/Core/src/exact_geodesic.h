@@ -24,7 +24,14 @@
 // bound is the certificate.
 //
 // Windows on the same edge are also trimmed against each other where one's
-// distance is smaller (window_overlap.h), as in MMP.
+// distance is smaller (window_overlap.h), as in MMP. Adjacent windows with the
+// same source image, into the same face, are merged: their rays were split
+// at a flat vertex (angle sum 2 pi: the unfoldings on both sides agree) and
+// form one cone again. Without this a window would split at every vertex it
+// passes and never join again, and the windows per edge would grow with the
+// number of vertices between the edge and the source (finely subdivided or
+// planar regions). Each absorbed window keeps its own parent for the
+// trace-back.
 //
 // Filtering (trimming) rule. Let d(X) be the length of a path found to vertex
 // X (an upper bound on its distance). On an edge X..Y, the part of a window
@@ -41,6 +48,7 @@
 // the true distance, and the trace-back reproduces it.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -95,7 +103,9 @@ class ExactGeodesicSearch {
     // >= 0: the window it was propagated from; -1: emitted by the source
     // point; <= -2: emitted by pseudo-source vertex -2 - parent.
     int parent;
-    int next;  // the next window on the same edge, or -1
+    int next;      // the next window on the same edge (or in an absorbed list), or -1
+    int absorbed;  // windows merged into this one (a list through next), or -1
+    bool propagated;
   };
   // Where a recorded distance comes from: through window `window` at
   // abscissa x of its edge, then straight; or (window < 0) straight from the
@@ -110,7 +120,7 @@ class ExactGeodesicSearch {
     bool straight = false;
   };
 
-  void classifyVertices();
+  void prepareMesh();
   // Emits from pseudo-source v into the faces of its shadow only: the
   // directions more than pi (either way round) from the arrival direction,
   // which no ray passing beside v reaches (Mitchell-Mount-Papadimitriou).
@@ -120,14 +130,22 @@ class ExactGeodesicSearch {
   // Emits full-edge windows from point p (at distance sigma) of face f.
   void emit(int f, const Vec3& p, const SurfacePoint& where, double sigma, int emitter);
   void propagate(int w);
-  // Builds, filters and records a window on edge `edge` of face `from`.
-  void addWindow(int edge, int from, double b0, double b1, double sx, double sy, double sigma,
+  // Builds, filters and records a window on edge `edge` that propagates into
+  // `face` (kNone: nothing across).
+  void addWindow(int edge, int face, double b0, double b1, double sx, double sy, double sigma,
                  int parent);
   bool trim(Window& w) const;
   // Record d if it beats the vertex's (or the target's) distance; true if so.
   bool offerVertex(int v, double d, const Origin& origin);
   bool offerTarget(double d, const Origin& origin);
   double lowerBoundTo(const Window& w) const;
+  // The queue key: the lower bound less a small part (kTieBreak) of its
+  // straight-line part, still a lower bound (so the stopping rule holds).
+  // Every window crossing the straight line to the target has the same bound;
+  // without the tie-break A* runs down that line first, and the pieces of one
+  // cone that split at a flat vertex no longer meet while both are queued,
+  // so they never merge (48 times more windows on a long flat strip).
+  double orderKey(const Window& w, double lowerBound) const;
   void push(double key, int id);
   std::vector<SurfacePoint> trace() const;
   // Appends the path from window w's edge at abscissa x back to its emitter.
@@ -141,7 +159,10 @@ class ExactGeodesicSearch {
   static constexpr std::uint8_t kSaddle = 1, kOtherPseudoSource = 2;
   std::vector<std::uint8_t> pseudoSource_;
   std::vector<double> edgeLength_;
-  bool classified_ = false;
+  // Per face f and edge slot k: the opposite corner in the frame of edge
+  // faceEdge(f, k) (its first vertex at the origin, the face at y > 0).
+  std::vector<std::array<double, 2>> apexInFrame_;
+  bool prepared_ = false;
 
   // Per query.
   SurfacePoint source_, target_;
