@@ -5,7 +5,7 @@ the pip package's Python filter against the C++ filter on the same pairs.
 
 Each pair's time per method is its fastest over the rounds (the machine is
 shared, so the minimum is the least disturbed); the summary is the mean of
-those per path and their ratio. Needs matplotlib (a dependency of pyvista).
+those per path, their ratio, and the median of the per-pair ratios. Needs matplotlib (a dependency of pyvista).
 """
 import json
 import sys
@@ -42,11 +42,12 @@ def main(out_png, files):
     t_pip = np.array([pip[k][0] for k in pairs])
     length_difference = max(abs(cxx[k][1] - pip[k][1]) for k in pairs)
     ratio = t_pip.mean() / t_cxx.mean()
+    median_ratio = float(np.median(t_pip / t_cxx))  # robust to a pair disturbed in every round
     mesh, triangles, global_mode = settings["cxx-filter"]
     summary = ("%s (%d triangles), %d pairs, global mode %s: C++ filter %.2f ms per path, pip filter "
-               "%.2f ms per path, ratio %.3f; largest length difference %.1e"
+               "%.2f ms per path, ratio %.3f (median per pair %.3f); largest length difference %.1e"
                % (mesh, triangles, len(pairs), "on" if global_mode else "off", t_cxx.mean(),
-                  t_pip.mean(), ratio, length_difference))
+                  t_pip.mean(), ratio, median_ratio, length_difference))
     fig, ax = plt.subplots(figsize=(6.4, 4.4), dpi=110)
     low, top = 0.8 * min(t_cxx.min(), t_pip.min()), 1.25 * max(t_cxx.max(), t_pip.max())
     x = np.geomspace(low, top, 50)
@@ -59,8 +60,8 @@ def main(out_png, files):
     ax.set_ylim(low, top)
     ax.set_xlabel("C++ vtkSurfaceGeodesicPath (Debian VTK 9.2), ms per path")
     ax.set_ylabel("pip package's Python filter (vtk wheel), ms per path")
-    ax.set_title("%s: mean %.2f ms (C++) vs %.2f ms (pip), ratio %.3f" % (
-        mesh.replace(".obj", ""), t_cxx.mean(), t_pip.mean(), ratio), fontsize=10)
+    ax.set_title("%s: mean %.2f ms (C++) vs %.2f ms (pip), ratio %.3f (median per pair %.3f)" % (
+        mesh.replace(".obj", ""), t_cxx.mean(), t_pip.mean(), ratio, median_ratio), fontsize=9)
     ax.legend(loc="upper left", fontsize=9)
     fig.tight_layout()
     fig.savefig(out_png)
