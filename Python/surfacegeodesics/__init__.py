@@ -1,4 +1,4 @@
-"""SurfaceGeodesics: exact locally-shortest geodesic paths on triangle meshes.
+"""SurfaceGeodesics: exact shortest geodesic paths on triangle meshes, certified.
 
     from surfacegeodesics import vtkSurfaceGeodesicPath
 
