@@ -217,9 +217,18 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
                 convergence_tolerance=v["ConvergenceTolerance"], initial_path=v["OutputInitialPath"],
                 progress=self._progress, warn=False)
         except ValueError as error:
-            if getattr(error, "warning", None):  # cancelled: the C++ filter warns first too
+            cancelled = getattr(error, "warning", None) is not None
+            if cancelled and self.GetAbortExecute():
+                # AbortExecuteOn() during the run: an empty output, as VTK's
+                # filters leave it; not an error (as in the C++ filter).
+                output.Initialize()
+                return 1
+            if cancelled:
                 self._report(vtkCommand.WarningEvent, "Warning", error.warning)
             return self._fail(output, str(error))
+        if self.GetAbortExecute():
+            output.Initialize()
+            return 1
         for warning in path.warnings:
             self._report(vtkCommand.WarningEvent, "Warning", warning)
         output.ShallowCopy(path_polydata(path, self._cache.triangle_cell, v["SplitLegs"]))

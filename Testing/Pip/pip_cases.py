@@ -173,6 +173,14 @@ def _no_points():
     return _polydata([])
 
 
+def _abort_on_progress(geodesic):
+    """Cancels the run from its first progress report inside the path search."""
+    def on_progress(caller, event):
+        if caller.GetProgress() > 0.05:
+            caller.AbortExecuteOn()
+    geodesic.AddObserver(vtkCommand.ProgressEvent, on_progress)
+
+
 # name: (surface, settings applied to the filter)
 BAD_INPUTS = {
     "lines_only": (_lines_only, lambda f: (f.SetStartVertex(0), f.SetEndVertex(1))),
@@ -187,6 +195,7 @@ BAD_INPUTS = {
     "same_point_twice": (grid_quads, lambda f: (f.SetStartVertex(4), f.SetEndVertex(4))),
     "all_degenerate": (_degenerate, lambda f: (f.SetStartVertex(0), f.SetEndVertex(2))),
     "empty_waypoints_input": (grid_quads, lambda f: f.SetWaypointsData(_no_points())),
+    "aborted": (grid_quads, lambda f: (f.SetStartVertex(0), f.SetEndVertex(116), _abort_on_progress(f))),
     "warnings_mixed_cells": (grid_mixed, lambda f: (f.SetStartVertex(0), f.SetEndVertex(100))),
 }
 
