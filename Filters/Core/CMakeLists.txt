@@ -9,6 +9,7 @@ add_library(geodesic_core STATIC
   src/window_overlap.cpp
   src/fan_minimizer.cpp
   src/fan_search.cpp
+  src/front_end.cpp
   src/geodesic_solver.cpp
   src/path_relaxer.cpp
   src/point_welding.cpp

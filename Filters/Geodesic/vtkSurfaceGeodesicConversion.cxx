@@ -20,6 +20,8 @@
 #include "vtkCellData.h"
 #include "vtkSmartPointer.h"
 
+#include "geodesic/front_end.h"
+
 namespace vtksurfacegeodesics
 {
 
@@ -42,9 +44,7 @@ bool ConvertSurface(vtkPolyData* input, SurfaceArrays& out, std::string& error)
   const vtkIdType numStrips = input ? input->GetNumberOfStrips() : 0;
   if (!input || numPoints == 0 || numPolys + numStrips == 0)
   {
-    error = "The input has no polygons or triangle strips (" + std::to_string(numPoints) +
-      " points, " + std::to_string(numPolys) + " polygons, " + std::to_string(numStrips) +
-      " strips): connect a surface mesh, or a dataset of 2D or 3D cells (its outer surface is used).";
+    error = geodesic::noSurfaceMessage(numPoints, numPolys, numStrips);
     return false;
   }
   out.NumberOfVerts = input->GetNumberOfVerts();
@@ -232,53 +232,33 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopolo
   parametric->SetNumberOfComponents(3);
   parametric->SetNumberOfTuples(n);
 
-  double arc = 0.0;
+  const geodesic::PathElements elements = geodesic::describePath(result, mesh);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    const geodesic::PathPoint& p = result.points[i];
-    points->SetPoint(i, p.position.x, p.position.y, p.position.z);
-    if (i > 0)
+    const geodesic::Vec3& x = result.points[i].position;
+    points->SetPoint(i, x.x, x.y, x.z);
+    arcLength->SetValue(i, elements.arcLength[i]);
+    const int type = elements.type[i];
+    // Ids as the input names them: a vertex keeps its point id (welding keeps
+    // one of each group of coincident points); an edge or face point names
+    // the input cell of the face holding it and that cell's own corner ids.
+    vtkIdType id = elements.element[i];
+    vtkIdType vertices[3] = { elements.vertices[i][0], -1, -1 };
+    if (type != 0)
     {
-      arc += geodesic::distance(result.points[i - 1].position, p.position);
-    }
-    arcLength->SetValue(i, arc);
-
-    const geodesic::SurfacePoint& where = p.where;
-    vtkIdType vertices[3] = { -1, -1, -1 };
-    double weights[3] = { 0.0, 0.0, 0.0 };
-    vtkIdType id = where.id;
-    int type = 0;
-    if (where.kind == geodesic::SurfacePoint::Kind::Vertex)
-    {
-      vertices[0] = where.id;
-      weights[0] = 1.0;
-    }
-    else if (where.kind == geodesic::SurfacePoint::Kind::Edge)
-    {
-      type = 1;
-      const auto& ev = mesh.edgeVertices(where.id);
-      const int face = mesh.edgeFaces(where.id)[0];
-      vertices[0] = topology.InputCorner(face, ev[0]);
-      vertices[1] = topology.InputCorner(face, ev[1]);
-      weights[0] = 1.0 - where.edgeT();
-      weights[1] = where.edgeT();
-      id = topology.InputCell(face);
-    }
-    else
-    {
-      type = 2;
-      const auto& fv = mesh.faceVertices(where.id);
+      const geodesic::SurfacePoint& where = result.points[i].where;
+      const int face = type == 1 ? mesh.edgeFaces(where.id)[0] : where.id;
       for (int k = 0; k < 3; ++k)
       {
-        vertices[k] = topology.InputCorner(where.id, fv[k]);
-        weights[k] = where.coords[k];
+        const std::int64_t v = elements.vertices[i][k];
+        vertices[k] = v < 0 ? -1 : topology.InputCorner(face, static_cast<int>(v));
       }
-      id = topology.InputCell(where.id);
+      id = topology.InputCell(face);
     }
     elementType->SetValue(i, type);
     elementId->SetValue(i, id);
     elementVertices->SetTypedTuple(i, vertices);
-    parametric->SetTypedTuple(i, weights);
+    parametric->SetTypedTuple(i, elements.weights[i].data());
   }
 
   // One polyline, or one per leg; consecutive legs share their waypoint.

@@ -6,64 +6,30 @@
 #include "vtkPoints.h"
 
 #include "geodesic/default_endpoints.h"
-
-#include <cmath>
-#include <sstream>
+#include "geodesic/front_end.h"
 
 namespace vtksurfacegeodesics
 {
 
 namespace
 {
-std::string FormatPoint(const double x[3])
-{
-  std::ostringstream s;
-  s << "(" << x[0] << ", " << x[1] << ", " << x[2] << ")";
-  return s.str();
-}
-
 bool AddVertex(const SurfaceTopology& topology, vtkIdType id, const std::string& what,
   std::vector<geodesic::SurfacePoint>& out, std::string& error)
 {
-  const geodesic::TriangleMesh& mesh = topology.Mesh();
-  if (id < 0 || id >= mesh.numVertices())
-  {
-    error = what + " = " + std::to_string(id) +
-      " is not a point id of the input (valid ids: 0 to " +
-      std::to_string(mesh.numVertices() - 1) + "): set a valid id" +
-      (id == -1 ? " (-1 means unset)" : "") + " or give coordinates instead.";
-    return false;
-  }
   // A welded duplicate stands for the vertex of its representative.
-  const int vertex = static_cast<int>(topology.Representative(id));
-  if (mesh.vertexFace(vertex) == geodesic::TriangleMesh::kNone)
-  {
-    error = what + " = " + std::to_string(id) +
-      " is a point that no polygon uses: pick a point of the surface.";
-    return false;
-  }
-  out.push_back(geodesic::SurfacePoint::atVertex(vertex));
-  return true;
+  const bool inRange = id >= 0 && id < topology.Mesh().numVertices();
+  const geodesic::Status status = geodesic::addVertexWaypoint(
+    topology.Mesh(), id, what, out, inRange ? topology.Representative(id) : -1);
+  error = status.message;
+  return status.ok();
 }
 
 bool AddCoordinate(SurfaceTopology& topology, const double x[3], const std::string& what,
   std::vector<geodesic::SurfacePoint>& out, std::string& error)
 {
-  if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
-  {
-    error = what + " = " + FormatPoint(x) + " is not a finite coordinate: give a real point.";
-    return false;
-  }
-  geodesic::SurfacePoint point;
-  geodesic::Status status =
-    topology.Solver().projectToSurface(geodesic::Vec3(x[0], x[1], x[2]), point);
-  if (!status.ok())
-  {
-    error = "Cannot project " + what + " = " + FormatPoint(x) + " to the surface: " + status.message;
-    return false;
-  }
-  out.push_back(point);
-  return true;
+  const geodesic::Status status = geodesic::addCoordinateWaypoint(topology.Solver(), x, what, out);
+  error = status.message;
+  return status.ok();
 }
 
 bool AddPoints(SurfaceTopology& topology, vtkPoints* points, const std::string& what,
@@ -153,8 +119,7 @@ bool ResolveEndpoints(
   }
   if (out.Waypoints.size() < 2)
   {
-    out.Error = out.SourceName + " gives " + std::to_string(out.Waypoints.size()) +
-      " waypoint; a path needs at least two.";
+    out.Error = geodesic::tooFewWaypointsMessage(out.SourceName, out.Waypoints.size());
     return false;
   }
   return true;

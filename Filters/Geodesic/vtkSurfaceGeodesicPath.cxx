@@ -20,10 +20,10 @@
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
 
+#include "geodesic/front_end.h"
 #include "geodesic/geodesic_solver.h"
 
 #include <algorithm>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -31,13 +31,6 @@ vtkStandardNewMacro(vtkSurfaceGeodesicPath);
 
 namespace
 {
-std::string FormatPoint(const double x[3])
-{
-  std::ostringstream s;
-  s << "(" << x[0] << ", " << x[1] << ", " << x[2] << ")";
-  return s.str();
-}
-
 // (x, y, z) -> (x, x, y, y, z, z) in `ranges`, which it returns.
 double* AsRanges(const double x[3], double ranges[6])
 {
@@ -399,14 +392,11 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   }
   if (result.status.code == geodesic::StatusCode::NotConverged)
   {
-    vtkWarningMacro(<< "The path is not fully relaxed after " << result.iterations
-                    << " iterations: " << result.status.message
-                    << " Raise MaximumIterations or lower ConvergenceTolerance.");
+    vtkWarningMacro(<< geodesic::notConvergedWarning(result));
   }
   else if (!result.status.ok())
   {
-    return fail("Cannot compute a path through " + endpoints.SourceName + ": " +
-      result.status.message);
+    return fail(geodesic::pathFailureMessage(endpoints.SourceName, result.status));
   }
   if (result.points.empty())
   {
@@ -414,8 +404,7 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   }
   if (options.global && !result.globallyShortest)
   {
-    vtkWarningMacro(<< "The path is not certified globally shortest: "
-                    << result.notGloballyShortestReason << ".");
+    vtkWarningMacro(<< geodesic::notGloballyShortestWarning(result));
   }
 
   vtksurfacegeodesics::BuildPathOutput(result, internals.Topology, this->SplitLegs, output);
@@ -438,8 +427,8 @@ void vtkSurfaceGeodesicPath::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "WaypointIds: "
      << (this->Internals->WaypointIds ? this->Internals->WaypointIds->GetNumberOfIds() : 0)
      << " ids\n";
-  os << indent << "StartPoint: " << FormatPoint(this->StartPoint) << "\n";
-  os << indent << "EndPoint: " << FormatPoint(this->EndPoint) << "\n";
+  os << indent << "StartPoint: " << geodesic::formatPoint(this->StartPoint) << "\n";
+  os << indent << "EndPoint: " << geodesic::formatPoint(this->EndPoint) << "\n";
   os << indent << "UseCoordinates: " << this->UseCoordinates << "\n";
   os << indent << "Waypoints: "
      << (this->Internals->Waypoints ? this->Internals->Waypoints->GetNumberOfPoints() : 0)

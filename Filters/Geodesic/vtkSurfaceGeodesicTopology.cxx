@@ -4,6 +4,8 @@
 
 #include "vtkDataSet.h"
 
+#include "geodesic/front_end.h"
+
 #include <limits>
 
 namespace vtksurfacegeodesics
@@ -50,14 +52,6 @@ bool SurfaceTopology::Update(
       " polygons could not be ear-cut (self-intersecting or degenerate) and were split into "
       "fans; apply Triangulate upstream for control over the triangulation.");
   }
-  if (arrays.Points.size() / 3 > static_cast<std::size_t>(std::numeric_limits<int>::max()) ||
-    arrays.TriangleCell.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-  {
-    this->Error = "The input is too large for the geodesic core (more than 2^31 points "
-                  "or triangles): decimate or clip it first.";
-    return true;
-  }
-
   // Welding is computed either way: with it off, the count of coincident
   // points is what tells a soup apart from a surface that is really slit.
   geodesic::PointWelding welding = geodesic::weldCoincidentPoints(arrays.Points);
@@ -69,28 +63,14 @@ bool SurfaceTopology::Update(
     this->Welding = std::move(welding);
   }
 
-  geodesic::Status status =
-    geodesic::TriangleMesh::build(arrays.Points, arrays.Triangles, this->MeshData);
+  // The same checks, errors and warnings as the pip package's filter.
+  const geodesic::Status status =
+    geodesic::buildFrontEndMesh(arrays.Points, arrays.Triangles, this->MeshData, warnings);
   if (!status.ok())
   {
-    this->Error = "The input surface is not a valid triangle mesh: " + status.message;
+    this->MeshData = geodesic::TriangleMesh();
+    this->Error = status.message;
     return true;
-  }
-  if (this->MeshData.numFaces() == 0)
-  {
-    this->Error = "All " + std::to_string(arrays.TriangleCell.size()) +
-      " triangles of the input are degenerate (zero area): there is no surface to follow.";
-    return true;
-  }
-  if (this->MeshData.droppedFaces() > 0)
-  {
-    warnings.push_back(std::to_string(this->MeshData.droppedFaces()) +
-      " degenerate triangles (zero area or repeated points) are ignored.");
-  }
-  if (this->MeshData.nonManifoldEdges() > 0)
-  {
-    warnings.push_back(std::to_string(this->MeshData.nonManifoldEdges()) +
-      " non-manifold edges are treated as cuts: the path may run along them, not across.");
   }
   this->TriangleCells = std::move(arrays.TriangleCell);
   this->SolverData.reset(new geodesic::GeodesicSolver(this->MeshData));
