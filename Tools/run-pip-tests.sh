@@ -3,7 +3,7 @@
 # `pip wheel .` for Python 3.11 and 3.12, installs it into fresh virtual
 # environments with pip's vtk (the newest, and the oldest the package
 # claims) and pyvista, and runs Testing/Pip with pytest in each:
-#   py311-vtk-newest  Python 3.11, vtk 9.7.2, pyvista
+#   py311-vtk-newest  Python 3.11, vtk 9.7.2, pyvista, pygeodesic (the exact oracle)
 #   py311-vtk-oldest  Python 3.11, vtk 9.3.1, numpy 1.26, pyvista 0.44
 #   py312-vtk-newest  Python 3.12, vtk 9.7.2, pyvista
 # The tests compare with the C++ filter of the CMake build
@@ -90,7 +90,8 @@ if [ -n "$python312" ]; then
   py312_job=$!
 fi
 
-make_venv py311-vtk-newest "$python311" "$wheel311[test]" "vtk==$vtk_newest"
+# pygeodesic (exact MMP) is the oracle of test_exact_oracle.py, in this one.
+make_venv py311-vtk-newest "$python311" "$wheel311[test]" "vtk==$vtk_newest" "pygeodesic==0.1.11"
 run_pytest py311-vtk-newest
 
 # run_after_job JOB NAME: the tests of the environment a background job made.

@@ -6,7 +6,9 @@ New... on this file, or LoadPlugin(path, ns=globals()) in pvpython.
 
 The proxy has the C++ plugin's name, label, menu, properties, defaults and
 help: they are read from its server-manager XML (Plugin/SurfaceGeodesicPath.xml,
-shipped in the package), so pvpython scripts are the same for both plugins.
+shipped in the package), so pvpython scripts are the same for both plugins;
+what the Python filter does not have yet (welding, the Length Annotation and
+Endpoints outputs, the far-apart default points) is left out.
 """
 import os
 import xml.etree.ElementTree as ElementTree
@@ -22,8 +24,39 @@ _XML = os.path.join(os.path.dirname(surfacegeodesics.__file__), "SurfaceGeodesic
 
 
 def _proxy_definition():
-    """(attributes, XML of each child) of the C++ plugin's filter proxy."""
+    """(attributes, XML of each child) of the C++ plugin's filter proxy, less
+    what the Python filter does not have: properties whose command it lacks
+    (the C++ filter's welding, annotation switch and default-point
+    information; Start and End Point then default to the corners of the
+    input's bounds), panel entries that name them, and the outputs after the
+    path (the Length Annotation and Endpoints ports) with the hints that
+    address them."""
     proxy = ElementTree.parse(_XML).getroot().find("ProxyGroup/SourceProxy")
+    python_filter = surfacegeodesics.vtk_filter.vtkSurfaceGeodesicPath
+    dropped = set()
+    for child in list(proxy):
+        command = child.get("command")
+        if child.tag.endswith("Property") and command and command != "SetInputConnection" \
+                and not hasattr(python_filter, command):
+            dropped.add(child.get("name"))
+            proxy.remove(child)
+        elif child.tag == "OutputPort" and child.get("index", "0") != "0":
+            proxy.remove(child)
+    for parent in proxy.iter():
+        for child in list(parent):
+            names = {ref.get("name") for ref in child.iter("Property")}
+            if child.tag.endswith("Domain") and names & dropped:
+                # Without the far-apart default points, Start and End Point
+                # default to the corners of the input's bounds.
+                parent.insert(list(parent).index(child), ElementTree.fromstring(
+                    '<BoundsDomain name="range" mode="normal" default_mode="%s">'
+                    '<RequiredProperties><Property name="Input" function="Input" />'
+                    '</RequiredProperties></BoundsDomain>'
+                    % ("max" if parent.get("name") == "EndPoint" else "min")))
+                parent.remove(child)
+            elif (child.tag == "Property" and child.get("name") in dropped) or \
+                    child.get("port", "0") != "0":
+                parent.remove(child)
     children = [ElementTree.tostring(child, encoding="unicode") for child in proxy]
     return proxy.attrib, children
 
