@@ -21,6 +21,7 @@
 
 #include "geodesic/front_end.h"
 #include "geodesic/geodesic_solver.h"
+#include "geodesic/point_welding.h"
 
 namespace nb = nanobind;
 
@@ -28,6 +29,7 @@ namespace {
 
 using PointsIn = nb::ndarray<const double, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
 using TrianglesIn = nb::ndarray<const std::int64_t, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
+using IdsIn = nb::ndarray<const std::int64_t, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
 // (label for messages, is a coordinate, vertex id, coordinate)
 using Waypoint = std::tuple<std::string, bool, long long, std::array<double, 3>>;
 
@@ -75,6 +77,12 @@ class Mesh {
   int numFaces() const { return mesh_.numFaces(); }
   const std::vector<std::string>& warnings() const { return warnings_; }
 
+  // With coincident points welded (weld_coincident_points), vertex-id
+  // waypoints stand for the vertex of their representative, as in the filter.
+  void setWelding(IdsIn representative) {
+    representative_.assign(representative.data(), representative.data() + representative.size());
+  }
+
   // The path through `waypoints`; `source` names them in errors, as the
   // filter does ("StartVertex/EndVertex", "Waypoints", ...).
   nb::dict compute(const std::vector<Waypoint>& waypoints, const std::string& source,
@@ -85,7 +93,7 @@ class Mesh {
       const std::string& label = std::get<0>(w);
       geodesic::Status status =
           std::get<1>(w) ? geodesic::addCoordinateWaypoint(*solver_, std::get<3>(w).data(), label, points)
-                         : geodesic::addVertexWaypoint(mesh_, std::get<2>(w), label, points);
+                         : geodesic::addVertexWaypoint(mesh_, std::get<2>(w), label, points, standsFor(std::get<2>(w)));
       if (!status.ok()) {
         throw nb::value_error(status.message.c_str());
       }
@@ -126,6 +134,11 @@ class Mesh {
   }
 
  private:
+  long long standsFor(long long id) const {
+    const bool inRange = id >= 0 && id < mesh_.numVertices();
+    return inRange && !representative_.empty() ? representative_[id] : -1;
+  }
+
   nb::dict toDict(const geodesic::GeodesicResult& result, bool notConverged) const {
     geodesic::PathElements elements = geodesic::describePath(result, mesh_);
     std::vector<double> positions;
@@ -155,7 +168,28 @@ class Mesh {
   geodesic::TriangleMesh mesh_;
   std::unique_ptr<geodesic::GeodesicSolver> solver_;  // refers to mesh_
   std::vector<std::string> warnings_;
+  std::vector<std::int64_t> representative_;  // empty: no welding
 };
+
+// geodesic::weldCoincidentPoints: (representative of each point, welded count).
+std::tuple<nb::object, std::int64_t> weldPoints(PointsIn points) {
+  std::vector<double> flat(points.data(), points.data() + points.size());
+  geodesic::PointWelding welding;
+  {
+    nb::gil_scoped_release release;
+    welding = geodesic::weldCoincidentPoints(flat);
+  }
+  return {toNumpy(std::move(welding.representative), 1), welding.weldedPoints};
+}
+
+// geodesic::applyWelding: the triangles with every corner replaced by its representative.
+nb::object applyWelding(IdsIn representative, TrianglesIn triangles) {
+  geodesic::PointWelding welding;
+  welding.representative.assign(representative.data(), representative.data() + representative.size());
+  std::vector<std::int64_t> flat(triangles.data(), triangles.data() + triangles.size());
+  geodesic::applyWelding(welding, flat);
+  return toNumpy(std::move(flat), 3);
+}
 
 }  // namespace
 
@@ -167,11 +201,16 @@ NB_MODULE(_core, m) {
   nb::set_leak_warnings(false);
   m.def("no_surface_message", &geodesic::noSurfaceMessage,
         "The filter's error for an input without polygons or strips.");
+  m.def("weld_coincident_points", &weldPoints, nb::arg("points"),
+        "(representative, welded): the smallest index of the points at each point's exact coordinates.");
+  m.def("apply_welding", &applyWelding, nb::arg("representative"), nb::arg("triangles"),
+        "The triangles with their corners welded to the representatives.");
   nb::class_<Mesh>(m, "Mesh")
       .def(nb::init<PointsIn, TrianglesIn>(), nb::arg("points"), nb::arg("triangles"))
       .def_prop_ro("num_vertices", &Mesh::numVertices)
       .def_prop_ro("num_faces", &Mesh::numFaces)
       .def_prop_ro("warnings", &Mesh::warnings)
+      .def("set_welding", &Mesh::setWelding, nb::arg("representative"))
       .def("compute", &Mesh::compute, nb::arg("waypoints"), nb::arg("source"),
            nb::arg("closed_loop"), nb::arg("relax"), nb::arg("global_"), nb::arg("max_iterations"),
            nb::arg("length_tolerance"), nb::arg("progress").none());

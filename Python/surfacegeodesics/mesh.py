@@ -78,7 +78,9 @@ def triangles_from_faces(faces):
 class GeodesicMesh:
     """The topology and solver of one triangle mesh, reused by every query."""
 
-    def __init__(self, points, faces, warn=True):
+    def __init__(self, points, faces, warn=True, representative=None):
+        """representative (for welded meshes, see vtk_surface.weld): the
+        vertex each point id stands for in vertex-id waypoints."""
         points = np.ascontiguousarray(points, dtype=np.float64)
         if points.ndim != 2 or points.shape[1] != 3:
             raise ValueError("points must be an (N, 3) array of coordinates; got shape %s."
@@ -87,6 +89,8 @@ class GeodesicMesh:
         if len(triangles) == 0:
             raise ValueError(_core.no_surface_message(len(points), 0, 0))
         self._mesh = _core.Mesh(points, triangles)
+        if representative is not None:
+            self._mesh.set_welding(np.ascontiguousarray(representative, dtype=np.int64))
         # Dropped degenerate triangles, non-manifold edges (warn=False: only kept here).
         self.warnings = list(self._mesh.warnings)
         for warning in self.warnings if warn else ():

@@ -14,25 +14,27 @@ from vtkmodules.vtkCommonDataModel import vtkPointSet, vtkPolyData
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
 
 from .mesh import GeodesicMesh
-from .vtk_surface import convert_surface, path_polydata
+from .vtk_surface import Welding, convert_surface, path_polydata
 from .vtk_properties import define_properties
 
 
 class _TopologyCache:
-    """The mesh of the last input, keyed on its address and modification time."""
+    """The mesh of the last input, keyed on its address, modification time and
+    the welding setting (as vtkSurfaceGeodesicTopology.cxx)."""
 
     def __init__(self):
         self.key = None
         self.mesh = None
         self.triangle_cell = None
+        self.welding = None
         self.error = None
 
-    def update(self, polydata, warnings):
+    def update(self, polydata, merge, warnings):
         """Rebuilds for a new or modified input; returns True if it did."""
-        key = (polydata.__this__, polydata.GetMTime())
+        key = (polydata.__this__, polydata.GetMTime(), bool(merge))
         if key == self.key:
             return False
-        self.key, self.mesh, self.triangle_cell, self.error = key, None, None, None
+        self.key, self.mesh, self.triangle_cell, self.welding, self.error = key, None, None, None, None
         try:
             surface = convert_surface(polydata)
             if surface.n_verts + surface.n_lines > 0:
@@ -45,12 +47,26 @@ class _TopologyCache:
                 warnings.append("%d polygons could not be ear-cut (self-intersecting or degenerate) and "
                                 "were split into fans; apply Triangulate upstream for control over the "
                                 "triangulation." % surface.fan_triangulated)
-            self.mesh = GeodesicMesh(surface.points, surface.triangles, warn=False)
+            # Computed either way: with welding off, the coincident count is
+            # what tells a soup apart from a surface that is really slit.
+            self.welding = Welding(surface, merge)
+            self.mesh = GeodesicMesh(surface.points, self.welding.triangles, warn=False,
+                                     representative=self.welding.representative)
             warnings.extend(self.mesh.warnings)
             self.triangle_cell = surface.triangle_cell
         except ValueError as error:
             self.error = str(error)
         return True
+
+    def soup_hint(self):
+        """The sentence appended to errors when welding is off and the input
+        has coincident points (SurfaceTopology::SoupHint), else ""."""
+        if self.welding is None or self.welding.merged or self.welding.coincident == 0:
+            return ""
+        return (" The input looks like a triangle soup: %d of its %d points coincide exactly with "
+                "another point, so the faces there are not connected; turn MergeCoincidentPoints on "
+                "(the default) to weld them." % (self.welding.coincident,
+                                                 self.mesh.n_points if self.mesh else 0))
 
 
 @define_properties
@@ -154,6 +170,7 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
             (window.DisplayErrorText if kind == "ERROR" else window.DisplayWarningText)(text)
 
     def _fail(self, output, message):
+        message += self._cache.soup_hint()
         self.last_error = message
         self._report(vtkCommand.ErrorEvent, "ERROR", message)
         output.Initialize()
@@ -201,7 +218,7 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         if surface is None:
             return self._fail(output, "No input surface: connect a vtkPolyData to input port 0.")
         warnings = []
-        if self._cache.update(surface, warnings):
+        if self._cache.update(surface, self._values["MergeCoincidentPoints"], warnings):
             self._topology_build_count += 1
             for warning in warnings:
                 self._report(vtkCommand.WarningEvent, "Warning", warning)
@@ -231,7 +248,8 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
             return 1
         for warning in path.warnings:
             self._report(vtkCommand.WarningEvent, "Warning", warning)
-        output.ShallowCopy(path_polydata(path, self._cache.triangle_cell, v["SplitLegs"]))
+        output.ShallowCopy(path_polydata(path, self._cache.triangle_cell, v["SplitLegs"],
+                                        self._cache.welding))
         self.UpdateProgress(1.0)
         return 1
 

@@ -17,6 +17,7 @@ PROPERTIES = {
     "ConvergenceTolerance": (0.0, float, (0.0, 1.0)),
     "OutputInitialPath": (False, bool, None),
     "SplitLegs": (False, bool, None),
+    "MergeCoincidentPoints": (True, bool, None),
 }
 
 

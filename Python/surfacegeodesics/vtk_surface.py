@@ -118,6 +118,35 @@ def convert_surface(polydata):
     return collected
 
 
+class Welding:
+    """Exact-coincidence welding of a surface's points (geodesic/point_welding.h,
+    as vtkSurfaceGeodesicTopology.cxx applies it): `triangles` for the mesh
+    (welded when `merged`), the input's own corners kept to name them."""
+
+    def __init__(self, surface, merge):
+        representative, self.coincident = _core.weld_coincident_points(surface.points)
+        self.merged = bool(merge)
+        self.input_triangles = surface.triangles
+        self.triangles = surface.triangles
+        self.representative = None  # None: ids are the mesh's own
+        if self.merged and self.coincident > 0:
+            self.representative = representative
+            self.triangles = _core.apply_welding(representative, surface.triangles)
+
+    def input_corners(self, input_triangle, vertices):
+        """The input's point ids of the corners `vertices` (mesh vertex ids,
+        -1 unused; one row per path point) of input triangles
+        `input_triangle` (SurfaceTopology::InputCorner)."""
+        if self.representative is None:
+            return vertices
+        corners = self.input_triangles[input_triangle]            # (n, 3) input ids
+        welded = self.representative[corners]                      # (n, 3) mesh ids
+        match = welded[:, None, :] == vertices[:, :, None]         # (n, vertex, corner)
+        found = match.any(axis=2)
+        chosen = np.take_along_axis(corners, match.argmax(axis=2), axis=1)
+        return np.where(vertices < 0, -1, np.where(found, chosen, vertices))
+
+
 def _named(array, name):
     array.SetName(name)
     return array
@@ -130,9 +159,10 @@ def _field(array, name, value):
     return array
 
 
-def path_polydata(path, triangle_cell, split_legs):
+def path_polydata(path, triangle_cell, split_legs, welding=None):
     """The filter's output for a surfacegeodesics.GeodesicPath: the polyline,
-    its point arrays and field data (see vtkSurfaceGeodesicPath.h)."""
+    its point arrays and field data (see vtkSurfaceGeodesicPath.h). With
+    `welding`, edge and face points name their cell's own corner ids."""
     n = len(path.points)
     points = vtkPoints()
     points.SetData(numpy_to_vtk(path.points, deep=True, array_type=VTK_DOUBLE))
@@ -149,8 +179,14 @@ def path_polydata(path, triangle_cell, split_legs):
                   numpy_to_vtk(connectivity.astype(np.int64), deep=True, array_type=VTK_ID_TYPE))
 
     # Vertices keep their point id; edge and face points name the input cell.
-    element_id = np.where(path.element_type == 0, path.element_id,
-                          triangle_cell[np.where(path.element_type == 0, 0, path.element_id)])
+    on_face = path.element_type != 0
+    input_triangle = np.where(on_face, path.element_id, 0)
+    element_id = np.where(on_face, triangle_cell[input_triangle], path.element_id)
+    element_vertices = np.asarray(path.element_vertices, dtype=np.int64)
+    if welding is not None and welding.representative is not None and len(element_vertices):
+        element_vertices = np.where(on_face[:, None],
+                                    welding.input_corners(input_triangle, element_vertices),
+                                    element_vertices)
     output = vtkPolyData()
     output.SetPoints(points)
     output.SetLines(lines)
@@ -162,7 +198,7 @@ def path_polydata(path, triangle_cell, split_legs):
     pd.AddArray(_named(element_type, "ElementType"))
     pd.AddArray(_named(numpy_to_vtk(element_id.astype(np.int64), deep=True, array_type=VTK_ID_TYPE),
                        "ElementId"))
-    pd.AddArray(_named(numpy_to_vtk(path.element_vertices, deep=True, array_type=VTK_ID_TYPE),
+    pd.AddArray(_named(numpy_to_vtk(element_vertices, deep=True, array_type=VTK_ID_TYPE),
                        "ElementVertices"))
     pd.AddArray(_named(numpy_to_vtk(path.weights, deep=True, array_type=VTK_DOUBLE),
                        "ParametricCoordinates"))

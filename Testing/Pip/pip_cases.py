@@ -77,7 +77,46 @@ def grid_mixed(nx=13, ny=9):
     return _polydata(_grid_points(nx, ny), polys=polys, verts=[[0], [5]], lines=[[1, 2, 3]])
 
 
+def _soup(points, triangles):
+    """Every triangle corner its own point, as OBJ, glTF and STL pipelines give."""
+    points = np.asarray(points, dtype=np.float64)[np.asarray(triangles).ravel()]
+    return _polydata(points, polys=np.arange(len(points)).reshape(-1, 3))
+
+
+def cube_soup():
+    """The unit cube's 12 triangles, 36 points (each corner shared by 3 to 6 of them)."""
+    corners = [(x, y, z) for x in (0, 1) for y in (0, 1) for z in (0, 1)]
+    quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
+    return _soup(corners, [t for a, b, c, d in quads for t in ((a, b, c), (a, c, d))])
+
+
+SPOT_OBJ = os.path.join(ROOT, "..", "shared", "data", "meshes", "spot.obj")
+SPOT_END = 3001 if os.path.exists(SPOT_OBJ) else 301  # a vertex id far from 0
+
+
+def spot_soup():
+    """spot.obj (vtkOBJReader: its points split along the texture seams) as a
+    full soup; without the file, a soup of a bumpy grid."""
+    if not os.path.exists(SPOT_OBJ):
+        nx, ny = 13, 9
+        cells = [t for j in range(ny - 1) for i in range(nx - 1) for t in (
+            (j * nx + i, j * nx + i + 1, (j + 1) * nx + i), (j * nx + i + 1, (j + 1) * nx + i + 1, (j + 1) * nx + i))]
+        return _soup(_grid_points(nx, ny), cells)
+    from vtkmodules.vtkIOGeometry import vtkOBJReader
+    reader = vtkOBJReader()
+    reader.SetFileName(SPOT_OBJ)
+    reader.Update()
+    mesh = reader.GetOutput()
+    # As float32: VTK versions parse the file's decimals as float or as double.
+    points = vtk_to_numpy(mesh.GetPoints().GetData()).astype(np.float32)
+    offsets, connectivity = (vtk_to_numpy(a) for a in (mesh.GetPolys().GetOffsetsArray(),
+                                                        mesh.GetPolys().GetConnectivityArray()))
+    assert np.all(np.diff(offsets) == 3), "spot.obj is triangulated"
+    return _soup(points, connectivity.reshape(-1, 3))
+
+
 GRIDS = {"grid_quads": grid_quads, "grid_strips": grid_strips, "grid_mixed": grid_mixed}
+SOUPS = {"cube_soup": cube_soup, "spot_soup": spot_soup}
 # Grids with polygons of more than 3 points, which vtkPolygon ear-cuts.
 POLYGON_GRIDS = ("grid_quads", "grid_mixed")
 
@@ -108,18 +147,29 @@ def comparison_cases():
         cases.append({"name": grid + "_picked_loop", "mesh": grid, "closed_loop": True,
                       "waypoints": [[-0.7, -0.6, 0.5], [0.8, -0.1, 0.3], [0.1, 0.7, -0.4]],
                       "split_legs": True})
+    # Triangle soups, welded (MergeCoincidentPoints, the default): vertex ids
+    # that are duplicates, coordinates, waypoints across many faces.
+    cases.append({"name": "cube_soup_ids", "mesh": "cube_soup", "start_vertex": 0, "end_vertex": 35})
+    cases.append({"name": "cube_soup_duplicate_ids", "mesh": "cube_soup", "waypoint_ids": [13, 30, 7]})
+    cases.append({"name": "cube_soup_points", "mesh": "cube_soup", "start_point": [0.1, 0.2, -0.1],
+                  "end_point": [0.9, 1.1, 0.7]})
+    cases.append({"name": "spot_soup_ids", "mesh": "spot_soup", "start_vertex": 0, "end_vertex": SPOT_END})
+    cases.append({"name": "spot_soup_loop", "mesh": "spot_soup", "closed_loop": True, "split_legs": True,
+                  "waypoints": [[0.3, -0.3, 0.0], [0.0, 0.2, 0.9], [-0.3, -0.4, 0.4]]})
     return cases
 
 
 def surface(case):
-    if case["mesh"] in GRIDS:
-        return GRIDS[case["mesh"]]()
+    if case["mesh"] in GRIDS or case["mesh"] in SOUPS:
+        return dict(GRIDS, **SOUPS)[case["mesh"]]()
     return baseline_cases.read_polydata(baseline_cases.mesh_file(case))
 
 
 def run(filter_class, case):
     """Runs the case through filter_class: (the filter, its output)."""
     geodesic = baseline_cases.configure_filter(filter_class(), case)
+    if "merge_coincident_points" in case:
+        geodesic.SetMergeCoincidentPoints(case["merge_coincident_points"])
     geodesic.SetInputData(surface(case))
     geodesic.Update()
     return geodesic, geodesic.GetOutput()
@@ -197,6 +247,13 @@ BAD_INPUTS = {
     "empty_waypoints_input": (grid_quads, lambda f: f.SetWaypointsData(_no_points())),
     "aborted": (grid_quads, lambda f: (f.SetStartVertex(0), f.SetEndVertex(116), _abort_on_progress(f))),
     "warnings_mixed_cells": (grid_mixed, lambda f: (f.SetStartVertex(0), f.SetEndVertex(100))),
+    # Welding off: the soup falls apart into triangles, and the error says why.
+    "soup_unwelded": (cube_soup, lambda f: (f.MergeCoincidentPointsOff(), f.SetStartVertex(0),
+                                            f.SetEndVertex(35))),
+    "spot_soup_unwelded": (spot_soup, lambda f: (f.MergeCoincidentPointsOff(), f.SetStartVertex(0),
+                                                 f.SetEndVertex(SPOT_END))),
+    "soup_unwelded_bad_id": (cube_soup, lambda f: (f.MergeCoincidentPointsOff(), f.SetStartVertex(0),
+                                                   f.SetEndVertex(99))),
 }
 
 
@@ -214,7 +271,7 @@ def run_bad_input(filter_class, name):
 # The C++ class's settable properties (Get<name>), compared for their defaults.
 PROPERTY_NAMES = ("StartVertex", "EndVertex", "StartPoint", "EndPoint", "UseCoordinates",
                   "ClosedLoop", "Global", "MaximumIterations", "ConvergenceTolerance", "OutputInitialPath",
-                  "SplitLegs", "TopologyBuildCount", "EndpointSource")
+                  "SplitLegs", "MergeCoincidentPoints", "TopologyBuildCount", "EndpointSource")
 
 
 def defaults(filter_class):
