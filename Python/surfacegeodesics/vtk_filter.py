@@ -10,11 +10,11 @@ controller), PrintSelf."""
 from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
 from vtkmodules.vtkCommonCore import (VTK_DOUBLE, vtkCommand, vtkIdList, vtkObject, vtkOutputWindow,
                                       vtkPoints)
-from vtkmodules.vtkCommonDataModel import vtkPointSet, vtkPolyData
+from vtkmodules.vtkCommonDataModel import vtkDataSet, vtkPointSet, vtkPolyData
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
 
 from .mesh import GeodesicMesh
-from .vtk_surface import Welding, convert_surface, path_polydata
+from .vtk_surface import Welding, convert_dataset, path_polydata
 from .vtk_properties import define_properties
 
 
@@ -36,7 +36,7 @@ class _TopologyCache:
             return False
         self.key, self.mesh, self.triangle_cell, self.welding, self.error = key, None, None, None, None
         try:
-            surface = convert_surface(polydata)
+            surface = convert_dataset(polydata)
             if surface.n_verts + surface.n_lines > 0:
                 warnings.append("The input's %d vertex and %d line cells are ignored: only polygons "
                                 "and triangle strips define the surface." % (surface.n_verts, surface.n_lines))
@@ -72,7 +72,8 @@ class _TopologyCache:
 @define_properties
 class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
     """Exact locally-shortest geodesic path on a triangulated surface
-    (input port 0: vtkPolyData; optional port 1: a vtkPointSet of waypoints)."""
+    (input port 0: any vtkDataSet, its outer surface for non-polygonal data;
+    optional port 1: a vtkPointSet of waypoints)."""
 
     def __init__(self):
         VTKPythonAlgorithmBase.__init__(self, nInputPorts=2, nOutputPorts=1, outputType="vtkPolyData")
@@ -90,7 +91,7 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
     # Ports, and the vtkPolyDataAlgorithm conveniences the C++ class has.
     def FillInputPortInformation(self, port, info):
         if port == 0:
-            info.Set(vtkAlgorithm.INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData")
+            info.Set(vtkAlgorithm.INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet")
         else:
             info.Set(vtkAlgorithm.INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet")
             info.Set(vtkAlgorithm.INPUT_IS_OPTIONAL(), 1)
@@ -214,9 +215,9 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         self.last_error = None
         # Every error leaves the output empty and returns 1, so that a bad
         # endpoint does not break the pipeline downstream.
-        surface = vtkPolyData.GetData(in_info[0], 0)
+        surface = vtkDataSet.GetData(in_info[0], 0)
         if surface is None:
-            return self._fail(output, "No input surface: connect a vtkPolyData to input port 0.")
+            return self._fail(output, "No input surface: connect a dataset with a surface to input port 0.")
         warnings = []
         if self._cache.update(surface, self._values["MergeCoincidentPoints"], warnings):
             self._topology_build_count += 1

@@ -1,5 +1,5 @@
 """Conversions between VTK data and the core for the pure-Python filter: a
-vtkPolyData surface into points and triangles, and a computed path into the
+vtkPolyData surface (or any vtkDataSet's outer surface) into points and triangles, and a computed path into the
 output polyline. They do what Filters/Geodesic/vtkSurfaceGeodesicConversion.cxx
 does for the C++ filter (that file needs VTK's headers, which the vtk wheel
 does not ship), in the same cell order, so both filters see the same mesh."""
@@ -10,6 +10,7 @@ from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import (VTK_DOUBLE, VTK_ID_TYPE, vtkDoubleArray, vtkIdList,
                                       vtkIntArray, vtkPoints)
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData, vtkPolygon
+from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 
 from . import _core
 
@@ -145,6 +146,48 @@ class Welding:
         found = match.any(axis=2)
         chosen = np.take_along_axis(corners, match.argmax(axis=2), axis=1)
         return np.where(vertices < 0, -1, np.where(found, chosen, vertices))
+
+
+def _dataset_points(dataset):
+    """All the points of a vtkDataSet as an (N, 3) float64 array."""
+    points = dataset.GetPoints() if hasattr(dataset, "GetPoints") else None
+    if points is not None:
+        return vtk_to_numpy(points.GetData()).astype(np.float64)
+    return np.array([dataset.GetPoint(i) for i in range(dataset.GetNumberOfPoints())],
+                    dtype=np.float64).reshape(-1, 3)
+
+
+def convert_dataset(dataset):
+    """convert_surface for any vtkDataSet (ConvertDataSet of the C++ filter):
+    polydata as it is; other datasets through vtkDataSetSurfaceFilter, with
+    the triangles' point and cell ids mapped back to the input's, and
+    `points` holding all the input's points, so that ids keep their meaning."""
+    if isinstance(dataset, vtkPolyData):
+        return convert_surface(dataset)
+    if dataset is None or dataset.GetNumberOfCells() == 0:
+        raise ValueError("The input %s has %d points and no cells: there is no surface to follow."
+                         % (dataset.GetClassName() if dataset else "dataset",
+                            dataset.GetNumberOfPoints() if dataset else 0))
+    surface_filter = vtkDataSetSurfaceFilter()
+    surface_filter.SetInputData(dataset)
+    surface_filter.PassThroughPointIdsOn()
+    surface_filter.PassThroughCellIdsOn()
+    surface_filter.Update()
+    surface = surface_filter.GetOutput()
+    try:
+        collected = convert_surface(surface)
+    except ValueError:
+        raise ValueError("The outer surface of the input %s (%d cells) has no polygons: there is no "
+                         "surface to follow." % (dataset.GetClassName(), dataset.GetNumberOfCells())) from None
+    point_ids = surface.GetPointData().GetArray(surface_filter.GetOriginalPointIdsName())
+    cell_ids = surface.GetCellData().GetArray(surface_filter.GetOriginalCellIdsName())
+    if point_ids is None or cell_ids is None:
+        raise ValueError("vtkDataSetSurfaceFilter did not pass the original point and cell ids through.")
+    collected.triangles = np.ascontiguousarray(
+        vtk_to_numpy(point_ids).astype(np.int64)[collected.triangles])
+    collected.triangle_cell = vtk_to_numpy(cell_ids).astype(np.int64)[collected.triangle_cell]
+    collected.points = _dataset_points(dataset)
+    return collected
 
 
 def _named(array, name):

@@ -117,8 +117,45 @@ def spot_soup():
 
 GRIDS = {"grid_quads": grid_quads, "grid_strips": grid_strips, "grid_mixed": grid_mixed}
 SOUPS = {"cube_soup": cube_soup, "spot_soup": spot_soup}
+
+
+def image_block():
+    """A vtkImageData of 5 x 4 x 3 points (voxels): its outer surface, quads."""
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    image = vtkImageData()
+    image.SetDimensions(5, 4, 3)
+    image.SetSpacing(0.5, 0.7, 0.4)
+    image.SetOrigin(-1, 0, 0.3)
+    return image
+
+
+def tet_block():
+    """The image block as an unstructured grid of tetrahedra."""
+    from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
+    tets = vtkDataSetTriangleFilter()
+    tets.SetInputData(image_block())
+    tets.Update()
+    return tets.GetOutput()
+
+
+def _grid_without_cells():
+    from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
+    grid = vtkUnstructuredGrid()
+    grid.SetPoints(_polydata([(0, 0, 0), (1, 0, 0)]).GetPoints())
+    return grid
+
+
+def _grid_of_lines():
+    from vtkmodules.vtkCommonDataModel import VTK_LINE, vtkUnstructuredGrid
+    grid = _grid_without_cells()
+    grid.InsertNextCell(VTK_LINE, 2, [0, 1])
+    return grid
+
+
+# Datasets other than polydata: the filter follows their outer surface.
+DATASETS = {"image_block": image_block, "tet_block": tet_block}
 # Grids with polygons of more than 3 points, which vtkPolygon ear-cuts.
-POLYGON_GRIDS = ("grid_quads", "grid_mixed")
+POLYGON_GRIDS = ("grid_quads", "grid_mixed", "image_block")
 
 
 def comparison_cases():
@@ -156,12 +193,18 @@ def comparison_cases():
     cases.append({"name": "spot_soup_ids", "mesh": "spot_soup", "start_vertex": 0, "end_vertex": SPOT_END})
     cases.append({"name": "spot_soup_loop", "mesh": "spot_soup", "closed_loop": True, "split_legs": True,
                   "waypoints": [[0.3, -0.3, 0.0], [0.0, 0.2, 0.9], [-0.3, -0.4, 0.4]]})
+    for dataset in DATASETS:
+        cases.append({"name": dataset + "_ids", "mesh": dataset, "start_vertex": 0, "end_vertex": 59})
+        cases.append({"name": dataset + "_middle_ids", "mesh": dataset, "waypoint_ids": [22, 7, 52]})
+        cases.append({"name": dataset + "_points", "mesh": dataset, "start_point": [-1.1, 0.2, 0.5],
+                      "end_point": [1.2, 2.0, 1.0]})
     return cases
 
 
 def surface(case):
-    if case["mesh"] in GRIDS or case["mesh"] in SOUPS:
-        return dict(GRIDS, **SOUPS)[case["mesh"]]()
+    made = dict(GRIDS, **SOUPS, **DATASETS)
+    if case["mesh"] in made:
+        return made[case["mesh"]]()
     return baseline_cases.read_polydata(baseline_cases.mesh_file(case))
 
 
@@ -252,6 +295,10 @@ BAD_INPUTS = {
                                             f.SetEndVertex(35))),
     "spot_soup_unwelded": (spot_soup, lambda f: (f.MergeCoincidentPointsOff(), f.SetStartVertex(0),
                                                  f.SetEndVertex(SPOT_END))),
+    # Datasets without a surface; an interior point (not on the outer surface).
+    "dataset_without_cells": (_grid_without_cells, lambda f: (f.SetStartVertex(0), f.SetEndVertex(1))),
+    "dataset_of_lines": (_grid_of_lines, lambda f: (f.SetStartVertex(0), f.SetEndVertex(1))),
+    "dataset_interior_point": (image_block, lambda f: (f.SetStartVertex(0), f.SetEndVertex(26))),
     "soup_unwelded_bad_id": (cube_soup, lambda f: (f.MergeCoincidentPointsOff(), f.SetStartVertex(0),
                                                    f.SetEndVertex(99))),
 }
