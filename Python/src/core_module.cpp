@@ -19,6 +19,7 @@
 #include <tuple>
 #include <vector>
 
+#include "geodesic/default_endpoints.h"
 #include "geodesic/front_end.h"
 #include "geodesic/geodesic_solver.h"
 #include "geodesic/point_welding.h"
@@ -76,6 +77,16 @@ class Mesh {
   int numVertices() const { return mesh_.numVertices(); }
   int numFaces() const { return mesh_.numFaces(); }
   const std::vector<std::string>& warnings() const { return warnings_; }
+
+  // geodesic::findDefaultEndpoints: two vertices far apart on the largest
+  // connected piece, (-1, -1) for a mesh without faces.
+  std::tuple<int, int> defaultEndpoints() const {
+    const geodesic::DefaultEndpoints ends = geodesic::findDefaultEndpoints(mesh_);
+    if (ends.start == geodesic::TriangleMesh::kNone) {
+      return {-1, -1};
+    }
+    return {ends.start, ends.end};
+  }
 
   // With coincident points welded (weld_coincident_points), vertex-id
   // waypoints stand for the vertex of their representative, as in the filter.
@@ -211,6 +222,7 @@ NB_MODULE(_core, m) {
       .def_prop_ro("num_faces", &Mesh::numFaces)
       .def_prop_ro("warnings", &Mesh::warnings)
       .def("set_welding", &Mesh::setWelding, nb::arg("representative"))
+      .def("default_endpoints", &Mesh::defaultEndpoints)
       .def("compute", &Mesh::compute, nb::arg("waypoints"), nb::arg("source"),
            nb::arg("closed_loop"), nb::arg("relax"), nb::arg("global_"), nb::arg("max_iterations"),
            nb::arg("length_tolerance"), nb::arg("progress").none());

@@ -105,6 +105,12 @@ class GeodesicMesh:
         """Faces used (degenerate ones are dropped)."""
         return self._mesh.num_faces
 
+    def default_endpoints(self):
+        """Two vertex ids far apart on the largest connected piece (the
+        filter's endpoints when none are set), or None without faces."""
+        start, end = self._mesh.default_endpoints()
+        return None if start < 0 else (start, end)
+
     def path(self, start, end, **options):
         """The geodesic from start to end, each a vertex id or a point (x, y, z)."""
         start_label = "StartVertex" if _is_vertex_id(start) else "StartPoint"

@@ -8,7 +8,7 @@ The proxy has the C++ plugin's name, label, menu, properties, defaults and
 help: they are read from its server-manager XML (Plugin/SurfaceGeodesicPath.xml,
 shipped in the package), so pvpython scripts are the same for both plugins;
 what the Python filter does not have yet (the Length Annotation and Endpoints
-outputs, the far-apart default points) is left out.
+outputs) is left out.
 """
 import os
 import xml.etree.ElementTree as ElementTree
@@ -26,9 +26,9 @@ _XML = os.path.join(os.path.dirname(surfacegeodesics.__file__), "SurfaceGeodesic
 def _proxy_definition():
     """(attributes, XML of each child) of the C++ plugin's filter proxy, less
     what the Python filter does not have: properties whose command it lacks
-    (the C++ filter's annotation switch and default-point information;
-    Start and End Point then default to the corners of the input's
-    bounds), panel entries that name them, and the outputs after the
+    (the C++ filter's annotation switch; were the default-point information
+    missing, Start and End Point would default to the corners of the
+    input's bounds), panel entries that name them, and the outputs after the
     path (the Length Annotation and Endpoints ports) with the hints that
     address them."""
     proxy = ElementTree.parse(_XML).getroot().find("ProxyGroup/SourceProxy")

@@ -35,6 +35,7 @@ class _TopologyCache:
         if key == self.key:
             return False
         self.key, self.mesh, self.triangle_cell, self.welding, self.error = key, None, None, None, None
+        self.points = None
         try:
             surface = convert_dataset(polydata)
             if surface.n_verts + surface.n_lines > 0:
@@ -54,6 +55,7 @@ class _TopologyCache:
                                      representative=self.welding.representative)
             warnings.extend(self.mesh.warnings)
             self.triangle_cell = surface.triangle_cell
+            self.points = surface.points
         except ValueError as error:
             self.error = str(error)
         return True
@@ -84,6 +86,8 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         self._cache = _TopologyCache()
         self._topology_build_count = 0
         self._endpoint_source = 0
+        self._defaults_key = None
+        self._default_points = ((0.0, 0.0, 0.0), (1.0, 1.0, 1.0))
         # The message of the last run's error, None if it succeeded (Python
         # only: the PyVista functions raise it).
         self.last_error = None
@@ -155,6 +159,37 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
     def RemoveAllWaypoints(self):
         self._observe("_waypoints", None)
 
+    # The far-apart default endpoints as coordinates, for the GUI's Start and
+    # End Point defaults ((0, 0, 0) and (1, 1, 1) without a usable input).
+    def _update_default_endpoints(self):
+        data = self.GetInputDataObject(0, 0) if self.GetNumberOfInputConnections(0) else None
+        surface = data if isinstance(data, vtkDataSet) else None
+        key = (surface.__this__, surface.GetMTime()) if surface is not None else None
+        if key is not None and key == self._defaults_key:
+            return
+        self._defaults_key = key
+        self._default_points = ((0.0, 0.0, 0.0), (1.0, 1.0, 1.0))
+        if surface is None or surface.GetNumberOfPoints() == 0:
+            return
+        self._update_topology(surface)  # the topology RequestData then reuses
+        ends = self._cache.mesh.default_endpoints() if self._cache.mesh else None
+        if ends is not None:
+            self._default_points = tuple(tuple(float(c) for c in self._cache.points[v]) for v in ends)
+
+    def GetDefaultStartPoint(self):
+        self._update_default_endpoints()
+        return self._default_points[0]
+
+    def GetDefaultEndPoint(self):
+        self._update_default_endpoints()
+        return self._default_points[1]
+
+    def GetDefaultStartPointRange(self):
+        return tuple(c for x in self.GetDefaultStartPoint() for c in (x, x))
+
+    def GetDefaultEndPointRange(self):
+        return tuple(c for x in self.GetDefaultEndPoint() for c in (x, x))
+
     def GetTopologyBuildCount(self):
         return self._topology_build_count
 
@@ -200,9 +235,27 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
             self._endpoint_source = 4
             return "StartPoint/EndPoint", [("StartPoint", self._values["StartPoint"]),
                                            ("EndPoint", self._values["EndPoint"])]
+        if self._values["StartVertex"] == -1 and self._values["EndVertex"] == -1:
+            # Nothing set: a path that shows something on the first run.
+            self._endpoint_source = 6
+            ends = self._cache.mesh.default_endpoints()
+            if ends is None:
+                raise ValueError("")
+            return "the default endpoints (far apart on the largest piece)", [
+                ("default start", ends[0]), ("default end", ends[1])]
         self._endpoint_source = 5
         return "StartVertex/EndVertex", [("StartVertex", self._values["StartVertex"]),
                                          ("EndVertex", self._values["EndVertex"])]
+
+    def _update_topology(self, surface):
+        """Rebuilds the topology if needed (reporting the build's warnings);
+        False when the input has no usable topology."""
+        warnings = []
+        if self._cache.update(surface, self._values["MergeCoincidentPoints"], warnings):
+            self._topology_build_count += 1
+            for warning in warnings:
+                self._report(vtkCommand.WarningEvent, "Warning", warning)
+        return not self._cache.error
 
     def _progress(self, fraction):
         self.UpdateProgress(0.05 + 0.9 * fraction)
@@ -218,12 +271,7 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         surface = vtkDataSet.GetData(in_info[0], 0)
         if surface is None:
             return self._fail(output, "No input surface: connect a dataset with a surface to input port 0.")
-        warnings = []
-        if self._cache.update(surface, self._values["MergeCoincidentPoints"], warnings):
-            self._topology_build_count += 1
-            for warning in warnings:
-                self._report(vtkCommand.WarningEvent, "Warning", warning)
-        if self._cache.error:
+        if not self._update_topology(surface):
             return self._fail(output, self._cache.error)
         self.UpdateProgress(0.05)
         v = self._values

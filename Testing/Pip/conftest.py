@@ -34,6 +34,7 @@ class Reference:
             table = json.load(f)
         self.bad_inputs = table["bad_inputs"]
         self.defaults = table["defaults"]
+        self.default_endpoints = table["default_endpoints"]
 
     def arrays(self, case_name):
         prefix = case_name + "/"

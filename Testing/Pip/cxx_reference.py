@@ -4,9 +4,10 @@ what it produced, for the pip package's tests to compare against:
 
     PYTHONPATH=build/lib/python3.11/site-packages /usr/bin/python3 cxx_reference.py OUT_DIR
 
-OUT_DIR/paths.npz: "<case>/<array>" for each case's output arrays;
-OUT_DIR/messages.json: the errors and warnings of each bad input, and the
-filter's defaults.
+OUT_DIR/paths.npz: "<case>/<array>" for each case's output arrays (and
+"default_<input>/<array>" for the runs without endpoints);
+OUT_DIR/messages.json: the errors and warnings of each bad input, the
+filter's defaults, and its default endpoints on each DEFAULT_INPUTS.
 """
 import json
 import os
@@ -29,14 +30,20 @@ def main(out_dir):
         _, output = pip_cases.run(vtkSurfaceGeodesicPath, case)
         for name, values in pip_cases.output_arrays(output).items():
             arrays["%s/%s" % (case["name"], name)] = values
+    default_endpoints = {}
+    for name in pip_cases.DEFAULT_INPUTS:
+        output, default_endpoints[name] = pip_cases.run_default_endpoints(vtkSurfaceGeodesicPath, name)
+        for key, values in pip_cases.output_arrays(output).items():
+            arrays["default_%s/%s" % (name, key)] = values
     np.savez(os.path.join(out_dir, "paths.npz"), **arrays)
     messages = {}
     for name in pip_cases.BAD_INPUTS:
         errors, warnings, points = pip_cases.run_bad_input(vtkSurfaceGeodesicPath, name)
         messages[name] = {"errors": errors, "warnings": warnings, "points": points}
     with open(os.path.join(out_dir, "messages.json"), "w") as f:
-        json.dump({"bad_inputs": messages, "defaults": pip_cases.defaults(vtkSurfaceGeodesicPath)}, f, indent=1)
-    print("cxx_reference: %d cases, %d bad inputs -> %s" % (len(arrays) // 11, len(messages), out_dir))
+        json.dump({"bad_inputs": messages, "defaults": pip_cases.defaults(vtkSurfaceGeodesicPath),
+                   "default_endpoints": default_endpoints}, f, indent=1)
+    print("cxx_reference: %d cases, %d bad inputs -> %s" % (len(pip_cases.comparison_cases()), len(messages), out_dir))
 
 
 if __name__ == "__main__":

@@ -45,6 +45,10 @@ def main(names):
             report["defaults"] = {p: list(geodesic.GetPropertyValue(p)) if p in ("StartPoint", "EndPoint", "WaypointIds")
                                   else geodesic.GetPropertyValue(p) for p in PROPERTIES}
             report["bounds"] = list(reader.GetDataInformation().GetBounds())
+            # The far-apart default endpoints, as the filter computes them.
+            finder = surfacegeodesics.vtkSurfaceGeodesicPath()
+            finder.SetInputData(servermanager.Fetch(reader))
+            report["default_points"] = [list(finder.GetDefaultStartPoint()), list(finder.GetDefaultEndPoint())]
         for key, value in pip_cases.baseline_cases.plugin_properties(case).items():
             geodesic.SetPropertyWithName(key, value)
         geodesic.UpdatePipeline()

@@ -329,3 +329,34 @@ def defaults(filter_class):
     values["InputPorts"] = geodesic.GetNumberOfInputPorts()
     values["OutputPorts"] = geodesic.GetNumberOfOutputPorts()
     return {k: list(v) if isinstance(v, tuple) else v for k, v in values.items()}
+
+
+def _two_pieces():
+    """A small triangle (the first points) and a larger bumpy grid apart from it."""
+    nx, ny = 5, 4
+    grid = [tuple(p + (0, 0, 3)) for p in _grid_points(nx, ny)]
+    cells = [[0, 1, 2]] + [[3 + c for c in t] for j in range(ny - 1) for i in range(nx - 1) for t in (
+        (j * nx + i, j * nx + i + 1, (j + 1) * nx + i), (j * nx + i + 1, (j + 1) * nx + i + 1, (j + 1) * nx + i))]
+    return _polydata([(0, 0, 0), (0.1, 0, 0), (0, 0.1, 0)] + grid, polys=cells)
+
+
+# Inputs on which no endpoint is set: the far-apart default endpoints.
+DEFAULT_INPUTS = {"sphere": lambda: baseline_cases.read_polydata(os.path.join(DATA_DIR, "sphere.vtp")),
+                  "two_pieces": _two_pieces, "cube_soup": cube_soup, "tet_block": tet_block,
+                  "no_input": None}
+
+
+def run_default_endpoints(filter_class, name):
+    """(output, what the filter says of its default endpoints) on DEFAULT_INPUTS[name]."""
+    geodesic = filter_class()
+    messages = Messages(geodesic)
+    if DEFAULT_INPUTS[name] is not None:
+        geodesic.SetInputData(DEFAULT_INPUTS[name]())
+    ranges = [list(geodesic.GetDefaultStartPointRange()), list(geodesic.GetDefaultEndPointRange())]
+    builds = geodesic.GetTopologyBuildCount()
+    if DEFAULT_INPUTS[name] is not None:
+        geodesic.Update()
+    return geodesic.GetOutput(), {"ranges": ranges, "builds_before_update": builds,
+                                  "builds": geodesic.GetTopologyBuildCount(),
+                                  "source": geodesic.GetEndpointSource(),
+                                  "errors": messages.errors, "warnings": messages.warnings}

@@ -31,7 +31,10 @@ def test_plugin_uses_the_python_filter_with_the_cxx_plugins_defaults(plugin_repo
     defaults, bounds = plugin_report["defaults"], plugin_report["bounds"]
     assert defaults["UseCoordinates"] == 1 and defaults["Global"] == 1
     assert (defaults["StartVertex"], defaults["EndVertex"]) == (0, 1)
-    assert defaults["StartPoint"] == bounds[0::2] and defaults["EndPoint"] == bounds[1::2]
+    # Start and End Point default to the far-apart points on the largest piece.
+    start, end = plugin_report["default_points"]
+    assert defaults["StartPoint"] == start and defaults["EndPoint"] == end
+    assert start != bounds[0::2] and start != end
     assert (defaults["MaximumIterations"], defaults["ConvergenceTolerance"]) == (10000, 0)
     assert defaults["WaypointIds"] == []
 

@@ -51,6 +51,22 @@ def test_same_errors_and_warnings(name, cxx_reference):
     assert points == expected["points"]
 
 
+@pytest.mark.parametrize("name", sorted(pip_cases.DEFAULT_INPUTS))
+def test_same_default_endpoints(name, cxx_reference):
+    """No endpoint set: far apart on the largest piece, as the C++ filter
+    finds them (GetDefaultStartPointRange, the path, EndpointSource 6)."""
+    output, ours = pip_cases.run_default_endpoints(vtkSurfaceGeodesicPath, name)
+    theirs = cxx_reference.default_endpoints[name]
+    np.testing.assert_allclose(ours.pop("ranges"), theirs.pop("ranges"), rtol=0, atol=1e-12)
+    assert ours == theirs
+    expected = cxx_reference.arrays("default_" + name)
+    if name == "no_input":
+        assert output.GetNumberOfPoints() == 0 and len(expected["points"]) == 0
+        return
+    assert ours["source"] == 6 and len(expected["points"]) > 1
+    assert_same_output(pip_cases.output_arrays(output), expected, name)
+
+
 def test_clamped_options():
     geodesic = vtkSurfaceGeodesicPath()
     geodesic.SetMaximumIterations(-3)
@@ -124,6 +140,10 @@ def test_editing_a_waypoint_list_reexecutes():
     assert geodesic.GetEndpointSource() == 2
     geodesic.RemoveAllWaypoints()
     geodesic.RemoveAllWaypointIds()
+    geodesic.Update()
+    assert geodesic.GetEndpointSource() == 6  # nothing set: the far-apart defaults
+    assert length(geodesic) == pytest.approx(math.pi / 2, rel=1e-2)  # pole to pole, radius 0.5
+    geodesic.SetEndVertex(100)
     geodesic.Update()
     assert geodesic.GetEndpointSource() == 5
     assert geodesic.GetOutput().GetNumberOfPoints() == 0  # StartVertex -1: an error
