@@ -7,8 +7,8 @@ New... on this file, or LoadPlugin(path, ns=globals()) in pvpython.
 The proxy has the C++ plugin's name, label, menu, properties, defaults and
 help: they are read from its server-manager XML (Plugin/SurfaceGeodesicPath.xml,
 shipped in the package), so pvpython scripts are the same for both plugins;
-what the Python filter does not have yet (the Length Annotation and Endpoints
-outputs) is left out.
+the Python filter has all of them (were a property's command missing from it,
+the property would be left out).
 """
 import os
 import xml.etree.ElementTree as ElementTree
@@ -26,11 +26,9 @@ _XML = os.path.join(os.path.dirname(surfacegeodesics.__file__), "SurfaceGeodesic
 def _proxy_definition():
     """(attributes, XML of each child) of the C++ plugin's filter proxy, less
     what the Python filter does not have: properties whose command it lacks
-    (the C++ filter's annotation switch; were the default-point information
-    missing, Start and End Point would default to the corners of the
-    input's bounds), panel entries that name them, and the outputs after the
-    path (the Length Annotation and Endpoints ports) with the hints that
-    address them."""
+    (none now; were the default-point information missing, Start and End
+    Point would default to the corners of the input's bounds) and panel
+    entries that name them."""
     proxy = ElementTree.parse(_XML).getroot().find("ProxyGroup/SourceProxy")
     python_filter = surfacegeodesics.vtk_filter.vtkSurfaceGeodesicPath
     dropped = set()
@@ -39,8 +37,6 @@ def _proxy_definition():
         if child.tag.endswith("Property") and command and command != "SetInputConnection" \
                 and not hasattr(python_filter, command):
             dropped.add(child.get("name"))
-            proxy.remove(child)
-        elif child.tag == "OutputPort" and child.get("index", "0") != "0":
             proxy.remove(child)
     for parent in proxy.iter():
         for child in list(parent):
@@ -54,8 +50,7 @@ def _proxy_definition():
                     '</RequiredProperties></BoundsDomain>'
                     % ("max" if parent.get("name") == "EndPoint" else "min")))
                 parent.remove(child)
-            elif (child.tag == "Property" and child.get("name") in dropped) or \
-                    child.get("port", "0") != "0":
+            elif child.tag == "Property" and child.get("name") in dropped:
                 parent.remove(child)
     children = [ElementTree.tostring(child, encoding="unicode") for child in proxy]
     return proxy.attrib, children

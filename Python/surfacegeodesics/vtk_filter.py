@@ -10,10 +10,11 @@ controller), PrintSelf."""
 from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
 from vtkmodules.vtkCommonCore import (VTK_DOUBLE, vtkCommand, vtkIdList, vtkObject, vtkOutputWindow,
                                       vtkPoints)
-from vtkmodules.vtkCommonDataModel import vtkDataSet, vtkPointSet, vtkPolyData
+from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkDataSet, vtkPointSet, vtkPolyData, vtkTable
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
 
 from .mesh import GeodesicMesh
+from .vtk_annotation import length_annotation, set_annotation_text, waypoint_markers
 from .vtk_surface import Welding, convert_dataset, path_polydata
 from .vtk_properties import define_properties
 
@@ -78,7 +79,8 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
     optional port 1: a vtkPointSet of waypoints)."""
 
     def __init__(self):
-        VTKPythonAlgorithmBase.__init__(self, nInputPorts=2, nOutputPorts=1, outputType="vtkPolyData")
+        VTKPythonAlgorithmBase.__init__(self, nInputPorts=2, nOutputPorts=3, outputType="vtkPolyData")
+        self._annotation = None  # port 1 during RequestData
         self._values = dict(self._defaults)
         self._waypoint_ids = None
         self._waypoints = None
@@ -100,6 +102,14 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
             info.Set(vtkAlgorithm.INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet")
             info.Set(vtkAlgorithm.INPUT_IS_OPTIONAL(), 1)
         return 1
+
+    def FillOutputPortInformation(self, port, info):
+        # Path (0), Length Annotation (1, a vtkTable), Endpoints (2).
+        info.Set(vtkDataObject.DATA_TYPE_NAME(), "vtkTable" if port == 1 else "vtkPolyData")
+        return 1
+
+    def GetAnnotationOutput(self):
+        return self.GetOutputDataObject(1)
 
     def SetInputData(self, *args):
         port, data = (0, args[0]) if len(args) == 1 else args
@@ -210,6 +220,8 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         self.last_error = message
         self._report(vtkCommand.ErrorEvent, "ERROR", message)
         output.Initialize()
+        if self._values["ShowLengthAnnotation"] and self._annotation is not None:
+            set_annotation_text(self._annotation, "No geodesic path: " + message)
         return 1
 
     def _waypoint_list(self, in_info):
@@ -263,7 +275,11 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
 
     def RequestData(self, request, in_info, out_info):
         output = vtkPolyData.GetData(out_info, 0)
+        self._annotation = vtkTable.GetData(out_info, 1)
+        markers = vtkPolyData.GetData(out_info, 2)
         output.Initialize()
+        markers.Initialize()
+        set_annotation_text(self._annotation, "")
         self._endpoint_source = 0
         self.last_error = None
         # Every error leaves the output empty and returns 1, so that a bad
@@ -299,6 +315,9 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
             self._report(vtkCommand.WarningEvent, "Warning", warning)
         output.ShallowCopy(path_polydata(path, self._cache.triangle_cell, v["SplitLegs"],
                                         self._cache.welding))
+        markers.ShallowCopy(waypoint_markers(path, v["ClosedLoop"]))
+        if v["ShowLengthAnnotation"]:
+            set_annotation_text(self._annotation, length_annotation(output))
         self.UpdateProgress(1.0)
         return 1
 

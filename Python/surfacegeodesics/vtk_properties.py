@@ -18,6 +18,7 @@ PROPERTIES = {
     "OutputInitialPath": (False, bool, None),
     "SplitLegs": (False, bool, None),
     "MergeCoincidentPoints": (True, bool, None),
+    "ShowLengthAnnotation": (True, bool, None),
 }
 
 

@@ -35,6 +35,7 @@ class Reference:
         self.bad_inputs = table["bad_inputs"]
         self.defaults = table["defaults"]
         self.default_endpoints = table["default_endpoints"]
+        self.extra_outputs = table["extra_outputs"]
 
     def arrays(self, case_name):
         prefix = case_name + "/"

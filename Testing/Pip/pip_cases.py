@@ -193,6 +193,9 @@ def comparison_cases():
     cases.append({"name": "spot_soup_ids", "mesh": "spot_soup", "start_vertex": 0, "end_vertex": SPOT_END})
     cases.append({"name": "spot_soup_loop", "mesh": "spot_soup", "closed_loop": True, "split_legs": True,
                   "waypoints": [[0.3, -0.3, 0.0], [0.0, 0.2, 0.9], [-0.3, -0.4, 0.4]]})
+    # The Length Annotation switched off (empty text), the Endpoints of an open path.
+    cases.append({"name": "sphere_without_annotation", "mesh": "sphere.vtp", "start_vertex": 0,
+                  "end_vertex": 20, "show_length_annotation": False})
     for dataset in DATASETS:
         cases.append({"name": dataset + "_ids", "mesh": dataset, "start_vertex": 0, "end_vertex": 59})
         cases.append({"name": dataset + "_middle_ids", "mesh": dataset, "waypoint_ids": [22, 7, 52]})
@@ -211,6 +214,8 @@ def surface(case):
 def run(filter_class, case):
     """Runs the case through filter_class: (the filter, its output)."""
     geodesic = baseline_cases.configure_filter(filter_class(), case)
+    if "show_length_annotation" in case:
+        geodesic.SetShowLengthAnnotation(case["show_length_annotation"])
     if "merge_coincident_points" in case:
         geodesic.SetMergeCoincidentPoints(case["merge_coincident_points"])
     geodesic.SetInputData(surface(case))
@@ -230,6 +235,19 @@ def output_arrays(output):
         array = output.GetFieldData().GetArray(name)
         arrays[name] = np.array([array.GetTuple1(0)]) if array else np.zeros(0)
     return arrays
+
+
+def extra_outputs(geodesic):
+    """The Length Annotation's text (port 1), the Endpoints' points, vertex
+    cells and WaypointIndex (port 2)."""
+    table = geodesic.GetOutputDataObject(1)
+    column = table.GetColumnByName("Text") if table is not None else None
+    markers = geodesic.GetOutputDataObject(2)
+    index = markers.GetPointData().GetArray("WaypointIndex")
+    return {"annotation": column.GetValue(0) if column is not None and column.GetNumberOfValues() else None,
+            "marker_cells": markers.GetNumberOfVerts(),
+            "markers": vtk_to_numpy(markers.GetPoints().GetData()).copy() if markers.GetPoints() else np.zeros((0, 3)),
+            "WaypointIndex": vtk_to_numpy(index).copy() if index else np.zeros(0)}
 
 
 class Messages:
@@ -299,26 +317,29 @@ BAD_INPUTS = {
     "dataset_without_cells": (_grid_without_cells, lambda f: (f.SetStartVertex(0), f.SetEndVertex(1))),
     "dataset_of_lines": (_grid_of_lines, lambda f: (f.SetStartVertex(0), f.SetEndVertex(1))),
     "dataset_interior_point": (image_block, lambda f: (f.SetStartVertex(0), f.SetEndVertex(26))),
+    "unwelded_without_annotation": (cube_soup, lambda f: (f.MergeCoincidentPointsOff(), f.SetStartVertex(0),
+                                                          f.SetEndVertex(35), f.ShowLengthAnnotationOff())),
     "soup_unwelded_bad_id": (cube_soup, lambda f: (f.MergeCoincidentPointsOff(), f.SetStartVertex(0),
                                                    f.SetEndVertex(99))),
 }
 
 
 def run_bad_input(filter_class, name):
-    """(errors, warnings, number of output points) of a BAD_INPUTS case."""
+    """(errors, warnings, number of output points, Length Annotation text) of a BAD_INPUTS case."""
     make_surface, settings = BAD_INPUTS[name]
     geodesic = filter_class()
     messages = Messages(geodesic)
     geodesic.SetInputData(make_surface())
     settings(geodesic)
     geodesic.Update()
-    return messages.errors, messages.warnings, geodesic.GetOutput().GetNumberOfPoints()
+    return (messages.errors, messages.warnings, geodesic.GetOutput().GetNumberOfPoints(),
+            extra_outputs(geodesic)["annotation"])
 
 
 # The C++ class's settable properties (Get<name>), compared for their defaults.
 PROPERTY_NAMES = ("StartVertex", "EndVertex", "StartPoint", "EndPoint", "UseCoordinates",
                   "ClosedLoop", "Global", "MaximumIterations", "ConvergenceTolerance", "OutputInitialPath",
-                  "SplitLegs", "MergeCoincidentPoints", "TopologyBuildCount", "EndpointSource")
+                  "SplitLegs", "MergeCoincidentPoints", "ShowLengthAnnotation", "TopologyBuildCount", "EndpointSource")
 
 
 def defaults(filter_class):

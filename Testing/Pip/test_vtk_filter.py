@@ -30,25 +30,30 @@ def test_same_output_as_the_cxx_filter(name, cxx_reference):
                        any_corner_order=CASES[name]["mesh"] in pip_cases.POLYGON_GRIDS)
     assert output.GetPointData().GetScalars().GetName() == "ArcLength"
     assert geodesic.GetTopologyBuildCount() == 1
+    # The Length Annotation (port 1) and Endpoints (port 2) outputs.
+    extra, expected = pip_cases.extra_outputs(geodesic), cxx_reference.arrays(name)
+    np.testing.assert_allclose(extra.pop("markers"), expected["markers"], rtol=0, atol=1e-12, err_msg=name)
+    np.testing.assert_array_equal(extra.pop("WaypointIndex"), expected["WaypointIndex"], err_msg=name)
+    assert extra == cxx_reference.extra_outputs[name]
+    assert extra["annotation"].startswith("Geodesic length: ") or not CASES[name].get("show_length_annotation", True)
 
 
 def test_same_defaults_and_ports(cxx_reference):
     ours = pip_cases.defaults(vtkSurfaceGeodesicPath)
     theirs = dict(cxx_reference.defaults)
-    # The C++ filter's Length Annotation and Endpoints outputs (ports 1 and
-    # 2) are not in the Python filter yet (README, pip / PyVista): the same
-    # path output, on port 0 only.
-    assert (ours.pop("OutputPorts"), theirs.pop("OutputPorts")) == (1, 3)
+    # Path, Length Annotation and Endpoints outputs.
+    assert ours["OutputPorts"] == 3
     assert ours == theirs
 
 
 @pytest.mark.parametrize("name", sorted(pip_cases.BAD_INPUTS))
 def test_same_errors_and_warnings(name, cxx_reference):
-    errors, warnings, points = pip_cases.run_bad_input(vtkSurfaceGeodesicPath, name)
+    errors, warnings, points, annotation = pip_cases.run_bad_input(vtkSurfaceGeodesicPath, name)
     expected = cxx_reference.bad_inputs[name]
     assert errors == expected["errors"]
     assert warnings == expected["warnings"]
     assert points == expected["points"]
+    assert annotation == expected["annotation"]
 
 
 @pytest.mark.parametrize("name", sorted(pip_cases.DEFAULT_INPUTS))
