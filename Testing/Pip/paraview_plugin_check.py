@@ -1,7 +1,8 @@
 """Loads the ParaView Python plugin (surfacegeodesics_plugin.py) in pvpython
 with the pip package on PYTHONPATH, runs baseline cases through the proxy
-SurfaceGeodesicPath and prints, as JSON, its property defaults and each
-case's output (point count, length, arc lengths). test_paraview_plugin.py
+SurfaceGeodesicPath and prints, as JSON, its property defaults, output port
+count and each case's output (point count, length, arc lengths, Length
+Annotation text, Endpoints count). test_paraview_plugin.py
 runs this and compares with the C++ filter.
 
     PYTHONPATH=<pip install --target dir> pvpython paraview_plugin_check.py CASE...
@@ -49,6 +50,7 @@ def main(names):
             finder = surfacegeodesics.vtkSurfaceGeodesicPath()
             finder.SetInputData(servermanager.Fetch(reader))
             report["default_points"] = [list(finder.GetDefaultStartPoint()), list(finder.GetDefaultEndPoint())]
+            report["output_ports"] = geodesic.SMProxy.GetNumberOfOutputPorts()
         for key, value in pip_cases.baseline_cases.plugin_properties(case).items():
             geodesic.SetPropertyWithName(key, value)
         geodesic.UpdatePipeline()
@@ -56,7 +58,9 @@ def main(names):
         report["cases"][name] = {
             "points": output.GetNumberOfPoints(),
             "GeodesicLength": output.GetFieldData().GetArray("GeodesicLength").GetValue(0),
-            "ArcLength": vtk_to_numpy(output.GetPointData().GetArray("ArcLength")).tolist()}
+            "ArcLength": vtk_to_numpy(output.GetPointData().GetArray("ArcLength")).tolist(),
+            "annotation": servermanager.Fetch(geodesic, idx=1).GetColumnByName("Text").GetValue(0),
+            "endpoints": servermanager.Fetch(geodesic, idx=2).GetNumberOfPoints()}
         simple.Delete(geodesic)
         simple.Delete(reader)
     print("PLUGIN-REPORT " + json.dumps(report))

@@ -1,7 +1,7 @@
 """The ParaView Python plugin in Debian's pvpython, with the package from
 `pip install --target` (SURFACEGEODESICS_PARAVIEW_SITE, set by
 Tools/run-pip-tests.sh): the C++ plugin's defaults and the C++ filter's
-paths."""
+paths, Length Annotation and Endpoints outputs."""
 import json
 import os
 import shutil
@@ -46,3 +46,7 @@ def test_plugin_paths_match_the_cxx_filter(name, plugin_report, cxx_reference):
     assert actual["points"] == len(expected["points"])
     assert abs(actual["GeodesicLength"] - expected["GeodesicLength"][0]) <= 1e-12 * max(1, actual["GeodesicLength"])
     assert max(abs(a - b) for a, b in zip(actual["ArcLength"], expected["ArcLength"])) <= 1e-12
+    # The Length Annotation and Endpoints outputs (ports 1 and 2) of the proxy.
+    assert plugin_report["output_ports"] == 3
+    assert actual["annotation"] == cxx_reference.extra_outputs[name]["annotation"]
+    assert actual["endpoints"] == len(expected["markers"]) >= 2
