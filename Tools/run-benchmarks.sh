@@ -9,6 +9,13 @@
 #   mmp             pygeodesic exact MMP                (PyPI, in a venv)
 #   vtk-dijkstra    vtkDijkstraGraphGeodesicPath        (/usr/bin/python3, ParaView's VTK)
 #   paraview-fmm    ParaView's GeodesicMeasurement plugin (pvpython)
+# and the cases of issue 13:
+#   long-paths      corner to corner on a bumpy grid terrain of N x N vertices
+#                   (make_terrain_grid.py; N = 200, 400, 800): ours (with its
+#                   relaxation passes), MeshLib and FlipOut
+#   requery         the C++ VTK filter on bunny-1M's far pairs, local and global
+#                   mode: each Update changes only the end points, the topology
+#                   is built once (bench_filter.py; needs the CMake build)
 # Meshes: spot, stanford-bunny, nefertiti (pairs and exact lengths from
 # reference/exact-vertex-pairs.csv) and the bunny midpoint-subdivided to
 # 1.1M and 4.4M triangles (random far-apart pairs between original vertices,
@@ -26,6 +33,9 @@
 #                     BENCH_METHODS=ours re-measures only the C++ part
 #   BENCH_MESHES      comma-separated subset of spot,stanford-bunny,nefertiti,bunny-1M,bunny-4M
 #   BENCH_BIG_PAIRS   random pairs on the subdivided meshes (default 20)
+#   BENCH_GRID_SIZES  comma-separated N of the long-path terrain grids (default 200,400,800)
+#   BENCH_FILTER_BUILD_DIR  the CMake build whose Python module the requery case
+#                     imports (default <repo>/build)
 #   BENCH_CORE_REV    git revision whose Filters/Core is measured (exported with git
 #                     archive into the build directory; default: the work tree's Filters/Core)
 #   BENCH_CORE_DIR    or a Filters/Core directory to build the C++ benchmark against
@@ -40,9 +50,11 @@ data="${BENCH_DATA_DIR:-$root/../shared/data}"
 mesh_dir="${BENCH_MESH_DIR:-$data/meshes}"
 ref_csv="$data/reference/exact-vertex-pairs.csv"
 budget="${BENCH_BUDGET:-300}"
-methods="${BENCH_METHODS:-ours,ours-global,meshlib,flipout,vtk-dijkstra,paraview-fmm,mmp}"
+methods="${BENCH_METHODS:-ours,ours-global,meshlib,flipout,vtk-dijkstra,paraview-fmm,mmp,long-paths,requery}"
 meshes="${BENCH_MESHES:-spot,stanford-bunny,nefertiti,bunny-1M,bunny-4M}"
 big_pairs="${BENCH_BIG_PAIRS:-20}"
+grid_sizes="${BENCH_GRID_SIZES:-200,400,800}"
+filter_build="${BENCH_FILTER_BUILD_DIR:-$root/build}"
 jobs="${BENCH_JOBS:-2}"
 venv="$build/bench-venv"
 bin="$build/bench"
@@ -56,7 +68,7 @@ t_start=$SECONDS
 
 command_line="Tools/run-benchmarks.sh"
 for v in BENCH_BUILD_DIR BENCH_DATA_DIR BENCH_MESH_DIR BENCH_BUDGET BENCH_METHODS BENCH_MESHES \
-         BENCH_BIG_PAIRS BENCH_CORE_REV BENCH_CORE_DIR; do
+         BENCH_BIG_PAIRS BENCH_GRID_SIZES BENCH_FILTER_BUILD_DIR BENCH_CORE_REV BENCH_CORE_DIR; do
   if [ -n "${!v:-}" ]; then command_line="$v=${!v} $command_line"; fi
 done
 
@@ -217,6 +229,53 @@ for mesh in ${meshes//,/ }; do
   fi
 done
 
+# 3b. Long paths (issue 13): corner to corner on the terrain grids, where the
+#     path gets longer as the mesh gets finer. No exact reference: the table
+#     compares lengths with the shortest found.
+if want long-paths; then
+  for n in ${grid_sizes//,/ }; do
+    label="grid-$n"
+    file="$cache/$label.obj"
+    pairs="$cache/pairs-$label.csv"
+    if [ ! -s "$file" ] || [ "$bench_src/make_terrain_grid.py" -nt "$file" ]; then
+      /usr/bin/python3 "$bench_src/make_terrain_grid.py" "$n" "$file" "$pairs"
+    fi
+    log "ours on $label"
+    "$bin/bench_geodesic" --mesh "$file" --mesh-name "$label" --pairs "$pairs" \
+      --json "$results/$label--ours.json" >"$logs/$label--ours.log" 2>&1 ||
+      echo "   ours on $label FAILED, see $logs/$label--ours.log"
+    grep -E "^(topology|paths)|^ +0 " "$logs/$label--ours.log" | sed 's/^/   /'
+    run meshlib "$label" "$file" "$pairs" "$venv/bin/python" "$bench_src/bench_peers.py" \
+      --method meshlib
+    run flipout "$label" "$file" "$pairs" "$venv/bin/python" "$bench_src/bench_peers.py" \
+      --method flipout
+  done
+fi
+
+# 3c. Re-query through the C++ VTK filter (issue 13): bunny-1M's far pairs,
+#     only the end points change between Updates.
+if want requery; then
+  module="$filter_build/lib/python3.11/site-packages"
+  pairs="$cache/pairs-bunny-1M.csv"
+  if [ ! -d "$module/surfacegeodesics" ]; then
+    echo "   requery skipped: no C++ filter module in $module (build the project first)"
+  elif [ ! -s "$cache/bunny-1M.obj" ] || [ ! -f "$pairs" ]; then
+    echo "   requery skipped: bunny-1M and its pairs are made by the 'ours' method on bunny-1M"
+  else
+    for mode in off on; do
+      name=requery-local
+      if [ "$mode" = on ]; then name=requery-global; fi
+      log "$name on bunny-1M (the C++ VTK filter)"
+      (cd "$bench_src" && PYTHONPATH="$module" timeout $((budget + 600)) /usr/bin/python3 \
+        bench_filter.py --method cxx-filter --record-as "$name" --global "$mode" \
+        --mesh "$cache/bunny-1M.obj" --mesh-name bunny-1M --pairs "$pairs" --cache "$cache" \
+        --budget "$budget" --out "$results/bunny-1M--$name.json") \
+        >"$logs/bunny-1M--$name.log" 2>&1 || echo "   $name FAILED, see $logs/bunny-1M--$name.log"
+      tail -1 "$logs/bunny-1M--$name.log" | sed 's/^/   /'
+    done
+  fi
+fi
+
 # 4. The table, with the versions measured. BENCH_METHODS=none rebuilds it from the
 #    results and run description of the last run.
 labels=""
@@ -252,6 +311,7 @@ write_args=()
 if [ "${BENCH_WRITE_MD:-1}" = 1 ]; then write_args=(--write "$root/BENCHMARKS.md"); fi
 /usr/bin/python3 "$bench_src/make_table.py" --results "$results" --reference-csv "$ref_csv" \
   --meshes "$labels" --command "$command_line" --date "$started" "${write_args[@]}" \
+  --long-path-meshes "grid-${grid_sizes//,/,grid-}" \
   --extra-note "Versions: $versions." --analysis "$bench_src/profile-notes.md" \
   --extra-note "Methods run one after another on a 2-core machine that other jobs may share \
 (load average $load_start at the start, $load_end at the end; this run took $elapsed min): \

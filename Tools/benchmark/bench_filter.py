@@ -6,7 +6,12 @@ each path then only changes StartVertex/EndVertex, as a pipeline that moves
 its endpoints does. Each pair runs --repeat times; its time is the fastest.
 
     python bench_filter.py --method cxx-filter|pip-filter --mesh M.obj --pairs P.csv --out R.json
-                           [--repeat N] [--global on|off]
+                           [--repeat N] [--global on|off] [--record-as NAME]
+
+This is also the re-query case of Tools/run-benchmarks.sh (issue 13): every
+timed Update after the first changes only the end points, and the run fails
+if the filter rebuilt the topology. --record-as names the method in R.json
+(default: --method), so that runs in both modes can sit side by side.
 """
 
 import time
@@ -21,6 +26,7 @@ def main():
         p.add_argument("--repeat", type=int, default=3)
         p.add_argument("--global", dest="global_mode", choices=("on", "off"),
                        help="SetGlobal (default: the filter's default)")
+        p.add_argument("--record-as", help="method name written to the result file")
     args = bc.parse_args(__doc__, methods=sorted(IMPLEMENTATIONS), extra=extra)
     import surfacegeodesics
     from surfacegeodesics import vtkSurfaceGeodesicPath
@@ -31,7 +37,7 @@ def main():
     t0 = time.perf_counter()
     points, faces = bc.load_obj(args.mesh, args.cache)
     polydata = bc.vtk_polydata(points, faces)
-    rec = bc.Recorder(args, args.method, len(points), len(faces))
+    rec = bc.Recorder(args, args.record_as or args.method, len(points), len(faces))
     rec.data["load_s"] = time.perf_counter() - t0
     geodesic = vtkSurfaceGeodesicPath()
     geodesic.SetInputData(polydata)

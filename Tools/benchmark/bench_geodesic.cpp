@@ -243,6 +243,7 @@ int main(int argc, char** argv) {
     rec.initialLength = r.initialLength;
     rec.error = r.status.message;
     rec.certified = r.globallyShortest;
+    rec.iterations = r.iterations;
     windows += r.globalWindows;
     records.push_back(rec);
     if (!args.quiet) {

@@ -134,6 +134,7 @@ bool writeJson(const std::string& path, const RunInfo& info,
         << ", \"initial_length\": " << jsonNumber(r.initialLength)
         << ", \"ok\": " << (r.ok ? "true" : "false")
         << ", \"certified\": " << (r.certified ? "true" : "false")
+        << ", \"iterations\": " << r.iterations
         << ", \"error\": " << jsonString(r.error)
         << "}";
   }

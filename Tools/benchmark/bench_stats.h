@@ -19,6 +19,7 @@ struct PathRecord {
   double initialLength = 0;
   bool ok = false;
   bool certified = false;  // global mode: certified globally shortest
+  int iterations = 0;      // relaxation passes (GeodesicResult::iterations)
   std::string error;
 };
 

@@ -18,6 +18,8 @@ import os
 import platform
 import subprocess
 
+import speed_tables
+
 METHODS = [
     ("ours", "ours (SurfaceGeodesics)"),
     ("ours-global", "ours, global mode (certified)"),
@@ -71,7 +73,8 @@ def load_results(directory):
     for path in sorted(glob.glob(os.path.join(directory, "*.json"))):
         with open(path) as f:
             data = json.load(f)
-        runs[(data["mesh"], data["method"])] = data
+        if "pairs" in data:  # the batch results have their own loader
+            runs[(data["mesh"], data["method"])] = data
     return runs
 
 
@@ -324,6 +327,16 @@ def targets(summary, runs, big_mesh, mesh_order):
     return out
 
 
+def load_batch_results(directory):
+    """mesh -> {threads: data} from the batch-<threads>.json files of the run."""
+    out = {}
+    for path in sorted(glob.glob(os.path.join(directory, "*--batch-*.json"))):
+        with open(path) as f:
+            data = json.load(f)
+        out.setdefault(data["mesh"], {})[int(data["threads"])] = data
+    return out
+
+
 def machine():
     def sh(cmd):
         try:
@@ -349,21 +362,33 @@ def main():
     p.add_argument("--extra-note", action="append", default=[])
     p.add_argument("--analysis", help="hand-written Markdown appended to BENCHMARKS.md "
                    "(profile findings), with its own date and commit")
+    p.add_argument("--long-path-meshes", default="",
+                   help="comma-separated labels of the long-path grids, smallest first")
     args = p.parse_args()
     order = args.meshes.split(",")
-    runs = {k: v for k, v in load_results(args.results).items() if k[0] in order}
+    grids = [g for g in args.long_path_meshes.split(",") if g]
+    all_runs = load_results(args.results)
+    runs = {k: v for k, v in all_runs.items() if k[0] in order}
     ref_csv = load_reference_csv(args.reference_csv)
     table, notes, summary = build_tables(runs, ref_csv, order)
     ours = ours_table(runs, order)
     goals = targets(summary, runs, args.big_mesh, order)
     global_lines = global_table(summary, runs, order)
     global_goals = global_targets(summary, order)
+    batch_runs = load_batch_results(args.results)
+    speed = speed_tables.local_speed_table(summary, order)
+    long_paths = speed_tables.long_path_table(all_runs, grids)
+    requery = speed_tables.requery_lines(all_runs)
+    batch = speed_tables.batch_table(batch_runs)
+    speed_goals = speed_tables.targets(summary, all_runs, order, grids, batch_runs)
     text = "\n".join(table) + "\n"
     print(text)
     print("\n".join(ours))
     print("\nTargets (issue 7):\n" + "\n".join(goals))
     print("\n" + "\n".join(global_lines))
     print("\nTargets (issue 11):\n" + "\n".join(global_goals))
+    print("\n" + "\n".join(speed + [""] + long_paths + [""] + requery + [""] + batch))
+    print("\nTargets (issue 13):\n" + "\n".join(speed_goals))
     for n in notes:
         print("note: " + n)
     if args.write:
@@ -394,6 +419,24 @@ def main():
                "median over the local mode's; `solver peak B/tri`: "
                "`GeodesicSolver::memoryBytes()` after the paths (the exact search keeps its "
                "largest buffers for the next query) per triangle.", ""] + global_lines + [""]
+        md += ["## Speed of the local mode (issue 13)", "",
+               "The local mode's median per path beside MeshLib's and FlipOut's, from the "
+               "table above, and its accuracy beside the fraction it had before issue 13.",
+               ""] + speed + [""]
+        md += ["### Long paths", "",
+               "Corner to corner on the bumpy terrain grid of issue 13 (`make_terrain_grid.py`: "
+               "N x N vertices on [0, 10]^2, two triangles per cell); `passes`: our relaxation "
+               "passes (summed over the two starts); excess is against the shortest of the "
+               "three lengths (no exact reference).", ""] + long_paths + [""]
+        md += ["### Re-query through the VTK filter", "",
+               "`vtkSurfaceGeodesicPath` (the C++ filter, from Python) on bunny-1M: the topology "
+               "is built by the first Update; each timed Update changes only the end points "
+               "(`bench_filter.py`; the run fails if the topology is rebuilt).", ""] + requery + [""]
+        md += ["### Many paths on threads", "",
+               "`geodesic::computePaths` on the pairs of each mesh, one and two threads, "
+               "local mode; `same lengths`: every path's length equal to the last bit to "
+               "the one-thread run.", ""] + batch + [""]
+        md += ["## Targets of issue 13", ""] + speed_goals + [""]
         md += ["## Targets of issue 7", ""] + goals + [""]
         md += ["## Targets of issue 11", ""] + global_goals + [""]
         md += ["## Notes", ""] + ["- " + n for n in notes + METHOD_NOTES + args.extra_note] + [""]

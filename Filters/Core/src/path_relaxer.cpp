@@ -34,12 +34,17 @@ int otherSpoke(const TriangleMesh& mesh, int f, int apex, int spoke) {
 // the next crossed edge), which the run straightening cannot unfold and the
 // vertex test never sees. The stamp of a merged point is the newer one, and
 // the neighbours of a dropped point inherit its stamp (they are joined anew).
-void removeDegenerate(const TriangleMesh& mesh, std::vector<PathRelaxer::Node>& path) {
+// Only triples holding a point stamped `since` or later are tested: every
+// other triple was already adjacent, and kept, when the path was last cleaned
+// (points that become neighbours always get a new stamp), and the test is the
+// bulk of a pass's work on a long path that changed in one place.
+void removeDegenerate(const TriangleMesh& mesh, std::vector<PathRelaxer::Node>& path, int since) {
   std::size_t out = 0;
   for (std::size_t i = 0; i < path.size(); ++i) {
     PathRelaxer::Node p = path[i];
     // path[out - 1] is interior when out >= 2: the first point stays.
     while (out > 1 && path[out - 1].point.kind == SurfacePoint::Kind::Edge &&
+           (p.stamp >= since || path[out - 1].stamp >= since || path[out - 2].stamp >= since) &&
            shareFace(mesh, path[out - 2].point, p.point)) {
       const int stamp = std::max(path[out - 1].stamp, p.stamp);
       --out;
@@ -244,7 +249,7 @@ RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& points, int maxPa
   // again, so each pass only revisits what the previous one changed.
   nodes_.clear();
   for (const SurfacePoint& p : points) nodes_.push_back({p, 0});
-  removeDegenerate(mesh_, nodes_);
+  removeDegenerate(mesh_, nodes_, 0);
   double previous = length(mesh_, points);
   std::vector<SurfacePoint> replacement;
   for (int pass = 1; pass <= maxPasses; ++pass) {
@@ -252,7 +257,7 @@ RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& points, int maxPa
     // Pass p revisits what pass p - 1 changed (everything in pass 1).
     const int since = pass - 1;
     straightenRuns(nodes_, since, pass);
-    removeDegenerate(mesh_, nodes_);
+    removeDegenerate(mesh_, nodes_, pass);
     bool bypassed = false;
     next_.clear();
     next_.push_back(nodes_[0]);
@@ -274,7 +279,7 @@ RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& points, int maxPa
     }
     next_.push_back(nodes_.back());
     nodes_.swap(next_);
-    removeDegenerate(mesh_, nodes_);
+    removeDegenerate(mesh_, nodes_, pass);
     if (!bypassed) {
       report.converged = true;
       break;
@@ -293,7 +298,7 @@ RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& points, int maxPa
   }
   if (!report.converged) {  // the last pass bypassed vertices: straighten once more
     straightenRuns(nodes_, report.passes, report.passes + 1);
-    removeDegenerate(mesh_, nodes_);
+    removeDegenerate(mesh_, nodes_, report.passes + 1);
   }
   points.clear();
   for (const Node& node : nodes_) points.push_back(node.point);
