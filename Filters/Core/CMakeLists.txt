@@ -13,6 +13,7 @@ add_library(geodesic_core STATIC
   src/geodesic_solver.cpp
   src/path_relaxer.cpp
   src/point_welding.cpp
+  src/search_graph.cpp
   src/sleeve_straightener.cpp
   src/surface_point.cpp
   src/triangle_mesh.cpp

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
+#include <utility>
 
 #include "edge_faces.h"
 
@@ -19,22 +21,27 @@ int anyVertexOf(const TriangleMesh& mesh, const SurfacePoint& p) {
   return TriangleMesh::kNone;
 }
 
-EdgePathSearch::EdgePathSearch(const TriangleMesh& mesh)
-    : mesh_(mesh),
-      state_(mesh.numVertices(), VertexState{0, 0, 0, TriangleMesh::kNone, TriangleMesh::kNone, 0, 0}) {}
+EdgePathSearch::EdgePathSearch(const TriangleMesh& mesh, std::shared_ptr<const SearchGraph> graph)
+    : mesh_(mesh), graph_(std::move(graph)) {}
+
+std::shared_ptr<const SearchGraph> EdgePathSearch::graph() {
+  if (!graph_) graph_ = std::make_shared<const SearchGraph>(mesh_);
+  return graph_;
+}
 
 void EdgePathSearch::links(const SurfacePoint& p, std::vector<Link>& out) const {
   out.clear();
   const Vec3 x = positionOf(mesh_, p);
   auto add = [&](int v) {
+    const int s = graph_->searchId(v);
     for (const Link& l : out) {
-      if (l.vertex == v) return;
+      if (l.vertex == s) return;
     }
-    out.push_back({v, distance(x, mesh_.position(v))});
+    out.push_back({s, distance(x, graph_->position(s))});
   };
   switch (p.kind) {
     case SurfacePoint::Kind::Vertex:
-      out.push_back({p.id, 0.0});
+      out.push_back({graph_->searchId(p.id), 0.0});
       break;
     case SurfacePoint::Kind::Edge:  // all faces: a point inside a non-manifold edge is on every sheet
       anyFaceOfEdge(mesh_, p.id, [&](int f) {
@@ -48,62 +55,33 @@ void EdgePathSearch::links(const SurfacePoint& p, std::vector<Link>& out) const 
   }
 }
 
-double EdgePathSearch::acrossLink(int f, int corner, int& edge, int& vertex,
-                                  double& length) const {
-  const int k = (corner + 1) % 3;  // the edge opposite the corner
-  const int g = mesh_.faceAcross(f, k);
-  if (g == TriangleMesh::kNone) return -1;
-  const auto& fv = mesh_.faceVertices(f);
-  const int a = fv[k], b = fv[(k + 1) % 3];
-  const auto& gv = mesh_.faceVertices(g);
-  vertex = gv[0] != a && gv[0] != b ? gv[0] : (gv[1] != a && gv[1] != b ? gv[1] : gv[2]);
-  edge = mesh_.faceEdge(f, k);
-  // Unfold: a at the origin, b on the x axis, c above, d below.
-  const Vec3 A = mesh_.position(a), ab = mesh_.position(b) - A;
-  const double lab = norm(ab);
-  const Vec3 c = mesh_.position(fv[corner]) - A, d = mesh_.position(vertex) - A;
-  const double cx = dot(c, ab) / lab, cy = norm(cross(ab, c)) / lab;
-  const double dx = dot(d, ab) / lab, dy = norm(cross(ab, d)) / lab;
-  if (!(cy + dy > 0)) return -1;
-  const double x = cx + (dx - cx) * cy / (cy + dy);
-  const double t = x / lab;
-  if (!(t > 1e-9 && t < 1 - 1e-9)) return -1;
-  length = std::sqrt((dx - cx) * (dx - cx) + (cy + dy) * (cy + dy));
-  return mesh_.edgeVertices(edge)[0] == a ? t : 1 - t;
+SurfacePoint EdgePathSearch::acrossCrossing(int u, int w) const {
+  // The graph keeps no faces (they are only needed here, once per path
+  // vertex): find the faces whose link joins u and w and take the shortest,
+  // the one the search's arc weight came from. Seen from w's side too, should
+  // rounding reject the link from u's side (the graph built it from one side).
+  SurfacePoint best;
+  double bestLength = std::numeric_limits<double>::infinity();
+  for (int from : {u, w}) {
+    const int to = from == u ? w : u;
+    for (int i = mesh_.incidentBegin(from); i < mesh_.incidentEnd(from); ++i) {
+      const int f = mesh_.incidentFace(i);
+      int edge, vertex;
+      double length;
+      const double t = acrossLink(mesh_, f, mesh_.cornerOf(f, from), edge, vertex, length);
+      if (t >= 0 && vertex == to && length < bestLength) {
+        bestLength = length;
+        best = SurfacePoint::onEdge(edge, t);
+      }
+    }
+    if (bestLength < std::numeric_limits<double>::infinity()) break;
+  }
+  return best;
 }
 
 std::size_t EdgePathSearch::memoryBytes() const {
-  return state_.capacity() * sizeof(VertexState) + acrossVertex_.capacity() * sizeof(int) +
-         acrossLength_.capacity() * sizeof(float) + heap_.capacity() * sizeof(HeapEntry);
-}
-
-void EdgePathSearch::buildAcrossLinks() {
-  const int n = mesh_.incidentEnd(mesh_.numVertices() - 1);
-  acrossVertex_.assign(n, TriangleMesh::kNone);
-  acrossLength_.assign(n, 0.0f);
-  // Slot of the incidence (v, f) in v's list of faces.
-  auto slot = [&](int v, int f) {
-    int i = mesh_.incidentBegin(v);
-    while (mesh_.incidentFace(i) != f) ++i;
-    return i;
-  };
-  // A link joins the two corners opposite an interior edge, in both
-  // directions: compute it once per edge, from the face with the lower id.
-  for (int f = 0; f < mesh_.numFaces(); ++f) {
-    for (int k = 0; k < 3; ++k) {
-      const int g = mesh_.faceAcross(f, k);
-      if (g == TriangleMesh::kNone || g < f) continue;
-      const int corner = (k + 2) % 3;  // opposite edge k
-      int edge, w;
-      double length;
-      if (acrossLink(f, corner, edge, w, length) < 0) continue;
-      const int c = mesh_.faceVertices(f)[corner];
-      const int i = slot(c, f), j = slot(w, g);
-      acrossVertex_[i] = w;
-      acrossVertex_[j] = c;
-      acrossLength_[i] = acrossLength_[j] = static_cast<float>(length);
-    }
-  }
+  return state_.capacity() * sizeof(VertexState) + heap_.capacity() * sizeof(HeapEntry) +
+         (graph_ ? graph_->memoryBytes() : 0);
 }
 
 Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoint& target,
@@ -123,7 +101,11 @@ Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoi
                          "the two end points lie on different connected components of the "
                          "mesh; no path joins them (pick both on the same piece of surface)");
   }
-  if (acrossFaces && acrossVertex_.empty()) buildAcrossLinks();
+  const SearchGraph& graph = *this->graph();
+  if (state_.empty()) {
+    state_.assign(graph.numVertices(),
+                  VertexState{0, 0, TriangleMesh::kNone, TriangleMesh::kNone, 0, 0});
+  }
   if (++generation_ == 0) {  // wrapped: reset the stamps once every 2^32 queries
     for (VertexState& st : state_) st.stamp = st.closed = 0;
     generation_ = 1;
@@ -134,18 +116,16 @@ Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoi
   auto touch = [&](int v) -> VertexState& {
     VertexState& st = state_[v];
     if (st.stamp != generation_) {
-      st = {std::numeric_limits<double>::infinity(), distance(mesh_.position(v), targetPos),
-            std::numeric_limits<double>::infinity(), TriangleMesh::kNone, TriangleMesh::kNone,
-            generation_, 0};
+      st = {std::numeric_limits<double>::infinity(), distance(graph.position(v), targetPos),
+            TriangleMesh::kNone, TriangleMesh::kNone, generation_, 0};
     }
     return st;
   };
-  for (const Link& l : targetLinks_) touch(l.vertex).targetCost = l.cost;
   heap_.clear();
-  auto push = [&](int v, VertexState& st, double d, int parent, int via) {
+  auto push = [&](int v, VertexState& st, double d, int parent, int parentArc) {
     st.dist = d;
     st.parent = parent;
-    st.via = via;
+    st.parentArc = parentArc;
     heap_.push_back({d + st.heuristic, v});
     std::push_heap(heap_.begin(), heap_.end());
   };
@@ -166,27 +146,21 @@ Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoi
     su.closed = generation_;
     ++settled_;
     const double du = su.dist;
-    if (du + su.targetCost < best) {
-      best = du + su.targetCost;
-      bestVertex = u;
+    // The few vertices joined to the target are checked here rather than
+    // flagged in every vertex's state (which then fits in 32 bytes).
+    for (const Link& l : targetLinks_) {
+      if (l.vertex == u && du + l.cost < best) {
+        best = du + l.cost;
+        bestVertex = u;
+      }
     }
-    const Vec3 pu = mesh_.position(u);
-    for (int i = mesh_.neighborBegin(u); i < mesh_.neighborEnd(u); ++i) {
-      const int w = mesh_.neighbor(i);
-      VertexState& sw = touch(w);
+    const int end = acrossFaces ? graph.arcEnd(u) : graph.acrossBegin(u);
+    for (int a = graph.arcBegin(u); a < end; ++a) {
+      const SearchGraph::Arc& arc = graph.arc(a);
+      VertexState& sw = touch(arc.to);
       if (sw.closed == generation_) continue;
-      const double dw = du + distance(pu, mesh_.position(w));
-      if (dw < sw.dist) push(w, sw, dw, u, TriangleMesh::kNone);
-    }
-    if (!acrossFaces) continue;
-    for (int i = mesh_.incidentBegin(u); i < mesh_.incidentEnd(u); ++i) {
-      const int w = acrossVertex_[i];
-      if (w == TriangleMesh::kNone) continue;
-      VertexState& sw = touch(w);
-      if (sw.closed == generation_) continue;
-      const double dw = du + acrossLength_[i];
-      // The face on u's side of the crossed edge.
-      if (dw < sw.dist) push(w, sw, dw, u, mesh_.incidentFace(i));
+      const double dw = du + arc.length;
+      if (dw < sw.dist) push(arc.to, sw, dw, u, a);
     }
   }
   if (bestVertex == TriangleMesh::kNone) {
@@ -194,27 +168,28 @@ Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoi
                          "no edge path joins the two end points (they are separated by cut "
                          "or non-manifold edges)");
   }
-  std::vector<int> vertices;
+  std::vector<int> vertices;  // search ids, target end first
   for (int v = bestVertex; v != TriangleMesh::kNone; v = state_[v].parent) vertices.push_back(v);
   std::reverse(vertices.begin(), vertices.end());
-  if (!(source.kind == SurfacePoint::Kind::Vertex && source.id == vertices.front())) {
-    path.push_back(source);
-  }
+  const int first = graph.meshId(vertices.front()), last = graph.meshId(vertices.back());
+  if (!(source.kind == SurfacePoint::Kind::Vertex && source.id == first)) path.push_back(source);
   for (std::size_t i = 0; i < vertices.size(); ++i) {
-    const int v = vertices[i];
-    const int f = state_[v].via;
-    if (i > 0 && f != TriangleMesh::kNone) {
-      int edge, w;
-      double linkLength;
-      const double t = acrossLink(f, mesh_.cornerOf(f, vertices[i - 1]), edge, w, linkLength);
-      path.push_back(SurfacePoint::onEdge(edge, t));
+    const int s = vertices[i], v = graph.meshId(s);
+    if (i > 0 && state_[s].parentArc >= graph.acrossBegin(vertices[i - 1])) {
+      path.push_back(acrossCrossing(graph.meshId(vertices[i - 1]), v));
     }
     path.push_back(SurfacePoint::atVertex(v));
   }
-  if (!(target.kind == SurfacePoint::Kind::Vertex && target.id == vertices.back())) {
-    path.push_back(target);
+  if (!(target.kind == SurfacePoint::Kind::Vertex && target.id == last)) path.push_back(target);
+  // The search summed float weights: the length is that of the polyline,
+  // summed from the source as the search did (so, for a path along edges,
+  // what a search in double precision would have found).
+  Vec3 previous = positionOf(mesh_, path.front());
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Vec3 next = positionOf(mesh_, path[i]);
+    length += distance(previous, next);
+    previous = next;
   }
-  length = best;
   return Status::success();
 }
 

@@ -10,28 +10,43 @@
 // that edge (a path <c, point on edge, d> of the surface). This finer graph
 // starts the relaxation closer to the geodesic, which more often ends in the
 // globally shortest class of paths.
+//
+// The search runs on a SearchGraph (search_graph.h: the vertices in spatial
+// order, both kinds of arcs), read-only and shareable; the per-query state
+// (VertexState, the heap) belongs to each EdgePathSearch.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "geodesic/status.h"
 #include "geodesic/surface_point.h"
 #include "geodesic/triangle_mesh.h"
+#include "search_graph.h"
 
 namespace geodesic {
 
 class EdgePathSearch {
  public:
-  explicit EdgePathSearch(const TriangleMesh& mesh);
+  // The search graph is built on the first query unless one (of the same
+  // mesh) is given: searches on one mesh, e.g. one per thread, can share it.
+  explicit EdgePathSearch(const TriangleMesh& mesh,
+                          std::shared_ptr<const SearchGraph> graph = nullptr);
 
   // On success `path` is [source, v_1, ..., v_m, target] (the source or target
-  // appears once when it is itself a vertex) and `length` its length. Points
-  // sharing a face give the direct segment [source, target].
+  // appears once when it is itself a vertex) and `length` its length (of the
+  // polyline, in double precision). Points sharing a face give the direct
+  // segment [source, target].
   Status shortestPath(const SurfacePoint& source, const SurfacePoint& target,
                       std::vector<SurfacePoint>& path, double& length, bool acrossFaces = false);
 
-  // Heap memory held by the search (per-vertex arrays and cross links).
+  // The read-only search graph, built now if it was not yet: hand it to
+  // other searches of the same mesh.
+  std::shared_ptr<const SearchGraph> graph();
+
+  // Heap memory held by the search: its scratch state and the graph (which
+  // may be shared with other searches).
   std::size_t memoryBytes() const;
 
   // Number of vertices settled by the last search (for benchmarks).
@@ -39,34 +54,28 @@ class EdgePathSearch {
 
  private:
   struct Link {
-    int vertex;
+    int vertex;  // search id
     double cost;
   };
-  // Mesh vertices a surface point is virtually joined to, with segment lengths.
+  // Graph vertices a surface point is virtually joined to, with segment lengths.
   void links(const SurfacePoint& p, std::vector<Link>& out) const;
+  // The crossing of the link across faces from mesh vertex u to w, the
+  // shortest such link when several faces join them.
+  SurfacePoint acrossCrossing(int u, int w) const;
 
   const TriangleMesh& mesh_;
-  // Search state of one vertex, packed so that visiting a vertex touches one
-  // cache line (the search is memory-bound on large meshes).
+  std::shared_ptr<const SearchGraph> graph_;
+  // Search state of one vertex (by search id), 32 bytes so that two share a
+  // cache line and visiting a vertex touches one (the search is memory-bound).
   struct VertexState {
-    double dist;        // tentative distance from the source
-    double heuristic;   // Euclidean distance to the target, computed once
-    double targetCost;  // length of the virtual link to the target, or infinity
-    int parent;         // previous vertex on the path, or kNone
-    int via;            // face crossed from the parent (across links), or kNone
+    double dist;       // tentative distance from the source
+    double heuristic;  // Euclidean distance to the target, computed once
+    int parent;        // previous vertex on the path, or kNone
+    int parentArc;     // arc from the parent (tells edge from across link), or kNone
     std::uint32_t stamp;   // generation in which the fields above were set
     std::uint32_t closed;  // generation in which the vertex was settled
   };
   std::vector<VertexState> state_;
-  // Crossing parameter (along edgeVertices order) of the link from the
-  // vertex at `corner` of face f over the opposite edge, or a negative value
-  // when the unfolded line misses the edge; `length` receives its length.
-  double acrossLink(int f, int corner, int& edge, int& vertex, double& length) const;
-  // The links across faces, one per vertex-face incidence (aligned with
-  // TriangleMesh::incidentFace), built on the first query that needs them.
-  void buildAcrossLinks();
-  std::vector<int> acrossVertex_;    // kNone where the unfolded line misses the edge
-  std::vector<float> acrossLength_;  // search weight only; lengths are recomputed
   std::uint32_t generation_ = 0;
   int settled_ = 0;
   struct HeapEntry {

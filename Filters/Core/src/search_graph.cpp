@@ -1,0 +1,151 @@
+// Construction of the search graph: Morton renumbering, then the arcs of
+// each vertex (mesh edges, then links across faces) in one array.
+#include "search_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
+
+namespace geodesic {
+namespace {
+
+// Spreads the low 21 bits of x so that two zero bits follow each one.
+std::uint64_t spreadBits(std::uint64_t x) {
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+
+// Mesh vertices in Morton order of their positions in the bounding box of the
+// finite ones (unreferenced points may be non-finite: they go last).
+std::vector<int> mortonOrder(const TriangleMesh& mesh) {
+  const int n = mesh.numVertices();
+  const double inf = std::numeric_limits<double>::infinity();
+  Vec3 lo(inf, inf, inf), hi(-inf, -inf, -inf);
+  for (int v = 0; v < n; ++v) {
+    const Vec3& p = mesh.position(v);
+    if (!isFinite(p)) continue;
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  // One scale for the three axes keeps cells cubic.
+  const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  const double cells = static_cast<double>((1 << 21) - 1);
+  const double scale = extent > 0 && std::isfinite(extent) ? cells / extent : 0;
+  auto cell = [&](double x, double origin) {
+    return static_cast<std::uint64_t>(std::clamp((x - origin) * scale, 0.0, cells));
+  };
+  std::vector<std::pair<std::uint64_t, int>> keyed(n);
+  for (int v = 0; v < n; ++v) {
+    const Vec3& p = mesh.position(v);
+    const std::uint64_t code =
+        isFinite(p) ? spreadBits(cell(p.x, lo.x)) | spreadBits(cell(p.y, lo.y)) << 1 |
+                          spreadBits(cell(p.z, lo.z)) << 2
+                    : std::numeric_limits<std::uint64_t>::max();
+    keyed[v] = {code, v};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<int> order(n);
+  for (int s = 0; s < n; ++s) order[s] = keyed[s].second;
+  return order;
+}
+
+}  // namespace
+
+double acrossLink(const TriangleMesh& mesh, int f, int corner, int& edge, int& vertex,
+                  double& length) {
+  const int k = (corner + 1) % 3;  // the edge opposite the corner
+  const int g = mesh.faceAcross(f, k);
+  if (g == TriangleMesh::kNone) return -1;
+  const auto& fv = mesh.faceVertices(f);
+  const int a = fv[k], b = fv[(k + 1) % 3];
+  const auto& gv = mesh.faceVertices(g);
+  vertex = gv[0] != a && gv[0] != b ? gv[0] : (gv[1] != a && gv[1] != b ? gv[1] : gv[2]);
+  edge = mesh.faceEdge(f, k);
+  // Unfold: a at the origin, b on the x axis, c above, d below.
+  const Vec3 A = mesh.position(a), ab = mesh.position(b) - A;
+  const double lab = norm(ab);
+  const Vec3 c = mesh.position(fv[corner]) - A, d = mesh.position(vertex) - A;
+  const double cx = dot(c, ab) / lab, cy = norm(cross(ab, c)) / lab;
+  const double dx = dot(d, ab) / lab, dy = norm(cross(ab, d)) / lab;
+  if (!(cy + dy > 0)) return -1;
+  const double x = cx + (dx - cx) * cy / (cy + dy);
+  const double t = x / lab;
+  if (!(t > 1e-9 && t < 1 - 1e-9)) return -1;
+  length = std::sqrt((dx - cx) * (dx - cx) + (cy + dy) * (cy + dy));
+  return mesh.edgeVertices(edge)[0] == a ? t : 1 - t;
+}
+
+SearchGraph::SearchGraph(const TriangleMesh& mesh) {
+  const int n = mesh.numVertices();
+  meshId_ = mortonOrder(mesh);
+  searchId_.resize(n);
+  positions_.resize(n);
+  for (int s = 0; s < n; ++s) {
+    searchId_[meshId_[s]] = s;
+    positions_[s] = mesh.position(meshId_[s]);
+  }
+  // Room for every possible arc first (a vertex has at most one link across
+  // each of its faces), the links filled in face order, then compacted: one
+  // pass over the faces instead of one to count and one to fill.
+  arcBegin_.assign(n + 1, 0);
+  acrossBegin_.resize(n);
+  for (int s = 0; s < n; ++s) {
+    const int v = meshId_[s];
+    arcBegin_[s + 1] = arcBegin_[s] + (mesh.neighborEnd(v) - mesh.neighborBegin(v)) +
+                       (mesh.incidentEnd(v) - mesh.incidentBegin(v));
+  }
+  arcs_.resize(arcBegin_[n]);
+  std::vector<int> fill(n);
+  for (int s = 0; s < n; ++s) {
+    const int v = meshId_[s];
+    int a = arcBegin_[s];
+    for (int i = mesh.neighborBegin(v); i < mesh.neighborEnd(v); ++i) {
+      const int w = searchId_[mesh.neighbor(i)];
+      arcs_[a++] = {w, static_cast<float>(distance(positions_[s], positions_[w]))};
+    }
+    acrossBegin_[s] = fill[s] = a;
+  }
+  // A link joins the two corners opposite an interior edge, in both
+  // directions: computed once per edge, from the face with the lower id.
+  for (int f = 0; f < mesh.numFaces(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int g = mesh.faceAcross(f, k);
+      if (g == TriangleMesh::kNone || g < f) continue;
+      const int corner = (k + 2) % 3;  // opposite edge k
+      int edge, w;
+      double length;
+      if (acrossLink(mesh, f, corner, edge, w, length) < 0) continue;
+      const int sc = searchId_[mesh.faceVertices(f)[corner]], sw = searchId_[w];
+      const float weight = static_cast<float>(length);
+      arcs_[fill[sc]++] = {sw, weight};
+      arcs_[fill[sw]++] = {sc, weight};
+    }
+  }
+  int out = 0;
+  for (int s = 0; s < n; ++s) {
+    const int begin = arcBegin_[s], plainEnd = acrossBegin_[s];
+    arcBegin_[s] = out;
+    for (int a = begin; a < plainEnd; ++a) arcs_[out++] = arcs_[a];
+    acrossBegin_[s] = out;
+    for (int a = plainEnd; a < fill[s]; ++a) arcs_[out++] = arcs_[a];
+  }
+  arcBegin_[n] = out;
+  arcs_.resize(out);
+  arcs_.shrink_to_fit();
+}
+
+std::size_t SearchGraph::memoryBytes() const {
+  return (searchId_.capacity() + meshId_.capacity() + arcBegin_.capacity() +
+          acrossBegin_.capacity()) *
+             sizeof(int) +
+         positions_.capacity() * sizeof(Vec3) + arcs_.capacity() * sizeof(Arc);
+}
+
+}  // namespace geodesic

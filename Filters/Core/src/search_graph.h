@@ -1,0 +1,70 @@
+// The graph the initial-path search (edge_path.h) runs on, built once per
+// mesh and then only read: the mesh vertices renumbered in Morton (Z-order)
+// order of their positions, each with its positions and its arcs (the edges
+// of the mesh, then the links across faces) in one contiguous array.
+//
+// Why: the A* search is memory-bound. In the mesh's own numbering the
+// neighbours of a vertex lie anywhere in memory, so every relaxed arc misses
+// the cache for the neighbour's position, its search state and its adjacency.
+// In Morton order vertices close in space are close in memory, and one
+// vertex's arcs (targets and weights) are read in one go.
+//
+// The graph is immutable once built: several searches (one per thread, each
+// with its own scratch state) may share one through a
+// std::shared_ptr<const SearchGraph>.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "geodesic/triangle_mesh.h"
+#include "geodesic/vec3.h"
+
+namespace geodesic {
+
+// The link from the vertex at `corner` of face f across the opposite edge to
+// the far corner of the face beyond it: the straight line between the two in
+// the two faces unfolded. Returns the crossing parameter (along edgeVertices
+// order of `edge`), or a negative value when there is no face beyond or the
+// unfolded line misses the edge; sets `edge`, the far `vertex` and the link's
+// `length`.
+double acrossLink(const TriangleMesh& mesh, int f, int corner, int& edge, int& vertex,
+                  double& length);
+
+class SearchGraph {
+ public:
+  // One arc of the search graph; `length` is a search weight only (float, to
+  // keep arcs small): lengths the search reports are recomputed in double.
+  struct Arc {
+    int to;  // search id of the head
+    float length;
+  };
+
+  explicit SearchGraph(const TriangleMesh& mesh);
+
+  int numVertices() const { return static_cast<int>(meshId_.size()); }
+  // Vertex numbering: search id <-> mesh id.
+  int searchId(int meshVertex) const { return searchId_[meshVertex]; }
+  int meshId(int searchVertex) const { return meshId_[searchVertex]; }
+  const Vec3& position(int s) const { return positions_[s]; }
+
+  // Arcs of s: [arcBegin, acrossBegin) along mesh edges, then
+  // [acrossBegin, arcEnd) across faces.
+  int arcBegin(int s) const { return arcBegin_[s]; }
+  int acrossBegin(int s) const { return acrossBegin_[s]; }
+  int arcEnd(int s) const { return arcBegin_[s + 1]; }
+  const Arc& arc(int a) const { return arcs_[a]; }
+
+  // Heap memory of the graph, in bytes.
+  std::size_t memoryBytes() const;
+
+ private:
+  std::vector<int> searchId_, meshId_;
+  std::vector<Vec3> positions_;
+  std::vector<int> arcBegin_;     // numVertices() + 1 entries
+  std::vector<int> acrossBegin_;  // numVertices() entries
+  std::vector<Arc> arcs_;
+};
+
+}  // namespace geodesic
