@@ -84,16 +84,13 @@ std::size_t EdgePathSearch::memoryBytes() const {
          (graph_ ? graph_->memoryBytes() : 0);
 }
 
-Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoint& target,
-                                    std::vector<SurfacePoint>& path, double& length,
-                                    bool acrossFaces) {
-  path.clear();
-  length = 0;
+Status EdgePathSearch::prepare(const SurfacePoint& source, const SurfacePoint& target,
+                               std::vector<SurfacePoint>& direct, bool& done) {
+  direct.clear();
   settled_ = 0;
-  const Vec3 targetPos = positionOf(mesh_, target);
-  if (shareFace(mesh_, source, target)) {
-    path = {source, target};
-    length = distance(positionOf(mesh_, source), targetPos);
+  done = shareFace(mesh_, source, target);
+  if (done) {
+    direct = {source, target};
     return Status::success();
   }
   if (mesh_.component(anyVertexOf(mesh_, source)) != mesh_.component(anyVertexOf(mesh_, target))) {
@@ -101,23 +98,42 @@ Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoi
                          "the two end points lie on different connected components of the "
                          "mesh; no path joins them (pick both on the same piece of surface)");
   }
-  const SearchGraph& graph = *this->graph();
+  graph();
   if (state_.empty()) {
-    state_.assign(graph.numVertices(),
+    state_.assign(graph_->numVertices(),
                   VertexState{0, 0, TriangleMesh::kNone, TriangleMesh::kNone, 0, 0});
   }
+  links(source, sourceLinks_);
+  links(target, targetLinks_);
+  return Status::success();
+}
+
+int EdgePathSearch::search(const std::vector<Link>& starts, const std::vector<Link>& goals,
+                           const Vec3& goal, bool acrossFaces, const Guide* guide,
+                           double& best, double* frontier) {
+  const SearchGraph& graph = *graph_;
   if (++generation_ == 0) {  // wrapped: reset the stamps once every 2^32 queries
     for (VertexState& st : state_) st.stamp = st.closed = 0;
     generation_ = 1;
   }
-  links(source, sourceLinks_);
-  links(target, targetLinks_);
+  // The heuristic of a vertex, fixed when the search first sees it: the
+  // straight line to the goal or, guided, what the previous search proved.
+  // Guided bounds are shrunk by a margin (1e-6 relative) against the float
+  // weights' rounding, which could otherwise make them overestimate.
+  const double margin = 1 - 1e-6;
+  auto heuristic = [&](int v, const VertexState& previous) {
+    if (guide && previous.closed == guide->generation) return previous.dist * margin;
+    const double straight = distance(graph.position(v), goal);
+    if (!guide) return straight;
+    // Not settled by the guiding search: d(v, goal) + |v origin| >= bound.
+    return std::max(straight, (guide->bound - distance(graph.position(v), guide->origin)) * margin);
+  };
   // Vertices seen for the first time in this search start at infinity.
   auto touch = [&](int v) -> VertexState& {
     VertexState& st = state_[v];
     if (st.stamp != generation_) {
-      st = {std::numeric_limits<double>::infinity(), distance(graph.position(v), targetPos),
-            TriangleMesh::kNone, TriangleMesh::kNone, generation_, 0};
+      st = {std::numeric_limits<double>::infinity(), heuristic(v, st), TriangleMesh::kNone,
+            TriangleMesh::kNone, generation_, 0};
     }
     return st;
   };
@@ -129,26 +145,33 @@ Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoi
     heap_.push_back({d + st.heuristic, v});
     std::push_heap(heap_.begin(), heap_.end());
   };
-  for (const Link& l : sourceLinks_) {
+  for (const Link& l : starts) {
     VertexState& st = touch(l.vertex);
     if (l.cost < st.dist) push(l.vertex, st, l.cost, TriangleMesh::kNone, TriangleMesh::kNone);
   }
-  double best = std::numeric_limits<double>::infinity();
+  best = std::numeric_limits<double>::infinity();
+  if (frontier) *frontier = best;
   int bestVertex = TriangleMesh::kNone;
   while (!heap_.empty()) {
     const HeapEntry top = heap_.front();
     std::pop_heap(heap_.begin(), heap_.end());
     heap_.pop_back();
-    if (top.key >= best) break;
+    if (top.key >= best) {
+      if (frontier) *frontier = top.key;
+      break;
+    }
     const int u = top.vertex;
     VertexState& su = state_[u];
-    if (su.closed == generation_) continue;
+    // A guided heuristic is admissible but not consistent at the edge of
+    // the guiding search's region: a settled vertex may be reached again by
+    // a shorter path, and is then expanded again (only its newest entry).
+    if (guide ? top.key != su.dist + su.heuristic : su.closed == generation_) continue;
     su.closed = generation_;
     ++settled_;
     const double du = su.dist;
-    // The few vertices joined to the target are checked here rather than
+    // The few vertices joined to the goal are checked here rather than
     // flagged in every vertex's state (which then fits in 32 bytes).
-    for (const Link& l : targetLinks_) {
+    for (const Link& l : goals) {
       if (l.vertex == u && du + l.cost < best) {
         best = du + l.cost;
         bestVertex = u;
@@ -158,39 +181,108 @@ Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoi
     for (int a = graph.arcBegin(u); a < end; ++a) {
       const SearchGraph::Arc& arc = graph.arc(a);
       VertexState& sw = touch(arc.to);
-      if (sw.closed == generation_) continue;
+      if (!guide && sw.closed == generation_) continue;
       const double dw = du + arc.length;
       if (dw < sw.dist) push(arc.to, sw, dw, u, a);
     }
   }
-  if (bestVertex == TriangleMesh::kNone) {
-    return Status::error(StatusCode::Disconnected,
-                         "no edge path joins the two end points (they are separated by cut "
-                         "or non-manifold edges)");
+  return bestVertex;
+}
+
+void EdgePathSearch::trace(const SurfacePoint& source, const SurfacePoint& target, int last,
+                           bool fromTarget, std::vector<SurfacePoint>& path, double& length) {
+  const SearchGraph& graph = *graph_;
+  // The chain of parents from the vertex next to the goal; step k (between
+  // chain_[k] and chain_[k + 1]) crossed a face when chain_[k] was reached
+  // by an across arc of its parent.
+  chain_.clear();
+  for (int v = last; v != TriangleMesh::kNone; v = state_[v].parent) chain_.push_back(v);
+  const std::size_t n = chain_.size();
+  auto acrossStep = [&](std::size_t k) {
+    return state_[chain_[k]].parentArc >= graph.acrossBegin(chain_[k + 1]);
+  };
+  // Vertex i of the path from the source (a forward search ends next to the target).
+  auto vertexAt = [&](std::size_t i) { return chain_[fromTarget ? i : n - 1 - i]; };
+  auto crossesBefore = [&](std::size_t i) {  // the step from vertex i - 1 to i
+    return fromTarget ? acrossStep(i - 1) : acrossStep(n - 1 - i);
+  };
+  path.clear();
+  if (!(source.kind == SurfacePoint::Kind::Vertex && source.id == graph.meshId(vertexAt(0)))) {
+    path.push_back(source);
   }
-  std::vector<int> vertices;  // search ids, target end first
-  for (int v = bestVertex; v != TriangleMesh::kNone; v = state_[v].parent) vertices.push_back(v);
-  std::reverse(vertices.begin(), vertices.end());
-  const int first = graph.meshId(vertices.front()), last = graph.meshId(vertices.back());
-  if (!(source.kind == SurfacePoint::Kind::Vertex && source.id == first)) path.push_back(source);
-  for (std::size_t i = 0; i < vertices.size(); ++i) {
-    const int s = vertices[i], v = graph.meshId(s);
-    if (i > 0 && state_[s].parentArc >= graph.acrossBegin(vertices[i - 1])) {
-      path.push_back(acrossCrossing(graph.meshId(vertices[i - 1]), v));
+  for (std::size_t i = 0; i < n; ++i) {
+    const int v = graph.meshId(vertexAt(i));
+    if (i > 0 && crossesBefore(i)) {
+      path.push_back(acrossCrossing(graph.meshId(vertexAt(i - 1)), v));
     }
     path.push_back(SurfacePoint::atVertex(v));
   }
-  if (!(target.kind == SurfacePoint::Kind::Vertex && target.id == last)) path.push_back(target);
+  if (!(target.kind == SurfacePoint::Kind::Vertex && target.id == graph.meshId(vertexAt(n - 1)))) {
+    path.push_back(target);
+  }
   // The search summed float weights: the length is that of the polyline,
-  // summed from the source as the search did (so, for a path along edges,
-  // what a search in double precision would have found).
+  // summed from the source as a forward search does (so, for a path along
+  // edges, what a search in double precision would have found).
+  length = 0;
   Vec3 previous = positionOf(mesh_, path.front());
   for (std::size_t i = 1; i < path.size(); ++i) {
     const Vec3 next = positionOf(mesh_, path[i]);
     length += distance(previous, next);
     previous = next;
   }
+}
+
+Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoint& target,
+                                    std::vector<SurfacePoint>& path, double& length,
+                                    bool acrossFaces) {
+  bool done = false;
+  Status status = prepare(source, target, path, done);
+  if (!status.ok() || done) {
+    length = done ? distance(positionOf(mesh_, source), positionOf(mesh_, target)) : 0;
+    return status;
+  }
+  double best;
+  const int last =
+      search(sourceLinks_, targetLinks_, positionOf(mesh_, target), acrossFaces, nullptr, best);
+  if (last == TriangleMesh::kNone) return noEdgePath();
+  trace(source, target, last, false, path, length);
   return Status::success();
+}
+
+Status EdgePathSearch::bothShortestPaths(const SurfacePoint& source, const SurfacePoint& target,
+                                         std::vector<SurfacePoint>& edgePath, double& edgeLength,
+                                         std::vector<SurfacePoint>& acrossPath) {
+  bool done = false;
+  Status status = prepare(source, target, edgePath, done);
+  acrossPath = edgePath;
+  if (!status.ok() || done) {
+    edgeLength = done ? distance(positionOf(mesh_, source), positionOf(mesh_, target)) : 0;
+    return status;
+  }
+  // The across-face search runs from the target, so that its distances are
+  // distances to the target: a lower bound of the edge graph's (a subgraph
+  // with the same weights), which guides the edge search to settle little
+  // more than the vertices near its path.
+  const Vec3 sourcePos = positionOf(mesh_, source), targetPos = positionOf(mesh_, target);
+  double across, unused, frontier;
+  // Where the guide has no distance (vertices it did not settle), the edge
+  // search falls back on d(v, target) >= frontier - |v source|.
+  const int acrossLast =
+      search(targetLinks_, sourceLinks_, sourcePos, true, nullptr, across, &frontier);
+  if (acrossLast == TriangleMesh::kNone) return noEdgePath();
+  trace(source, target, acrossLast, true, acrossPath, unused);
+  const Guide guide{generation_, frontier, sourcePos};
+  double best;
+  const int last = search(sourceLinks_, targetLinks_, targetPos, false, &guide, best);
+  if (last == TriangleMesh::kNone) return noEdgePath();
+  trace(source, target, last, false, edgePath, edgeLength);
+  return Status::success();
+}
+
+Status EdgePathSearch::noEdgePath() {
+  return Status::error(StatusCode::Disconnected,
+                       "no edge path joins the two end points (they are separated by cut "
+                       "or non-manifold edges)");
 }
 
 }  // namespace geodesic

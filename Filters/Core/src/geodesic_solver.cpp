@@ -176,7 +176,12 @@ GeodesicResult GeodesicSolver::computePath(const std::vector<SurfacePoint>& wayp
     }
     std::vector<SurfacePoint>& leg = work_->leg;
     double initial = 0;
-    Status s = work_->search.shortestPath(from, to, leg, initial);
+    // Both starts at once when both are relaxed: the across-face search then
+    // guides the edge search (far fewer vertices settled than two searches).
+    std::vector<SurfacePoint>& other = work_->otherLeg;
+    const bool bothStarts = options.relax && options.start == StartPath::BestOfBoth;
+    Status s = bothStarts ? work_->search.bothShortestPaths(from, to, leg, initial, other)
+                          : work_->search.shortestPath(from, to, leg, initial);
     if (!s.ok()) {
       s.message = "leg " + std::to_string(legIndex) + ": " + s.message;
       return fail(s);
@@ -200,9 +205,8 @@ GeodesicResult GeodesicSolver::computePath(const std::vector<SurfacePoint>& wayp
       if (options.start != StartPath::AcrossFaces) report = relaxLeg(leg);
       if (options.start != StartPath::Edges && !report.cancelled) {
         // Relax from the refined start too and keep the shorter local geodesic.
-        std::vector<SurfacePoint>& other = work_->otherLeg;
         double across = 0;
-        work_->search.shortestPath(from, to, other, across, true);
+        if (!bothStarts) work_->search.shortestPath(from, to, other, across, true);
         const RelaxationReport otherReport = relaxLeg(other);
         if (options.start == StartPath::AcrossFaces || otherReport.cancelled ||
             PathRelaxer::length(mesh_, other) < PathRelaxer::length(mesh_, leg)) {
