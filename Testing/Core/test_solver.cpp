@@ -5,6 +5,10 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <thread>
+#include <utility>
+#include <vector>
 
 #include "geodesic/geodesic_solver.h"
 #include "test_meshes.h"
@@ -152,6 +156,42 @@ TEST(Solver, OrientationDoesNotMatter) {
   const GeodesicResult r = solver.computePath({p, q});
   ASSERT_TRUE(r.status.ok());
   EXPECT_NEAR(r.length, distance(Vec3(0.05, 0.1, 0), Vec3(0.93, 0.81, 0)), 1e-12);
+}
+
+TEST(Solver, SolversSharingTheSearchGraphGiveTheSamePaths) {
+  // One solver per thread on one mesh, the read-only search graph built once
+  // by the first and shared by the others.
+  const MeshArrays arrays = testing::icosphere(3);
+  TriangleMesh mesh;
+  ASSERT_TRUE(TriangleMesh::build(arrays.points, arrays.triangles, mesh).ok());
+  GeodesicSolver first(mesh);
+  const std::shared_ptr<const SearchGraph> graph = first.searchGraph();
+  ASSERT_NE(graph, nullptr);
+  const std::vector<std::pair<int, int>> pairs = {{0, 100}, {5, 300}, {17, 641}, {42, 7}};
+  std::vector<double> expected;
+  for (const auto& [s, t] : pairs) {
+    const GeodesicResult r = first.computePath({SurfacePoint::atVertex(s), SurfacePoint::atVertex(t)});
+    ASSERT_TRUE(r.status.ok());
+    expected.push_back(r.length);
+  }
+  std::vector<std::vector<double>> lengths(2);
+  std::vector<std::shared_ptr<const SearchGraph>> used(2);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 2; ++k) {
+    threads.emplace_back([&, k] {
+      GeodesicSolver solver(mesh, graph);
+      for (const auto& [s, t] : pairs) {
+        lengths[k].push_back(
+            solver.computePath({SurfacePoint::atVertex(s), SurfacePoint::atVertex(t)}).length);
+      }
+      used[k] = solver.searchGraph();
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(used[k], graph);  // shared, not rebuilt
+    EXPECT_EQ(lengths[k], expected);
+  }
 }
 
 TEST(Solver, BadEndPointsAreRefusedWithAReason) {

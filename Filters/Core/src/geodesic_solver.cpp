@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "edge_path.h"
 #include "exact_geodesic.h"
@@ -11,7 +12,8 @@
 namespace geodesic {
 
 struct GeodesicSolver::Workspace {
-  explicit Workspace(const TriangleMesh& mesh) : search(mesh), relaxer(mesh), exact(mesh) {}
+  Workspace(const TriangleMesh& mesh, std::shared_ptr<const SearchGraph> graph)
+      : search(mesh, std::move(graph)), relaxer(mesh), exact(mesh) {}
   EdgePathSearch search;
   PathRelaxer relaxer;
   ExactGeodesicSearch exact;
@@ -19,8 +21,13 @@ struct GeodesicSolver::Workspace {
   std::vector<SurfacePoint> leg, otherLeg;
 };
 
-GeodesicSolver::GeodesicSolver(const TriangleMesh& mesh)
-    : mesh_(mesh), work_(std::make_unique<Workspace>(mesh)) {}
+GeodesicSolver::GeodesicSolver(const TriangleMesh& mesh) : GeodesicSolver(mesh, nullptr) {}
+
+GeodesicSolver::GeodesicSolver(const TriangleMesh& mesh,
+                               std::shared_ptr<const SearchGraph> searchGraph)
+    : mesh_(mesh), work_(std::make_unique<Workspace>(mesh, std::move(searchGraph))) {}
+
+std::shared_ptr<const SearchGraph> GeodesicSolver::searchGraph() { return work_->search.graph(); }
 
 GeodesicSolver::~GeodesicSolver() = default;
 

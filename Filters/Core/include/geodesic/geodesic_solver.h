@@ -97,11 +97,19 @@ struct GeodesicResult {
   std::int64_t globalWindows = 0;         // windows the exact search created
 };
 
+// The read-only graph the initial-path search runs on (vertices in spatial
+// order with their arcs), built once per mesh; opaque here, shareable.
+class SearchGraph;
+
 class GeodesicSolver {
  public:
   // The mesh must outlive the solver. The solver keeps scratch memory so that
   // repeated queries do not allocate per vertex.
   explicit GeodesicSolver(const TriangleMesh& mesh);
+  // A solver that shares the read-only search graph of another solver on the
+  // same mesh (from its searchGraph()), e.g. one solver per thread: the graph
+  // is immutable, each solver keeps its own scratch memory.
+  GeodesicSolver(const TriangleMesh& mesh, std::shared_ptr<const SearchGraph> searchGraph);
   ~GeodesicSolver();
   GeodesicSolver(const GeodesicSolver&) = delete;
   GeodesicSolver& operator=(const GeodesicSolver&) = delete;
@@ -116,7 +124,13 @@ class GeodesicSolver {
   // Closest surface point to x (simplified to vertex/edge/face kind).
   Status projectToSurface(const Vec3& x, SurfacePoint& point, double* distance = nullptr);
 
-  // Heap memory of the solver's own workspace (not counting the mesh).
+  // The solver's search graph, built now if no query built it yet (so that
+  // solvers made from it do not build their own). Safe to share across
+  // threads; building it is not: call this before starting them.
+  std::shared_ptr<const SearchGraph> searchGraph();
+
+  // Heap memory of the solver's own workspace (not counting the mesh; a
+  // shared search graph counts in each solver that shares it).
   std::size_t memoryBytes() const;
 
   // Validates a surface point supplied by a caller (ids in range, weights finite).
