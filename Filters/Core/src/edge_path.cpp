@@ -80,7 +80,7 @@ SurfacePoint EdgePathSearch::acrossCrossing(int u, int w) const {
 }
 
 std::size_t EdgePathSearch::memoryBytes() const {
-  return state_.capacity() * sizeof(VertexState) + heap_.capacity() * sizeof(HeapEntry) +
+  return state_.capacity() * sizeof(VertexState) + heap_.capacityBytes() +
          (graph_ ? graph_->memoryBytes() : 0);
 }
 
@@ -142,8 +142,8 @@ int EdgePathSearch::search(const std::vector<Link>& starts, const std::vector<Li
     st.dist = d;
     st.parent = parent;
     st.parentArc = parentArc;
-    heap_.push_back({d + st.heuristic, v});
-    std::push_heap(heap_.begin(), heap_.end());
+    st.closed = 0;  // (re)opened: expanded when next popped
+    heap_.push(d + st.heuristic, v);
   };
   for (const Link& l : starts) {
     VertexState& st = touch(l.vertex);
@@ -153,19 +153,14 @@ int EdgePathSearch::search(const std::vector<Link>& starts, const std::vector<Li
   if (frontier) *frontier = best;
   int bestVertex = TriangleMesh::kNone;
   while (!heap_.empty()) {
-    const HeapEntry top = heap_.front();
-    std::pop_heap(heap_.begin(), heap_.end());
-    heap_.pop_back();
+    const RadixHeap::Entry top = heap_.pop();
     if (top.key >= best) {
       if (frontier) *frontier = top.key;
       break;
     }
     const int u = top.vertex;
     VertexState& su = state_[u];
-    // A guided heuristic is admissible but not consistent at the edge of
-    // the guiding search's region: a settled vertex may be reached again by
-    // a shorter path, and is then expanded again (only its newest entry).
-    if (guide ? top.key != su.dist + su.heuristic : su.closed == generation_) continue;
+    if (su.closed == generation_) continue;  // a stale entry: expanded already
     su.closed = generation_;
     ++settled_;
     const double du = su.dist;
@@ -181,7 +176,16 @@ int EdgePathSearch::search(const std::vector<Link>& starts, const std::vector<Li
     for (int a = graph.arcBegin(u); a < end; ++a) {
       const SearchGraph::Arc& arc = graph.arc(a);
       VertexState& sw = touch(arc.to);
-      if (!guide && sw.closed == generation_) continue;
+      if (guide) {
+        // A guided heuristic is admissible but not consistent at the edge of
+        // the guiding search's region. Raised to h(u) - |uw| (still a lower
+        // bound), keys never decrease along arcs, as the monotone queue
+        // needs; a settled vertex reached again by a shorter path is
+        // expanded again.
+        sw.heuristic = std::max(sw.heuristic, su.heuristic - arc.length);
+      } else if (sw.closed == generation_) {
+        continue;
+      }
       const double dw = du + arc.length;
       if (dw < sw.dist) push(arc.to, sw, dw, u, a);
     }

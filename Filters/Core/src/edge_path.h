@@ -23,6 +23,7 @@
 #include "geodesic/status.h"
 #include "geodesic/surface_point.h"
 #include "geodesic/triangle_mesh.h"
+#include "radix_heap.h"
 #include "search_graph.h"
 
 namespace geodesic {
@@ -109,12 +110,7 @@ class EdgePathSearch {
   std::vector<VertexState> state_;
   std::uint32_t generation_ = 0;
   int settled_ = 0;
-  struct HeapEntry {
-    double key;
-    int vertex;
-    bool operator<(const HeapEntry& o) const { return key > o.key; }
-  };
-  std::vector<HeapEntry> heap_;
+  RadixHeap heap_;
   std::vector<Link> sourceLinks_, targetLinks_;
   std::vector<int> chain_;
 };
