@@ -206,6 +206,13 @@ int main(int argc, char** argv) {
   t0 = Clock::now();
   geodesic::GeodesicSolver solver(mesh);
   const double solverSeconds = secondsSince(t0);
+  // The initial-path search's graph (vertex order, edge and across-face
+  // arcs) is precomputation too: timed here, not inside the first path.
+  t0 = Clock::now();
+  solver.searchGraph();
+  const double graphSeconds = secondsSince(t0);
+  std::printf("search graph build %.3f s (%.3f s per 1M triangles)\n", graphSeconds,
+              graphSeconds * 1e6 / std::max(1, mesh.numFaces()));
   std::vector<geodesic::bench::PathRecord> records;
   double firstPathMs = -1;
   long long windows = 0;
