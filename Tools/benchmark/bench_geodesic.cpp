@@ -289,7 +289,7 @@ int main(int argc, char** argv) {
     info.vertices = mesh.numVertices();
     info.triangles = mesh.numFaces();
     info.loadSeconds = loadSeconds;
-    info.setupSeconds = buildSeconds;
+    info.setupSeconds = buildSeconds + graphSeconds;  // topology + precomputation
     info.memoryBytes = static_cast<long long>(mesh.memoryBytes());
     info.peakRssBytes = peak;
     info.solverMemoryBytes = solverMemory;

@@ -39,7 +39,8 @@ METHOD_NOTES = [
     "proved shortest. Its time per path includes the local geodesic.",
     "ours: `GeodesicSolver::computePath` with default options (relaxation from both the "
     "edge path and the across-face start path, the shorter kept), vertex to vertex; setup is "
-    "`TriangleMesh::build`. One untimed warm-up path first (as for MeshLib and FlipOut).",
+    "`TriangleMesh::build` and the search graph (`GeodesicSolver::searchGraph()`). One untimed "
+    "warm-up path first (as for MeshLib and FlipOut).",
     "MeshLib: `computeGeodesicPath(mesh, start, end, GeodesicPathApprox.DijkstraAStar)` with "
     "its default of at most 100 reduction iterations; MeshLib stores float32 coordinates.",
     "FlipOut: potpourri3d `EdgeFlipGeodesicSolver(V, F).find_geodesic_path(a, b)` with its "
@@ -202,7 +203,7 @@ def build_tables(runs, ref_csv, mesh_order):
 
 
 def ours_table(runs, mesh_order):
-    lines = ["| mesh | triangles | topology build s | s per 1M triangles | first path ms "
+    lines = ["| mesh | triangles | setup s (topology + search graph) | s per 1M triangles | first path ms "
              "| topology B/tri | solver B/tri | total B/tri | peak RSS MB |",
              "|---|---|---|---|---|---|---|---|---|"]
     for mesh in mesh_order:
@@ -296,7 +297,7 @@ def targets(summary, runs, big_mesh, mesh_order):
         per_m = max((d["setup_s"] * 1e6 / d["triangles"], m) for m, d in big)
         with_first = max(((d["setup_s"] + max(0, d.get("first_path_ms") or 0) / 1e3) * 1e6 /
                           d["triangles"], m) for m, d in big)
-        out.append("- Topology build under 1 s per 1M triangles: worst %.3f s per 1M (%s); "
+        out.append("- Setup (topology + search graph) under 1 s per 1M triangles: worst %.3f s per 1M (%s); "
                    "build + first path (lazy search setup) worst %.3f s per 1M (%s): %s." % (
                        per_m[0], per_m[1], with_first[0], with_first[1], verdict(per_m[0] < 1)))
     worst_mem = max((((d["memory_bytes"] + max(0, d.get("solver_memory_bytes", -1))) /
@@ -382,9 +383,10 @@ def main():
                "|excess| <= 1e-6 (`within 1e-9` likewise).", ""]
         md += table + [""]
         md += ["## Our setup and memory", "",
-               "Topology build is `TriangleMesh::build`; the first path (an untimed warm-up, "
-               "not in the table above) also builds the solver's search data lazily (the links "
-               "across faces), so build + first path bounds the real setup. Memory: "
+               "Setup is `TriangleMesh::build` and the search graph (`GeodesicSolver::searchGraph()`: "
+               "vertex order, edge and across-face arcs); the first path (an untimed warm-up, "
+               "not in the table above) touches the scratch memory, so build + first path bounds "
+               "the real setup. Memory: "
                "`TriangleMesh::memoryBytes()` and `GeodesicSolver::memoryBytes()` after the "
                "paths; peak RSS is the whole process, input arrays included.", ""] + ours + [""]
         md += ["## Global mode (certified shortest paths)", "",
