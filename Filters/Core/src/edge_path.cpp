@@ -22,7 +22,11 @@ int anyVertexOf(const TriangleMesh& mesh, const SurfacePoint& p) {
 }
 
 EdgePathSearch::EdgePathSearch(const TriangleMesh& mesh, std::shared_ptr<const SearchGraph> graph)
-    : mesh_(mesh), graph_(std::move(graph)) {}
+    : mesh_(mesh), graph_(std::move(graph)) {
+  // A graph made for another mesh (a caller's mistake) would index out of
+  // range: not used when its vertex count differs, built anew instead.
+  if (graph_ && graph_->numVertices() != mesh.numVertices()) graph_.reset();
+}
 
 std::shared_ptr<const SearchGraph> EdgePathSearch::graph() {
   if (!graph_) graph_ = std::make_shared<const SearchGraph>(mesh_);
