@@ -11,19 +11,21 @@
 namespace geodesic {
 namespace {
 
-// Spreads the low 21 bits of x so that two zero bits follow each one.
+// Spreads the low 10 bits of x so that two zero bits follow each one.
 std::uint64_t spreadBits(std::uint64_t x) {
-  x &= 0x1fffff;
-  x = (x | x << 32) & 0x1f00000000ffffULL;
-  x = (x | x << 16) & 0x1f0000ff0000ffULL;
-  x = (x | x << 8) & 0x100f00f00f00f00fULL;
-  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
-  x = (x | x << 2) & 0x1249249249249249ULL;
+  x &= 0x3ff;
+  x = (x | x << 16) & 0x30000ff;
+  x = (x | x << 8) & 0x300f00f;
+  x = (x | x << 4) & 0x30c30c3;
+  x = (x | x << 2) & 0x9249249;
   return x;
 }
 
 // Mesh vertices in Morton order of their positions in the bounding box of the
-// finite ones (unreferenced points may be non-finite: they go last).
+// finite ones (unreferenced points may be non-finite: they go last). 1024
+// cells per axis are plenty for locality (a few vertices per occupied cell at
+// millions of vertices, ordered by id within it), and a 30-bit code packs
+// with the vertex id into one 64-bit key: a faster sort than of pairs.
 std::vector<int> mortonOrder(const TriangleMesh& mesh) {
   const int n = mesh.numVertices();
   const double inf = std::numeric_limits<double>::infinity();
@@ -36,27 +38,43 @@ std::vector<int> mortonOrder(const TriangleMesh& mesh) {
   }
   // One scale for the three axes keeps cells cubic.
   const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
-  const double cells = static_cast<double>((1 << 21) - 1);
+  const double cells = 1023;
   const double scale = extent > 0 && std::isfinite(extent) ? cells / extent : 0;
   auto cell = [&](double x, double origin) {
     return static_cast<std::uint64_t>(std::clamp((x - origin) * scale, 0.0, cells));
   };
-  std::vector<std::pair<std::uint64_t, int>> keyed(n);
+  std::vector<std::uint64_t> keys(n);
   for (int v = 0; v < n; ++v) {
     const Vec3& p = mesh.position(v);
     const std::uint64_t code =
         isFinite(p) ? spreadBits(cell(p.x, lo.x)) | spreadBits(cell(p.y, lo.y)) << 1 |
                           spreadBits(cell(p.z, lo.z)) << 2
-                    : std::numeric_limits<std::uint64_t>::max();
-    keyed[v] = {code, v};
+                    : std::uint64_t{1} << 30;
+    keys[v] = code << 32 | static_cast<std::uint32_t>(v);
   }
-  std::sort(keyed.begin(), keyed.end());
+  std::sort(keys.begin(), keys.end());
   std::vector<int> order(n);
-  for (int s = 0; s < n; ++s) order[s] = keyed[s].second;
+  for (int s = 0; s < n; ++s) order[s] = static_cast<int>(keys[s] & 0xffffffffu);
   return order;
 }
 
 }  // namespace
+
+double unfoldedCrossing(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
+                        double& length) {
+  // Unfold: a at the origin, b on the x axis, c above, d below.
+  const Vec3 ab = b - a;
+  const double lab = norm(ab);
+  const Vec3 ac = c - a, ad = d - a;
+  const double cx = dot(ac, ab) / lab, cy = norm(cross(ab, ac)) / lab;
+  const double dx = dot(ad, ab) / lab, dy = norm(cross(ab, ad)) / lab;
+  if (!(cy + dy > 0)) return -1;
+  const double x = cx + (dx - cx) * cy / (cy + dy);
+  const double t = x / lab;
+  if (!(t > 1e-9 && t < 1 - 1e-9)) return -1;
+  length = std::sqrt((dx - cx) * (dx - cx) + (cy + dy) * (cy + dy));
+  return t;
+}
 
 double acrossLink(const TriangleMesh& mesh, int f, int corner, int& edge, int& vertex,
                   double& length) {
@@ -68,17 +86,9 @@ double acrossLink(const TriangleMesh& mesh, int f, int corner, int& edge, int& v
   const auto& gv = mesh.faceVertices(g);
   vertex = gv[0] != a && gv[0] != b ? gv[0] : (gv[1] != a && gv[1] != b ? gv[1] : gv[2]);
   edge = mesh.faceEdge(f, k);
-  // Unfold: a at the origin, b on the x axis, c above, d below.
-  const Vec3 A = mesh.position(a), ab = mesh.position(b) - A;
-  const double lab = norm(ab);
-  const Vec3 c = mesh.position(fv[corner]) - A, d = mesh.position(vertex) - A;
-  const double cx = dot(c, ab) / lab, cy = norm(cross(ab, c)) / lab;
-  const double dx = dot(d, ab) / lab, dy = norm(cross(ab, d)) / lab;
-  if (!(cy + dy > 0)) return -1;
-  const double x = cx + (dx - cx) * cy / (cy + dy);
-  const double t = x / lab;
-  if (!(t > 1e-9 && t < 1 - 1e-9)) return -1;
-  length = std::sqrt((dx - cx) * (dx - cx) + (cy + dy) * (cy + dy));
+  const double t = unfoldedCrossing(mesh.position(a), mesh.position(b),
+                                    mesh.position(fv[corner]), mesh.position(vertex), length);
+  if (t < 0) return -1;
   return mesh.edgeVertices(edge)[0] == a ? t : 1 - t;
 }
 
@@ -118,11 +128,18 @@ SearchGraph::SearchGraph(const TriangleMesh& mesh) {
     for (int k = 0; k < 3; ++k) {
       const int g = mesh.faceAcross(f, k);
       if (g == TriangleMesh::kNone || g < f) continue;
-      const int corner = (k + 2) % 3;  // opposite edge k
-      int edge, w;
+      // What acrossLink(mesh, f, corner) computes, without the edge (not
+      // needed here): the search positions are the mesh's, in Morton order.
+      const auto& fv = mesh.faceVertices(f);
+      const int a = fv[k], b = fv[(k + 1) % 3], c = fv[(k + 2) % 3];  // c opposite edge k
+      const auto& gv = mesh.faceVertices(g);
+      const int w = gv[0] != a && gv[0] != b ? gv[0] : (gv[1] != a && gv[1] != b ? gv[1] : gv[2]);
+      const int sa = searchId_[a], sb = searchId_[b], sc = searchId_[c], sw = searchId_[w];
       double length;
-      if (acrossLink(mesh, f, corner, edge, w, length) < 0) continue;
-      const int sc = searchId_[mesh.faceVertices(f)[corner]], sw = searchId_[w];
+      if (unfoldedCrossing(positions_[sa], positions_[sb], positions_[sc], positions_[sw],
+                           length) < 0) {
+        continue;
+      }
       const float weight = static_cast<float>(length);
       arcs_[fill[sc]++] = {sw, weight};
       arcs_[fill[sw]++] = {sc, weight};

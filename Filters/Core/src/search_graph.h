@@ -31,6 +31,11 @@ namespace geodesic {
 // `length`.
 double acrossLink(const TriangleMesh& mesh, int f, int corner, int& edge, int& vertex,
                   double& length);
+// The straight line from c to d across the segment (a, b), with c and d on
+// either side in the two triangles unfolded: its crossing parameter from a
+// to b, or a negative value when it misses the segment; sets its `length`.
+double unfoldedCrossing(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
+                        double& length);
 
 class SearchGraph {
  public:
