@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
+#include <utility>
 
 #include "edge_faces.h"
 
@@ -19,22 +21,31 @@ int anyVertexOf(const TriangleMesh& mesh, const SurfacePoint& p) {
   return TriangleMesh::kNone;
 }
 
-EdgePathSearch::EdgePathSearch(const TriangleMesh& mesh)
-    : mesh_(mesh),
-      state_(mesh.numVertices(), VertexState{0, 0, 0, TriangleMesh::kNone, TriangleMesh::kNone, 0, 0}) {}
+EdgePathSearch::EdgePathSearch(const TriangleMesh& mesh, std::shared_ptr<const SearchGraph> graph)
+    : mesh_(mesh), graph_(std::move(graph)) {
+  // A graph made for another mesh (a caller's mistake) would index out of
+  // range: not used when its vertex count differs, built anew instead.
+  if (graph_ && graph_->numVertices() != mesh.numVertices()) graph_.reset();
+}
+
+std::shared_ptr<const SearchGraph> EdgePathSearch::graph() {
+  if (!graph_) graph_ = std::make_shared<const SearchGraph>(mesh_);
+  return graph_;
+}
 
 void EdgePathSearch::links(const SurfacePoint& p, std::vector<Link>& out) const {
   out.clear();
   const Vec3 x = positionOf(mesh_, p);
   auto add = [&](int v) {
+    const int s = graph_->searchId(v);
     for (const Link& l : out) {
-      if (l.vertex == v) return;
+      if (l.vertex == s) return;
     }
-    out.push_back({v, distance(x, mesh_.position(v))});
+    out.push_back({s, distance(x, graph_->position(s))});
   };
   switch (p.kind) {
     case SurfacePoint::Kind::Vertex:
-      out.push_back({p.id, 0.0});
+      out.push_back({graph_->searchId(p.id), 0.0});
       break;
     case SurfacePoint::Kind::Edge:  // all faces: a point inside a non-manifold edge is on every sheet
       anyFaceOfEdge(mesh_, p.id, [&](int f) {
@@ -48,74 +59,42 @@ void EdgePathSearch::links(const SurfacePoint& p, std::vector<Link>& out) const 
   }
 }
 
-double EdgePathSearch::acrossLink(int f, int corner, int& edge, int& vertex,
-                                  double& length) const {
-  const int k = (corner + 1) % 3;  // the edge opposite the corner
-  const int g = mesh_.faceAcross(f, k);
-  if (g == TriangleMesh::kNone) return -1;
-  const auto& fv = mesh_.faceVertices(f);
-  const int a = fv[k], b = fv[(k + 1) % 3];
-  const auto& gv = mesh_.faceVertices(g);
-  vertex = gv[0] != a && gv[0] != b ? gv[0] : (gv[1] != a && gv[1] != b ? gv[1] : gv[2]);
-  edge = mesh_.faceEdge(f, k);
-  // Unfold: a at the origin, b on the x axis, c above, d below.
-  const Vec3 A = mesh_.position(a), ab = mesh_.position(b) - A;
-  const double lab = norm(ab);
-  const Vec3 c = mesh_.position(fv[corner]) - A, d = mesh_.position(vertex) - A;
-  const double cx = dot(c, ab) / lab, cy = norm(cross(ab, c)) / lab;
-  const double dx = dot(d, ab) / lab, dy = norm(cross(ab, d)) / lab;
-  if (!(cy + dy > 0)) return -1;
-  const double x = cx + (dx - cx) * cy / (cy + dy);
-  const double t = x / lab;
-  if (!(t > 1e-9 && t < 1 - 1e-9)) return -1;
-  length = std::sqrt((dx - cx) * (dx - cx) + (cy + dy) * (cy + dy));
-  return mesh_.edgeVertices(edge)[0] == a ? t : 1 - t;
+SurfacePoint EdgePathSearch::acrossCrossing(int u, int w) const {
+  // The graph keeps no faces (they are only needed here, once per path
+  // vertex): find the faces whose link joins u and w and take the shortest,
+  // the one the search's arc weight came from. Seen from w's side too, should
+  // rounding reject the link from u's side (the graph built it from one side).
+  SurfacePoint best;
+  double bestLength = std::numeric_limits<double>::infinity();
+  for (int from : {u, w}) {
+    const int to = from == u ? w : u;
+    for (int i = mesh_.incidentBegin(from); i < mesh_.incidentEnd(from); ++i) {
+      const int f = mesh_.incidentFace(i);
+      int edge, vertex;
+      double length;
+      const double t = acrossLink(mesh_, f, mesh_.cornerOf(f, from), edge, vertex, length);
+      if (t >= 0 && vertex == to && length < bestLength) {
+        bestLength = length;
+        best = SurfacePoint::onEdge(edge, t);
+      }
+    }
+    if (bestLength < std::numeric_limits<double>::infinity()) break;
+  }
+  return best;
 }
 
 std::size_t EdgePathSearch::memoryBytes() const {
-  return state_.capacity() * sizeof(VertexState) + acrossVertex_.capacity() * sizeof(int) +
-         acrossLength_.capacity() * sizeof(float) + heap_.capacity() * sizeof(HeapEntry);
+  return state_.capacity() * sizeof(VertexState) + heap_.capacityBytes() +
+         (graph_ ? graph_->memoryBytes() : 0);
 }
 
-void EdgePathSearch::buildAcrossLinks() {
-  const int n = mesh_.incidentEnd(mesh_.numVertices() - 1);
-  acrossVertex_.assign(n, TriangleMesh::kNone);
-  acrossLength_.assign(n, 0.0f);
-  // Slot of the incidence (v, f) in v's list of faces.
-  auto slot = [&](int v, int f) {
-    int i = mesh_.incidentBegin(v);
-    while (mesh_.incidentFace(i) != f) ++i;
-    return i;
-  };
-  // A link joins the two corners opposite an interior edge, in both
-  // directions: compute it once per edge, from the face with the lower id.
-  for (int f = 0; f < mesh_.numFaces(); ++f) {
-    for (int k = 0; k < 3; ++k) {
-      const int g = mesh_.faceAcross(f, k);
-      if (g == TriangleMesh::kNone || g < f) continue;
-      const int corner = (k + 2) % 3;  // opposite edge k
-      int edge, w;
-      double length;
-      if (acrossLink(f, corner, edge, w, length) < 0) continue;
-      const int c = mesh_.faceVertices(f)[corner];
-      const int i = slot(c, f), j = slot(w, g);
-      acrossVertex_[i] = w;
-      acrossVertex_[j] = c;
-      acrossLength_[i] = acrossLength_[j] = static_cast<float>(length);
-    }
-  }
-}
-
-Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoint& target,
-                                    std::vector<SurfacePoint>& path, double& length,
-                                    bool acrossFaces) {
-  path.clear();
-  length = 0;
+Status EdgePathSearch::prepare(const SurfacePoint& source, const SurfacePoint& target,
+                               std::vector<SurfacePoint>& direct, bool& done) {
+  direct.clear();
   settled_ = 0;
-  const Vec3 targetPos = positionOf(mesh_, target);
-  if (shareFace(mesh_, source, target)) {
-    path = {source, target};
-    length = distance(positionOf(mesh_, source), targetPos);
+  done = shareFace(mesh_, source, target);
+  if (done) {
+    direct = {source, target};
     return Status::success();
   }
   if (mesh_.component(anyVertexOf(mesh_, source)) != mesh_.component(anyVertexOf(mesh_, target))) {
@@ -123,99 +102,195 @@ Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoi
                          "the two end points lie on different connected components of the "
                          "mesh; no path joins them (pick both on the same piece of surface)");
   }
-  if (acrossFaces && acrossVertex_.empty()) buildAcrossLinks();
+  graph();
+  if (state_.empty()) {
+    state_.assign(graph_->numVertices(),
+                  VertexState{0, 0, TriangleMesh::kNone, TriangleMesh::kNone, 0, 0});
+  }
+  links(source, sourceLinks_);
+  links(target, targetLinks_);
+  return Status::success();
+}
+
+int EdgePathSearch::search(const std::vector<Link>& starts, const std::vector<Link>& goals,
+                           const Vec3& goal, bool acrossFaces, const Guide* guide,
+                           double& best, double* frontier) {
+  const SearchGraph& graph = *graph_;
   if (++generation_ == 0) {  // wrapped: reset the stamps once every 2^32 queries
     for (VertexState& st : state_) st.stamp = st.closed = 0;
     generation_ = 1;
   }
-  links(source, sourceLinks_);
-  links(target, targetLinks_);
+  // The heuristic of a vertex, fixed when the search first sees it: the
+  // straight line to the goal or, guided, what the previous search proved.
+  // Guided bounds are shrunk by a margin (1e-6 relative) against the float
+  // weights' rounding, which could otherwise make them overestimate.
+  const double margin = 1 - 1e-6;
+  auto heuristic = [&](int v, const VertexState& previous) {
+    if (guide && previous.closed == guide->generation) return previous.dist * margin;
+    const double straight = distance(graph.position(v), goal);
+    if (!guide) return straight;
+    // Not settled by the guiding search: d(v, goal) + |v origin| >= bound.
+    return std::max(straight, (guide->bound - distance(graph.position(v), guide->origin)) * margin);
+  };
   // Vertices seen for the first time in this search start at infinity.
   auto touch = [&](int v) -> VertexState& {
     VertexState& st = state_[v];
     if (st.stamp != generation_) {
-      st = {std::numeric_limits<double>::infinity(), distance(mesh_.position(v), targetPos),
-            std::numeric_limits<double>::infinity(), TriangleMesh::kNone, TriangleMesh::kNone,
-            generation_, 0};
+      st = {std::numeric_limits<double>::infinity(), heuristic(v, st), TriangleMesh::kNone,
+            TriangleMesh::kNone, generation_, 0};
     }
     return st;
   };
-  for (const Link& l : targetLinks_) touch(l.vertex).targetCost = l.cost;
   heap_.clear();
-  auto push = [&](int v, VertexState& st, double d, int parent, int via) {
+  auto push = [&](int v, VertexState& st, double d, int parent, int parentArc) {
     st.dist = d;
     st.parent = parent;
-    st.via = via;
-    heap_.push_back({d + st.heuristic, v});
-    std::push_heap(heap_.begin(), heap_.end());
+    st.parentArc = parentArc;
+    st.closed = 0;  // (re)opened: expanded when next popped
+    heap_.push(d + st.heuristic, v);
   };
-  for (const Link& l : sourceLinks_) {
+  for (const Link& l : starts) {
     VertexState& st = touch(l.vertex);
     if (l.cost < st.dist) push(l.vertex, st, l.cost, TriangleMesh::kNone, TriangleMesh::kNone);
   }
-  double best = std::numeric_limits<double>::infinity();
+  best = std::numeric_limits<double>::infinity();
+  if (frontier) *frontier = best;
   int bestVertex = TriangleMesh::kNone;
   while (!heap_.empty()) {
-    const HeapEntry top = heap_.front();
-    std::pop_heap(heap_.begin(), heap_.end());
-    heap_.pop_back();
-    if (top.key >= best) break;
+    const RadixHeap::Entry top = heap_.pop();
+    if (top.key >= best) {
+      if (frontier) *frontier = top.key;
+      break;
+    }
     const int u = top.vertex;
     VertexState& su = state_[u];
-    if (su.closed == generation_) continue;
+    if (su.closed == generation_) continue;  // a stale entry: expanded already
     su.closed = generation_;
     ++settled_;
     const double du = su.dist;
-    if (du + su.targetCost < best) {
-      best = du + su.targetCost;
-      bestVertex = u;
+    // The few vertices joined to the goal are checked here rather than
+    // flagged in every vertex's state (which then fits in 32 bytes).
+    for (const Link& l : goals) {
+      if (l.vertex == u && du + l.cost < best) {
+        best = du + l.cost;
+        bestVertex = u;
+      }
     }
-    const Vec3 pu = mesh_.position(u);
-    for (int i = mesh_.neighborBegin(u); i < mesh_.neighborEnd(u); ++i) {
-      const int w = mesh_.neighbor(i);
-      VertexState& sw = touch(w);
-      if (sw.closed == generation_) continue;
-      const double dw = du + distance(pu, mesh_.position(w));
-      if (dw < sw.dist) push(w, sw, dw, u, TriangleMesh::kNone);
-    }
-    if (!acrossFaces) continue;
-    for (int i = mesh_.incidentBegin(u); i < mesh_.incidentEnd(u); ++i) {
-      const int w = acrossVertex_[i];
-      if (w == TriangleMesh::kNone) continue;
-      VertexState& sw = touch(w);
-      if (sw.closed == generation_) continue;
-      const double dw = du + acrossLength_[i];
-      // The face on u's side of the crossed edge.
-      if (dw < sw.dist) push(w, sw, dw, u, mesh_.incidentFace(i));
+    const int end = acrossFaces ? graph.arcEnd(u) : graph.acrossBegin(u);
+    for (int a = graph.arcBegin(u); a < end; ++a) {
+      const SearchGraph::Arc& arc = graph.arc(a);
+      VertexState& sw = touch(arc.to);
+      if (guide) {
+        // A guided heuristic is admissible but not consistent at the edge of
+        // the guiding search's region. Raised to h(u) - |uw| (still a lower
+        // bound), keys never decrease along arcs, as the monotone queue
+        // needs; a settled vertex reached again by a shorter path is
+        // expanded again.
+        sw.heuristic = std::max(sw.heuristic, su.heuristic - arc.length);
+      } else if (sw.closed == generation_) {
+        continue;
+      }
+      const double dw = du + arc.length;
+      if (dw < sw.dist) push(arc.to, sw, dw, u, a);
     }
   }
-  if (bestVertex == TriangleMesh::kNone) {
-    return Status::error(StatusCode::Disconnected,
-                         "no edge path joins the two end points (they are separated by cut "
-                         "or non-manifold edges)");
-  }
-  std::vector<int> vertices;
-  for (int v = bestVertex; v != TriangleMesh::kNone; v = state_[v].parent) vertices.push_back(v);
-  std::reverse(vertices.begin(), vertices.end());
-  if (!(source.kind == SurfacePoint::Kind::Vertex && source.id == vertices.front())) {
+  return bestVertex;
+}
+
+void EdgePathSearch::trace(const SurfacePoint& source, const SurfacePoint& target, int last,
+                           bool fromTarget, std::vector<SurfacePoint>& path, double& length) {
+  const SearchGraph& graph = *graph_;
+  // The chain of parents from the vertex next to the goal; step k (between
+  // chain_[k] and chain_[k + 1]) crossed a face when chain_[k] was reached
+  // by an across arc of its parent.
+  chain_.clear();
+  for (int v = last; v != TriangleMesh::kNone; v = state_[v].parent) chain_.push_back(v);
+  const std::size_t n = chain_.size();
+  auto acrossStep = [&](std::size_t k) {
+    return state_[chain_[k]].parentArc >= graph.acrossBegin(chain_[k + 1]);
+  };
+  // Vertex i of the path from the source (a forward search ends next to the target).
+  auto vertexAt = [&](std::size_t i) { return chain_[fromTarget ? i : n - 1 - i]; };
+  auto crossesBefore = [&](std::size_t i) {  // the step from vertex i - 1 to i
+    return fromTarget ? acrossStep(i - 1) : acrossStep(n - 1 - i);
+  };
+  path.clear();
+  if (!(source.kind == SurfacePoint::Kind::Vertex && source.id == graph.meshId(vertexAt(0)))) {
     path.push_back(source);
   }
-  for (std::size_t i = 0; i < vertices.size(); ++i) {
-    const int v = vertices[i];
-    const int f = state_[v].via;
-    if (i > 0 && f != TriangleMesh::kNone) {
-      int edge, w;
-      double linkLength;
-      const double t = acrossLink(f, mesh_.cornerOf(f, vertices[i - 1]), edge, w, linkLength);
-      path.push_back(SurfacePoint::onEdge(edge, t));
+  for (std::size_t i = 0; i < n; ++i) {
+    const int v = graph.meshId(vertexAt(i));
+    if (i > 0 && crossesBefore(i)) {
+      path.push_back(acrossCrossing(graph.meshId(vertexAt(i - 1)), v));
     }
     path.push_back(SurfacePoint::atVertex(v));
   }
-  if (!(target.kind == SurfacePoint::Kind::Vertex && target.id == vertices.back())) {
+  if (!(target.kind == SurfacePoint::Kind::Vertex && target.id == graph.meshId(vertexAt(n - 1)))) {
     path.push_back(target);
   }
-  length = best;
+  // The search summed float weights: the length is that of the polyline,
+  // summed from the source as a forward search does (so, for a path along
+  // edges, what a search in double precision would have found).
+  length = 0;
+  Vec3 previous = positionOf(mesh_, path.front());
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Vec3 next = positionOf(mesh_, path[i]);
+    length += distance(previous, next);
+    previous = next;
+  }
+}
+
+Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoint& target,
+                                    std::vector<SurfacePoint>& path, double& length,
+                                    bool acrossFaces) {
+  bool done = false;
+  Status status = prepare(source, target, path, done);
+  if (!status.ok() || done) {
+    length = done ? distance(positionOf(mesh_, source), positionOf(mesh_, target)) : 0;
+    return status;
+  }
+  double best;
+  const int last =
+      search(sourceLinks_, targetLinks_, positionOf(mesh_, target), acrossFaces, nullptr, best);
+  if (last == TriangleMesh::kNone) return noEdgePath();
+  trace(source, target, last, false, path, length);
   return Status::success();
+}
+
+Status EdgePathSearch::bothShortestPaths(const SurfacePoint& source, const SurfacePoint& target,
+                                         std::vector<SurfacePoint>& edgePath, double& edgeLength,
+                                         std::vector<SurfacePoint>& acrossPath) {
+  bool done = false;
+  Status status = prepare(source, target, edgePath, done);
+  acrossPath = edgePath;
+  if (!status.ok() || done) {
+    edgeLength = done ? distance(positionOf(mesh_, source), positionOf(mesh_, target)) : 0;
+    return status;
+  }
+  // The across-face search runs from the target, so that its distances are
+  // distances to the target: a lower bound of the edge graph's (a subgraph
+  // with the same weights), which guides the edge search to settle little
+  // more than the vertices near its path.
+  const Vec3 sourcePos = positionOf(mesh_, source), targetPos = positionOf(mesh_, target);
+  double across, unused, frontier;
+  // Where the guide has no distance (vertices it did not settle), the edge
+  // search falls back on d(v, target) >= frontier - |v source|.
+  const int acrossLast =
+      search(targetLinks_, sourceLinks_, sourcePos, true, nullptr, across, &frontier);
+  if (acrossLast == TriangleMesh::kNone) return noEdgePath();
+  trace(source, target, acrossLast, true, acrossPath, unused);
+  const Guide guide{generation_, frontier, sourcePos};
+  double best;
+  const int last = search(sourceLinks_, targetLinks_, targetPos, false, &guide, best);
+  if (last == TriangleMesh::kNone) return noEdgePath();
+  trace(source, target, last, false, edgePath, edgeLength);
+  return Status::success();
+}
+
+Status EdgePathSearch::noEdgePath() {
+  return Status::error(StatusCode::Disconnected,
+                       "no edge path joins the two end points (they are separated by cut "
+                       "or non-manifold edges)");
 }
 
 }  // namespace geodesic

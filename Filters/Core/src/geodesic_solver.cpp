@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "edge_path.h"
 #include "exact_geodesic.h"
@@ -11,7 +12,8 @@
 namespace geodesic {
 
 struct GeodesicSolver::Workspace {
-  explicit Workspace(const TriangleMesh& mesh) : search(mesh), relaxer(mesh), exact(mesh) {}
+  Workspace(const TriangleMesh& mesh, std::shared_ptr<const SearchGraph> graph)
+      : search(mesh, std::move(graph)), relaxer(mesh), exact(mesh) {}
   EdgePathSearch search;
   PathRelaxer relaxer;
   ExactGeodesicSearch exact;
@@ -19,8 +21,13 @@ struct GeodesicSolver::Workspace {
   std::vector<SurfacePoint> leg, otherLeg;
 };
 
-GeodesicSolver::GeodesicSolver(const TriangleMesh& mesh)
-    : mesh_(mesh), work_(std::make_unique<Workspace>(mesh)) {}
+GeodesicSolver::GeodesicSolver(const TriangleMesh& mesh) : GeodesicSolver(mesh, nullptr) {}
+
+GeodesicSolver::GeodesicSolver(const TriangleMesh& mesh,
+                               std::shared_ptr<const SearchGraph> searchGraph)
+    : mesh_(mesh), work_(std::make_unique<Workspace>(mesh, std::move(searchGraph))) {}
+
+std::shared_ptr<const SearchGraph> GeodesicSolver::searchGraph() { return work_->search.graph(); }
 
 GeodesicSolver::~GeodesicSolver() = default;
 
@@ -176,7 +183,12 @@ GeodesicResult GeodesicSolver::computePath(const std::vector<SurfacePoint>& wayp
     }
     std::vector<SurfacePoint>& leg = work_->leg;
     double initial = 0;
-    Status s = work_->search.shortestPath(from, to, leg, initial);
+    // Both starts at once when both are relaxed: the across-face search then
+    // guides the edge search (far fewer vertices settled than two searches).
+    std::vector<SurfacePoint>& other = work_->otherLeg;
+    const bool bothStarts = options.relax && options.start == StartPath::BestOfBoth;
+    Status s = bothStarts ? work_->search.bothShortestPaths(from, to, leg, initial, other)
+                          : work_->search.shortestPath(from, to, leg, initial);
     if (!s.ok()) {
       s.message = "leg " + std::to_string(legIndex) + ": " + s.message;
       return fail(s);
@@ -200,9 +212,8 @@ GeodesicResult GeodesicSolver::computePath(const std::vector<SurfacePoint>& wayp
       if (options.start != StartPath::AcrossFaces) report = relaxLeg(leg);
       if (options.start != StartPath::Edges && !report.cancelled) {
         // Relax from the refined start too and keep the shorter local geodesic.
-        std::vector<SurfacePoint>& other = work_->otherLeg;
         double across = 0;
-        work_->search.shortestPath(from, to, other, across, true);
+        if (!bothStarts) work_->search.shortestPath(from, to, other, across, true);
         const RelaxationReport otherReport = relaxLeg(other);
         if (options.start == StartPath::AcrossFaces || otherReport.cancelled ||
             PathRelaxer::length(mesh_, other) < PathRelaxer::length(mesh_, leg)) {
