@@ -254,6 +254,17 @@
           instead of a single polyline.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>
+          Threads that compute the legs of a path through several waypoints
+          (or a closed loop) in parallel, one leg per thread at a time. 0 (the
+          default) uses all cores; 1 computes the legs one after the other.
+          The path is the same whatever the number.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations"
                          number_of_elements="1" default_values="10000"
                          panel_visibility="advanced">
@@ -287,6 +298,7 @@
         <Property name="ClosedLoop" />
         <Property name="OutputInitialPath" />
         <Property name="SplitLegs" />
+        <Property name="NumberOfThreads" />
         <Property name="MaximumIterations" />
         <Property name="ConvergenceTolerance" />
       </PropertyGroup>

@@ -1,5 +1,6 @@
 # The VTK-free geodesic core: C++17, no dependency but the standard library.
 add_library(geodesic_core STATIC
+  src/batch_paths.cpp
   src/closest_point.cpp
   src/default_endpoints.cpp
   src/edge_path.cpp
@@ -21,6 +22,9 @@ add_library(SurfaceGeodesics::Core ALIAS geodesic_core)
 target_include_directories(geodesic_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_features(geodesic_core PUBLIC cxx_std_17)
+# computePaths (batch_paths.h) runs on std::thread.
+find_package(Threads REQUIRED)
+target_link_libraries(geodesic_core PUBLIC Threads::Threads)
 # Linked into the shared VTK module library.
 set_target_properties(geodesic_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

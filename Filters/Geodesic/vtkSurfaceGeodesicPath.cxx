@@ -20,6 +20,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
 
+#include "geodesic/batch_paths.h"
 #include "geodesic/front_end.h"
 #include "geodesic/geodesic_solver.h"
 
@@ -377,12 +378,17 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   options.closedLoop = this->ClosedLoop;
   options.relax = !this->OutputInitialPath;
   options.global = this->Global && !this->OutputInitialPath;
-  options.progress = [this](double fraction) {
+  // The legs of the path run in parallel (one leg: on this thread); the
+  // batch calls the progress callback on this thread only.
+  geodesic::BatchOptions batchOptions;
+  batchOptions.threads = this->NumberOfThreads;
+  batchOptions.progress = [this](double fraction) {
     this->UpdateProgress(0.05 + 0.9 * fraction);
     return !this->GetAbortExecute();
   };
   geodesic::GeodesicResult result =
-    internals.Topology.Solver().computePath(endpoints.Waypoints, options);
+    internals.Topology.Batch().computePaths({ { endpoints.Waypoints, options } }, batchOptions)
+      .front();
   if (this->GetAbortExecute())
   {
     // Cancelled (AbortExecuteOn() during the run): an empty output, as VTK's
@@ -439,6 +445,7 @@ void vtkSurfaceGeodesicPath::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "OutputInitialPath: " << this->OutputInitialPath << "\n";
   os << indent << "SplitLegs: " << this->SplitLegs << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "MergeCoincidentPoints: " << this->MergeCoincidentPoints << "\n";
   os << indent << "ShowLengthAnnotation: " << this->ShowLengthAnnotation << "\n";
   os << indent << "TopologyBuildCount: " << this->TopologyBuildCount << "\n";

@@ -72,6 +72,11 @@
  * Output port 2: the waypoints where the path starts, turns and ends, one
  * vertex cell each with the point array `WaypointIndex` (markers).
  *
+ * Threads. The legs of a path through several waypoints (or a closed loop)
+ * are independent, so they are computed in parallel, on NumberOfThreads
+ * threads (default 0: all cores); the output is the same, to the last bit,
+ * whatever the thread count. A path with one leg runs on the calling thread.
+ *
  * The mesh topology is built once and reused while only the endpoints or the
  * options change; a new input modification time rebuilds it
  * (GetTopologyBuildCount() counts the builds).
@@ -237,6 +242,17 @@ public:
 
   ///@{
   /**
+   * Threads that compute the legs of a path with several legs (waypoints or
+   * a closed loop), each leg on one thread: 0 (the default) uses all cores
+   * (std::thread::hardware_concurrency()), 1 computes every leg on the
+   * calling thread. The output does not depend on it.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
    * Weld points with exactly equal coordinates before building the topology,
    * so that triangle soups (every face corner its own point) become connected
    * surfaces. Default on; off keeps coincident points apart (seams are cuts).
@@ -326,6 +342,7 @@ protected:
   double ConvergenceTolerance = 0.0;
   bool OutputInitialPath = false;
   bool SplitLegs = false;
+  int NumberOfThreads = 0;
   bool MergeCoincidentPoints = true;
   bool ShowLengthAnnotation = true;
   double DefaultStartPoint[3] = { 0.0, 0.0, 0.0 };

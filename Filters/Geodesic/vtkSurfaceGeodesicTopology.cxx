@@ -19,7 +19,7 @@ bool SurfaceTopology::Update(
   {
     return false;
   }
-  this->SolverData.reset();
+  this->BatchData.reset();
   this->MeshData = geodesic::TriangleMesh();
   this->TriangleCells.clear();
   this->Welding = geodesic::PointWelding();
@@ -73,7 +73,7 @@ bool SurfaceTopology::Update(
     return true;
   }
   this->TriangleCells = std::move(arrays.TriangleCell);
-  this->SolverData.reset(new geodesic::GeodesicSolver(this->MeshData));
+  this->BatchData.reset(new geodesic::PathBatch(this->MeshData));
   return true;
 }
 

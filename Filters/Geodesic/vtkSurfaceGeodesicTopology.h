@@ -1,12 +1,14 @@
 // The mesh topology of vtkSurfaceGeodesicPath's input, internal to the module
 // (not wrapped): the surface of any vtkDataSet as a geodesic::TriangleMesh
-// with the input's own point ids, exact duplicates welded, and the solver on
-// it, rebuilt only when the input or the welding setting changes.
+// with the input's own point ids, exact duplicates welded, and the solvers on
+// it (a batch: one per thread), rebuilt only when the input or the welding
+// setting changes.
 #ifndef vtkSurfaceGeodesicTopology_h
 #define vtkSurfaceGeodesicTopology_h
 
 #include "vtkType.h"
 
+#include "geodesic/batch_paths.h"
 #include "geodesic/geodesic_solver.h"
 #include "geodesic/point_welding.h"
 #include "geodesic/triangle_mesh.h"
@@ -34,7 +36,10 @@ public:
 
   // Valid when BuildError() is empty. Vertex ids are the input's point ids.
   const geodesic::TriangleMesh& Mesh() const { return this->MeshData; }
-  geodesic::GeodesicSolver& Solver() { return *this->SolverData; }
+  // The solvers of the legs, kept between updates; Solver() is the calling
+  // thread's (the batch's first).
+  geodesic::PathBatch& Batch() { return *this->BatchData; }
+  geodesic::GeodesicSolver& Solver() { return this->BatchData->solver(); }
 
   // The input cell of mesh face `face`.
   vtkIdType InputCell(int face) const
@@ -66,8 +71,8 @@ public:
   std::string SoupHint() const;
 
 private:
-  // The solver refers to MeshData: it is destroyed before MeshData is rebuilt.
-  std::unique_ptr<geodesic::GeodesicSolver> SolverData;
+  // The solvers refer to MeshData: they are destroyed before MeshData is rebuilt.
+  std::unique_ptr<geodesic::PathBatch> BatchData;
   geodesic::TriangleMesh MeshData;
   std::vector<vtkIdType> TriangleCells;
   geodesic::PointWelding Welding; // empty when welding is off

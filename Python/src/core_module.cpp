@@ -19,6 +19,7 @@
 #include <tuple>
 #include <vector>
 
+#include "geodesic/batch_paths.h"
 #include "geodesic/default_endpoints.h"
 #include "geodesic/front_end.h"
 #include "geodesic/geodesic_solver.h"
@@ -66,7 +67,7 @@ class Mesh {
       nb::gil_scoped_release release;
       status = geodesic::buildFrontEndMesh(flatPoints, flatTriangles, mesh_, warnings_);
       if (status.ok()) {
-        solver_ = std::make_unique<geodesic::GeodesicSolver>(mesh_);
+        batch_ = std::make_unique<geodesic::PathBatch>(mesh_);
       }
     }
     if (!status.ok()) {
@@ -98,12 +99,12 @@ class Mesh {
   // filter does ("StartVertex/EndVertex", "Waypoints", ...).
   nb::dict compute(const std::vector<Waypoint>& waypoints, const std::string& source,
                    bool closedLoop, bool relax, bool global, int maxIterations,
-                   double lengthTolerance, nb::object progress) {
+                   double lengthTolerance, nb::object progress, int threads) {
     std::vector<geodesic::SurfacePoint> points;
     for (const Waypoint& w : waypoints) {
       const std::string& label = std::get<0>(w);
       geodesic::Status status =
-          std::get<1>(w) ? geodesic::addCoordinateWaypoint(*solver_, std::get<3>(w).data(), label, points)
+          std::get<1>(w) ? geodesic::addCoordinateWaypoint(batch_->solver(), std::get<3>(w).data(), label, points)
                          : geodesic::addVertexWaypoint(mesh_, std::get<2>(w), label, points, standsFor(std::get<2>(w)));
       if (!status.ok()) {
         throw nb::value_error(status.message.c_str());
@@ -118,9 +119,13 @@ class Mesh {
     options.closedLoop = closedLoop;
     options.relax = relax;
     options.global = global && relax;  // as the filter: no global mode for the initial path
+    // The legs run on `threads` threads (batch_paths.h), the progress
+    // callback on this one only.
+    geodesic::BatchOptions batchOptions;
+    batchOptions.threads = threads;
     if (!progress.is_none()) {
       // Called from the solver without the GIL: take it for the callback.
-      options.progress = [progress](double fraction) {
+      batchOptions.progress = [progress](double fraction) {
         nb::gil_scoped_acquire acquire;
         return nb::cast<bool>(progress(fraction));
       };
@@ -128,7 +133,7 @@ class Mesh {
     geodesic::GeodesicResult result;
     {
       nb::gil_scoped_release release;
-      result = solver_->computePath(points, options);
+      result = batch_->computePaths({{points, options}}, batchOptions).front();
     }
     const bool notConverged = result.status.code == geodesic::StatusCode::NotConverged;
     if (!result.status.ok() && !notConverged) {
@@ -177,7 +182,7 @@ class Mesh {
   }
 
   geodesic::TriangleMesh mesh_;
-  std::unique_ptr<geodesic::GeodesicSolver> solver_;  // refers to mesh_
+  std::unique_ptr<geodesic::PathBatch> batch_;  // its solvers refer to mesh_
   std::vector<std::string> warnings_;
   std::vector<std::int64_t> representative_;  // empty: no welding
 };
@@ -225,5 +230,5 @@ NB_MODULE(_core, m) {
       .def("default_endpoints", &Mesh::defaultEndpoints)
       .def("compute", &Mesh::compute, nb::arg("waypoints"), nb::arg("source"),
            nb::arg("closed_loop"), nb::arg("relax"), nb::arg("global_"), nb::arg("max_iterations"),
-           nb::arg("length_tolerance"), nb::arg("progress").none());
+           nb::arg("length_tolerance"), nb::arg("progress").none(), nb::arg("threads") = 0);
 }

@@ -17,7 +17,8 @@ import numpy as np
 from . import _core
 
 # The C++ filter's limits (vtkSetClampMacro of MaximumIterations / ConvergenceTolerance).
-MAX_ITERATIONS = 2**31 - 1
+INT_MAX = 2**31 - 1  # VTK_INT_MAX: the clamps of the C++ filter
+MAX_ITERATIONS = INT_MAX
 
 
 @dataclasses.dataclass
@@ -135,7 +136,7 @@ class GeodesicMesh:
         return self.path(start, end, **options).length
 
     def compute(self, waypoints, source, closed_loop=False, global_=True, max_iterations=10000,
-                convergence_tolerance=0.0, initial_path=False, progress=None, warn=True):
+                convergence_tolerance=0.0, initial_path=False, progress=None, warn=True, threads=0):
         """The general query: waypoints as (name, vertex id or point) pairs,
         named as errors call them ("StartVertex", "Waypoints point 2"), and
         `source` naming them all ("StartVertex/EndVertex", "Waypoints").
@@ -143,14 +144,18 @@ class GeodesicMesh:
         the globally shortest path and certify it; False: the local
         geodesic of the relaxation only (faster).
         progress(fraction) is called during long work; returning False
-        cancels (ValueError, whose .warning says so). Returns a GeodesicPath,
+        cancels (ValueError, whose .warning says so); it is called on this
+        thread only. threads: the legs of a path with several legs run in
+        parallel on this many threads (0, the default: all cores; the path
+        is the same whatever the number). Returns a GeodesicPath,
         whose `warnings` the filter would report (warn: also warnings.warn
         them)."""
         max_iterations = min(max(int(max_iterations), 0), MAX_ITERATIONS)
         convergence_tolerance = min(max(float(convergence_tolerance), 0.0), 1.0)
         items = [_waypoint(label, value) for label, value in waypoints]
         result = self._mesh.compute(items, source, bool(closed_loop), not initial_path, bool(global_),
-                                    max_iterations, convergence_tolerance, progress)
+                                    max_iterations, convergence_tolerance, progress,
+                                    min(max(int(threads), 0), INT_MAX))
         messages = [m for m in (result["warning"], result["global_warning"]) if m]
         for message in messages if warn else ():
             warnings.warn(message, RuntimeWarning, stacklevel=2)

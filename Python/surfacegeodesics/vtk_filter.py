@@ -297,7 +297,7 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
                 waypoints, source, closed_loop=v["ClosedLoop"], global_=v["Global"],
                 max_iterations=v["MaximumIterations"],
                 convergence_tolerance=v["ConvergenceTolerance"], initial_path=v["OutputInitialPath"],
-                progress=self._progress, warn=False)
+                progress=self._progress, warn=False, threads=v["NumberOfThreads"])
         except ValueError as error:
             cancelled = getattr(error, "warning", None) is not None
             if cancelled and self.GetAbortExecute():

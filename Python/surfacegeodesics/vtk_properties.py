@@ -2,7 +2,7 @@
 class's names and defaults, as the methods vtkSetMacro, vtkGetMacro,
 vtkBooleanMacro, vtkSetClampMacro and vtkSetVector3Macro would make. One
 table, so that the Python filter and the ParaView plugin agree with it."""
-from .mesh import MAX_ITERATIONS
+from .mesh import INT_MAX, MAX_ITERATIONS
 
 # name: (default, type, (min, max) for clamped values or None)
 PROPERTIES = {
@@ -17,6 +17,7 @@ PROPERTIES = {
     "ConvergenceTolerance": (0.0, float, (0.0, 1.0)),
     "OutputInitialPath": (False, bool, None),
     "SplitLegs": (False, bool, None),
+    "NumberOfThreads": (0, int, (0, INT_MAX)),
     "MergeCoincidentPoints": (True, bool, None),
     "ShowLengthAnnotation": (True, bool, None),
 }

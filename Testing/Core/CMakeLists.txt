@@ -1,6 +1,7 @@
 # GoogleTest suite of the VTK-free core.
 add_executable(geodesic_core_tests
   test_bad_input.cpp
+  test_batch.cpp
   test_bad_meshes.cpp
   test_closest_point.cpp
   test_developable.cpp

@@ -4,6 +4,7 @@ add_executable(geodesic_filter_tests
   TestSurfaceGeodesicPath.cxx
   TestSurfaceGeodesicPathErrors.cxx
   TestSurfaceGeodesicPathGlobal.cxx
+  TestSurfaceGeodesicPathThreads.cxx
   FilterTestUtilities.cxx
   FilterTestUtilities.h)
 target_link_libraries(geodesic_filter_tests PRIVATE

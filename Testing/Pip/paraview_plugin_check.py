@@ -29,7 +29,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pip_cases  # noqa: E402
 
 PROPERTIES = ("Global", "UseCoordinates", "StartVertex", "EndVertex", "StartPoint", "EndPoint", "ClosedLoop",
-              "OutputInitialPath", "SplitLegs", "MaximumIterations", "ConvergenceTolerance", "WaypointIds")
+              "OutputInitialPath", "SplitLegs", "NumberOfThreads", "MaximumIterations", "ConvergenceTolerance", "WaypointIds")
 
 
 def main(names):

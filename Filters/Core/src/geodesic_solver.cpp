@@ -84,58 +84,112 @@ Status GeodesicSolver::projectToSurface(const Vec3& x, SurfacePoint& point, doub
   return Status::success();
 }
 
-GeodesicResult GeodesicSolver::computePath(const std::vector<SurfacePoint>& waypoints,
-                                           const GeodesicOptions& options) {
-  GeodesicResult result;
-  auto fail = [&](Status status) {
-    result = GeodesicResult();
-    result.status = std::move(status);
-    return result;
-  };
+Status GeodesicSolver::pathStops(const std::vector<SurfacePoint>& waypoints,
+                                 const GeodesicOptions& options,
+                                 std::vector<SurfacePoint>& stops) const {
+  stops.clear();
   if (waypoints.size() < 2) {
-    return fail(Status::error(StatusCode::InvalidEndpoint,
-                              "a path needs at least two points (a start and an end)"));
+    return Status::error(StatusCode::InvalidEndpoint,
+                         "a path needs at least two points (a start and an end)");
   }
-  std::vector<SurfacePoint> stops;
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     Status s = validate(waypoints[i]);
     if (!s.ok()) {
       s.message = "point " + std::to_string(i) + ": " + s.message;
-      return fail(s);
+      stops.clear();
+      return s;
     }
     stops.push_back(simplify(mesh_, waypoints[i]));
   }
   if (options.closedLoop) stops.push_back(stops.front());
-  const int numLegs = static_cast<int>(stops.size()) - 1;
-  bool converged = true;
-  bool certified = options.global && options.relax;
-  // Progress: each leg is an equal share; in the global mode its relaxation
-  // takes the first fifth of the share and the exact search the rest. The
-  // fractions reported never decrease.
-  double reported = 0;
-  const double relaxShare = options.global && options.relax ? 0.2 : 1.0;
-  auto report = [&](int legIndex, double within) {
-    reported = std::max(reported, (legIndex + std::min(1.0, within)) / numLegs);
-    return options.progress(reported);
+  return Status::success();
+}
+
+PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int legIndex,
+                                   const GeodesicOptions& options,
+                                   const std::function<bool(double)>& progress) {
+  PathLeg result;
+  result.certified = options.global && options.relax;
+  auto fail = [&](Status status) {
+    result = PathLeg();
+    result.status = std::move(status);
+    return result;
   };
-  if (options.global && !options.relax) {
-    result.notGloballyShortestReason = "relaxation disabled: this is the edge path";
+  auto cancelled = [&] {
+    return fail(Status::error(StatusCode::NotConverged, "cancelled by the caller"));
+  };
+  const SurfacePoint& from = stops[legIndex];
+  const SurfacePoint& to = stops[legIndex + 1];
+  const std::size_t numWaypoints = options.closedLoop ? stops.size() - 1 : stops.size();
+  // Progress within the leg: in the global mode its relaxation takes the
+  // first fifth and the exact search the rest.
+  const double relaxShare = options.global && options.relax ? 0.2 : 1.0;
+  // Coincident positions are one point only within a common face: the two
+  // copies of a duplicated (unwelded) point lie on different sides of a seam.
+  if (distance(positionOf(mesh_, from), positionOf(mesh_, to)) <= 0 &&
+      shareFace(mesh_, from, to)) {
+    std::ostringstream msg;
+    msg << "points " << legIndex << " and " << (legIndex + 1) % numWaypoints
+        << " are the same surface point: the path between them is empty; pick distinct points";
+    return fail(Status::error(StatusCode::InvalidEndpoint, msg.str()));
   }
-  // The exact search of one leg, bounded by the relaxed leg; replaces the leg
-  // by a shorter path when there is one. False when cancelled.
-  auto globalLeg = [&](const SurfacePoint& from, const SurfacePoint& to, int legIndex,
-                       std::vector<SurfacePoint>& leg) {
+  std::vector<SurfacePoint>& leg = work_->leg;
+  Status s = work_->search.shortestPath(from, to, leg, result.initialLength);
+  if (!s.ok()) {
+    s.message = "leg " + std::to_string(legIndex) + ": " + s.message;
+    return fail(s);
+  }
+  if (options.relax) {
+    std::function<bool(int)> onPass;
+    if (progress) {
+      onPass = [&](int pass) {
+        const double within = 1.0 - 1.0 / (1.0 + 0.1 * pass);  // unknown total: approach 1
+        return progress(relaxShare * within);
+      };
+    }
+    auto relaxLeg = [&](std::vector<SurfacePoint>& path) {
+      const RelaxationReport report = work_->relaxer.relax(
+          path, options.maxIterations, options.lengthTolerance, options.fan, onPass);
+      result.iterations += report.passes;
+      return report;
+    };
+    RelaxationReport report;
+    if (options.start != StartPath::AcrossFaces) report = relaxLeg(leg);
+    if (options.start != StartPath::Edges && !report.cancelled) {
+      // Relax from the refined start too and keep the shorter local geodesic.
+      std::vector<SurfacePoint>& other = work_->otherLeg;
+      double across = 0;
+      work_->search.shortestPath(from, to, other, across, true);
+      const RelaxationReport otherReport = relaxLeg(other);
+      if (options.start == StartPath::AcrossFaces || otherReport.cancelled ||
+          PathRelaxer::length(mesh_, other) < PathRelaxer::length(mesh_, leg)) {
+        leg.swap(other);
+        report = otherReport;
+      }
+    }
+    if (report.cancelled) return cancelled();
+    if (!report.converged) {
+      result.converged = false;
+      result.notShortestReason =
+          options.lengthTolerance > 0
+              ? "stopped by the length tolerance before every vertex passed the test"
+              : "the iteration cap was reached; raise the maximum number of iterations";
+    }
+  }
+  if (options.global && options.relax) {
+    // The exact search, bounded by the relaxed leg; replaces the leg by a
+    // shorter path when there is one.
     ExactSearchOptions exactOptions;
     exactOptions.windowLimit = options.globalWindowLimit;
-    if (options.progress) {
+    if (progress) {
       exactOptions.progress = [&](double within) {
-        return report(legIndex, relaxShare + (1 - relaxShare) * within);
+        return progress(relaxShare + (1 - relaxShare) * within);
       };
     }
     const ExactSearchResult exact = work_->exact.shortestPath(
         from, to, PathRelaxer::length(mesh_, leg), exactOptions);
     result.globalWindows += exact.windows;
-    if (exact.cancelled) return false;
+    if (exact.cancelled) return cancelled();
     if (exact.improved) {
       // The traced path is exact up to rounding in its crossings; the
       // relaxation snaps crossings next to vertices and confirms it is
@@ -145,92 +199,60 @@ GeodesicResult GeodesicSolver::computePath(const std::vector<SurfacePoint>& wayp
           work_->relaxer.relax(leg, options.maxIterations, 0, options.fan, {});
       result.iterations += polish.passes;
       if (!polish.converged) {
-        converged = false;
+        result.converged = false;
         result.notShortestReason =
             "the iteration cap was reached; raise the maximum number of iterations";
       }
     }
     const double length = PathRelaxer::length(mesh_, leg);
     if (!exact.certified) {
-      certified = false;
+      result.certified = false;
       result.notGloballyShortestReason = "leg " + std::to_string(legIndex) + ": " + exact.reason;
     } else if (!(length <= exact.lowerBound * (1 + 1e-9))) {
-      certified = false;
+      result.certified = false;
       result.notGloballyShortestReason =
           "leg " + std::to_string(legIndex) +
           ": the traced path is longer than the proven bound by more than rounding";
     }
-    return true;
-  };
-  for (int legIndex = 0; legIndex < numLegs; ++legIndex) {
-    const SurfacePoint& from = stops[legIndex];
-    const SurfacePoint& to = stops[legIndex + 1];
-    // Coincident positions are one point only within a common face: the two
-    // copies of a duplicated (unwelded) point lie on different sides of a seam.
-    if (distance(positionOf(mesh_, from), positionOf(mesh_, to)) <= 0 &&
-        shareFace(mesh_, from, to)) {
-      std::ostringstream msg;
-      msg << "points " << legIndex << " and " << (legIndex + 1) % waypoints.size()
-          << " are the same surface point: the path between them is empty; pick distinct points";
-      return fail(Status::error(StatusCode::InvalidEndpoint, msg.str()));
+  }
+  result.points = leg;
+  return result;
+}
+
+GeodesicResult GeodesicSolver::joinLegs(const std::vector<PathLeg>& legs,
+                                        const GeodesicOptions& options) const {
+  GeodesicResult result;
+  for (const PathLeg& leg : legs) {
+    if (!leg.status.ok()) {
+      result = GeodesicResult();
+      result.status = leg.status;
+      return result;
     }
-    std::vector<SurfacePoint>& leg = work_->leg;
-    double initial = 0;
-    Status s = work_->search.shortestPath(from, to, leg, initial);
-    if (!s.ok()) {
-      s.message = "leg " + std::to_string(legIndex) + ": " + s.message;
-      return fail(s);
+  }
+  bool converged = true;
+  bool certified = options.global && options.relax;
+  if (options.global && !options.relax) {
+    result.notGloballyShortestReason = "relaxation disabled: this is the edge path";
+  }
+  for (std::size_t legIndex = 0; legIndex < legs.size(); ++legIndex) {
+    const PathLeg& leg = legs[legIndex];
+    result.initialLength += leg.initialLength;
+    result.iterations += leg.iterations;
+    result.globalWindows += leg.globalWindows;
+    if (!leg.converged) {
+      converged = false;
+      result.notShortestReason = leg.notShortestReason;
     }
-    result.initialLength += initial;
-    if (options.relax) {
-      std::function<bool(int)> onPass;
-      if (options.progress) {
-        onPass = [&](int pass) {
-          const double within = 1.0 - 1.0 / (1.0 + 0.1 * pass);  // unknown total: approach 1
-          return report(legIndex, relaxShare * within);
-        };
-      }
-      auto relaxLeg = [&](std::vector<SurfacePoint>& path) {
-        const RelaxationReport report = work_->relaxer.relax(
-            path, options.maxIterations, options.lengthTolerance, options.fan, onPass);
-        result.iterations += report.passes;
-        return report;
-      };
-      RelaxationReport report;
-      if (options.start != StartPath::AcrossFaces) report = relaxLeg(leg);
-      if (options.start != StartPath::Edges && !report.cancelled) {
-        // Relax from the refined start too and keep the shorter local geodesic.
-        std::vector<SurfacePoint>& other = work_->otherLeg;
-        double across = 0;
-        work_->search.shortestPath(from, to, other, across, true);
-        const RelaxationReport otherReport = relaxLeg(other);
-        if (options.start == StartPath::AcrossFaces || otherReport.cancelled ||
-            PathRelaxer::length(mesh_, other) < PathRelaxer::length(mesh_, leg)) {
-          leg.swap(other);
-          report = otherReport;
-        }
-      }
-      if (report.cancelled) {
-        return fail(Status::error(StatusCode::NotConverged, "cancelled by the caller"));
-      }
-      if (!report.converged) {
-        converged = false;
-        result.notShortestReason =
-            options.lengthTolerance > 0
-                ? "stopped by the length tolerance before every vertex passed the test"
-                : "the iteration cap was reached; raise the maximum number of iterations";
-      }
+    if (options.global && options.relax && !leg.certified) {
+      certified = false;
+      result.notGloballyShortestReason = leg.notGloballyShortestReason;
     }
-    if (options.global && options.relax && !globalLeg(from, to, legIndex, leg)) {
-      return fail(Status::error(StatusCode::NotConverged, "cancelled by the caller"));
-    }
-    result.legStarts.push_back(static_cast<int>(result.points.size()));
-    for (std::size_t i = (legIndex == 0 ? 0 : 1); i < leg.size(); ++i) {
-      result.points.push_back({leg[i], positionOf(mesh_, leg[i])});
-    }
-    if (legIndex > 0) --result.legStarts.back();  // the leg starts at the shared waypoint
-    if (options.progress && !report(legIndex, 1.0)) {
-      return fail(Status::error(StatusCode::NotConverged, "cancelled by the caller"));
+    // Each leg after the first starts at the shared waypoint, which the
+    // previous leg already ends with.
+    result.legStarts.push_back(
+        static_cast<int>(result.points.size()) - (legIndex == 0 ? 0 : 1));
+    for (std::size_t i = (legIndex == 0 ? 0 : 1); i < leg.points.size(); ++i) {
+      result.points.push_back({leg.points[i], positionOf(mesh_, leg.points[i])});
     }
   }
   for (std::size_t i = 1; i < result.points.size(); ++i) {
@@ -241,6 +263,39 @@ GeodesicResult GeodesicSolver::computePath(const std::vector<SurfacePoint>& wayp
   if (!options.global) result.notGloballyShortestReason = "global mode off: the path is a local geodesic";
   if (!options.relax) result.notShortestReason = "relaxation disabled: this is the edge path";
   return result;
+}
+
+GeodesicResult GeodesicSolver::computePath(const std::vector<SurfacePoint>& waypoints,
+                                           const GeodesicOptions& options) {
+  auto fail = [](Status status) {
+    GeodesicResult result;
+    result.status = std::move(status);
+    return result;
+  };
+  std::vector<SurfacePoint> stops;
+  const Status valid = pathStops(waypoints, options, stops);
+  if (!valid.ok()) return fail(valid);
+  const int numLegs = static_cast<int>(stops.size()) - 1;
+  // Progress: each leg is an equal share; the fractions reported never
+  // decrease.
+  double reported = 0;
+  auto report = [&](int legIndex, double within) {
+    reported = std::max(reported, (legIndex + std::min(1.0, within)) / numLegs);
+    return options.progress(reported);
+  };
+  std::vector<PathLeg> legs(numLegs);
+  for (int legIndex = 0; legIndex < numLegs; ++legIndex) {
+    std::function<bool(double)> progress;
+    if (options.progress) {
+      progress = [&](double within) { return report(legIndex, within); };
+    }
+    legs[legIndex] = computeLeg(stops, legIndex, options, progress);
+    if (!legs[legIndex].status.ok()) return fail(legs[legIndex].status);
+    if (options.progress && !report(legIndex, 1.0)) {
+      return fail(Status::error(StatusCode::NotConverged, "cancelled by the caller"));
+    }
+  }
+  return joinLegs(legs, options);
 }
 
 }  // namespace geodesic

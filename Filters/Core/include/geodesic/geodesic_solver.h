@@ -97,6 +97,22 @@ struct GeodesicResult {
   std::int64_t globalWindows = 0;         // windows the exact search created
 };
 
+// One leg of a path: what computePath computes between two consecutive stops
+// before it joins the legs. The legs of a path do not depend on each other, so
+// computePaths (batch_paths.h) computes them on several threads and joins them
+// as computePath does, to the same bits.
+struct PathLeg {
+  Status status;                     // not ok: the whole path fails with it
+  std::vector<SurfacePoint> points;  // from the leg's start to its end
+  double initialLength = 0;          // length of its initial edge path
+  int iterations = 0;                // relaxation passes of the leg
+  bool converged = true;             // every interior vertex passed the test
+  std::string notShortestReason;     // why not converged, if it is not
+  bool certified = false;            // global mode: proven globally shortest
+  std::string notGloballyShortestReason;  // why not certified (global mode)
+  std::int64_t globalWindows = 0;
+};
+
 class GeodesicSolver {
  public:
   // The mesh must outlive the solver. The solver keeps scratch memory so that
@@ -112,6 +128,22 @@ class GeodesicSolver {
   // least two distinct points and the path returns to the first).
   GeodesicResult computePath(const std::vector<SurfacePoint>& waypoints,
                              const GeodesicOptions& options = {});
+
+  // computePath in its three steps, for running the legs of a path on several
+  // solvers (batch_paths.h); computePath is exactly these steps in order.
+  // pathStops validates the waypoints and returns the stops: the waypoints
+  // simplified, with the first again at the end of a closed loop; leg i runs
+  // from stops[i] to stops[i + 1].
+  Status pathStops(const std::vector<SurfacePoint>& waypoints, const GeodesicOptions& options,
+                   std::vector<SurfacePoint>& stops) const;
+  // Leg `legIndex` of the stops. `progress` (may be empty; options.progress
+  // is not used) receives the fraction of the leg done and may cancel it.
+  PathLeg computeLeg(const std::vector<SurfacePoint>& stops, int legIndex,
+                     const GeodesicOptions& options,
+                     const std::function<bool(double)>& progress = {});
+  // The path of all the legs, in order: the first failed leg's status, or the
+  // legs joined at their shared stops with their counts summed.
+  GeodesicResult joinLegs(const std::vector<PathLeg>& legs, const GeodesicOptions& options) const;
 
   // Closest surface point to x (simplified to vertex/edge/face kind).
   Status projectToSurface(const Vec3& x, SurfacePoint& point, double* distance = nullptr);

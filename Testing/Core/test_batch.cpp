@@ -1,0 +1,255 @@
+// computePaths (batch_paths.h): on 1 and 2 threads every result is identical,
+// to the last bit, to GeodesicSolver::computePath on the query alone, on
+// generated meshes and on the shared real meshes (when present); a bad query
+// gets its own error while the others succeed; progress comes from the
+// calling thread only, and cancelling stops the batch.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <thread>
+
+#include "geodesic/batch_paths.h"
+#include "shared_data.h"
+#include "test_meshes.h"
+
+namespace geodesic {
+namespace {
+
+using testing::BuiltMesh;
+
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void expectIdentical(const GeodesicResult& expected, const GeodesicResult& actual,
+                     const std::string& what) {
+  SCOPED_TRACE(what);
+  EXPECT_EQ(expected.status.code, actual.status.code);
+  EXPECT_EQ(expected.status.message, actual.status.message);
+  ASSERT_EQ(expected.points.size(), actual.points.size());
+  for (std::size_t i = 0; i < expected.points.size(); ++i) {
+    const PathPoint& e = expected.points[i];
+    const PathPoint& a = actual.points[i];
+    ASSERT_EQ(e.where.kind, a.where.kind) << "point " << i;
+    ASSERT_EQ(e.where.id, a.where.id) << "point " << i;
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_TRUE(sameBits(e.where.coords[k], a.where.coords[k])) << "point " << i;
+      ASSERT_TRUE(sameBits(e.position[k], a.position[k])) << "point " << i;
+    }
+  }
+  EXPECT_EQ(expected.legStarts, actual.legStarts);
+  EXPECT_TRUE(sameBits(expected.length, actual.length)) << expected.length << " " << actual.length;
+  EXPECT_TRUE(sameBits(expected.initialLength, actual.initialLength));
+  EXPECT_EQ(expected.iterations, actual.iterations);
+  EXPECT_EQ(expected.locallyShortest, actual.locallyShortest);
+  EXPECT_EQ(expected.notShortestReason, actual.notShortestReason);
+  EXPECT_EQ(expected.globallyShortest, actual.globallyShortest);
+  EXPECT_EQ(expected.notGloballyShortestReason, actual.notGloballyShortestReason);
+  EXPECT_EQ(expected.globalWindows, actual.globalWindows);
+}
+
+// Each query on its own fresh solver, then the batch on 1 and 2 threads;
+// returns how many queries have a path.
+int expectBatchMatchesOneAtATime(const TriangleMesh& mesh, const std::vector<PathQuery>& queries) {
+  std::vector<GeodesicResult> expected;
+  int paths = 0;
+  for (const PathQuery& query : queries) {
+    GeodesicSolver solver(mesh);
+    expected.push_back(solver.computePath(query.waypoints, query.options));
+    paths += expected.back().status.ok() && !expected.back().points.empty();
+  }
+  for (int threads : {1, 2}) {
+    BatchOptions options;
+    options.threads = threads;
+    const std::vector<GeodesicResult> results = computePaths(mesh, queries, options);
+    EXPECT_EQ(results.size(), queries.size());
+    for (std::size_t q = 0; q < queries.size() && q < results.size(); ++q) {
+      expectIdentical(expected[q], results[q],
+                      "query " + std::to_string(q) + ", " + std::to_string(threads) + " threads");
+    }
+  }
+  return paths;
+}
+
+GeodesicOptions globalOptions(bool global) {
+  GeodesicOptions options;
+  options.global = global;
+  return options;
+}
+
+// Pairs of random face points and vertices, chains of waypoints, closed
+// loops, in the local and the global mode (a random vertex pair may be one
+// point: that query fails, in the batch as alone).
+std::vector<PathQuery> mixedQueries(const TriangleMesh& mesh, unsigned seed) {
+  testing::Random random(seed);
+  std::vector<PathQuery> queries;
+  auto vertex = [&] {
+    return SurfacePoint::atVertex(static_cast<int>(random.uniform() * mesh.numVertices()));
+  };
+  for (int i = 0; i < 12; ++i) {
+    PathQuery query;
+    query.options = globalOptions(i % 2 == 0);
+    const int kind = i % 4;
+    if (kind == 0) query.waypoints = {vertex(), vertex()};
+    if (kind == 1) query.waypoints = {testing::randomFacePoint(mesh, random), vertex()};
+    if (kind == 2) {
+      for (int k = 0; k < 4; ++k) query.waypoints.push_back(testing::randomFacePoint(mesh, random));
+    }
+    if (kind == 3) {
+      query.waypoints = {vertex(), testing::randomFacePoint(mesh, random), vertex()};
+      query.options.closedLoop = true;
+    }
+    queries.push_back(query);
+  }
+  return queries;
+}
+
+TEST(Batch, GeneratedMeshesMatchOneAtATime) {
+  const BuiltMesh sphere(testing::perturbed(testing::icosphere(3), 0.01, 3));
+  EXPECT_GE(expectBatchMatchesOneAtATime(sphere.mesh, mixedQueries(sphere.mesh, 11)), 10);
+  const BuiltMesh saddle(testing::saddle(16));
+  EXPECT_GE(expectBatchMatchesOneAtATime(saddle.mesh, mixedQueries(saddle.mesh, 12)), 10);
+  const BuiltMesh plane(testing::planeWithRandomInteriorVertices(14, 5));
+  EXPECT_GE(expectBatchMatchesOneAtATime(plane.mesh, mixedQueries(plane.mesh, 13)), 10);
+}
+
+TEST(Batch, RealMeshesMatchOneAtATime) {
+  const auto reference = testing::readReferencePairs();
+  if (reference.empty()) GTEST_SKIP() << "no shared reference data at " << testing::sharedDataDir();
+  for (const auto& [name, pairs] : reference) {
+    TriangleMesh mesh;
+    if (!testing::loadSharedMesh(name, mesh)) continue;
+    std::vector<PathQuery> queries;
+    PathQuery chain;  // every pair's source in turn: one path of many legs
+    chain.options = globalOptions(false);
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      // The global mode on a third of the pairs keeps the test short.
+      queries.push_back({{SurfacePoint::atVertex(pairs[i].source),
+                          SurfacePoint::atVertex(pairs[i].target)},
+                         globalOptions(i % 3 == 0)});
+      chain.waypoints.push_back(SurfacePoint::atVertex(pairs[i].source));
+    }
+    queries.push_back(chain);
+    SCOPED_TRACE(name);
+    EXPECT_EQ(expectBatchMatchesOneAtATime(mesh, queries), static_cast<int>(queries.size()));
+  }
+}
+
+TEST(Batch, BadQueriesGetTheirOwnErrors) {
+  // Two separate squares: a path from one to the other is disconnected.
+  testing::MeshArrays arrays = testing::planeWithRandomInteriorVertices(6, 1);
+  const int first = arrays.numVertices();
+  testing::addPoint(arrays, 5, 0, 0);
+  testing::addPoint(arrays, 6, 0, 0);
+  testing::addPoint(arrays, 5, 1, 0);
+  testing::addTriangle(arrays, first, first + 1, first + 2);
+  const BuiltMesh built(arrays);
+  const TriangleMesh& mesh = built.mesh;
+  const SurfacePoint a = SurfacePoint::atVertex(0), b = SurfacePoint::atVertex(40);
+  std::vector<PathQuery> queries = {
+      {{a, b}, {}},
+      {{a, SurfacePoint::atVertex(100000)}, {}},             // out of range
+      {{a}, {}},                                             // one point
+      {{b, b}, {}},                                          // the same point twice
+      {{a, SurfacePoint::atVertex(first)}, {}},              // other component
+      {{b, a, SurfacePoint::atVertex(first), b}, {}},        // a bad middle leg
+      {{SurfacePoint::inFace(0, 0.5, 0.5, 0.5), a}, {}},     // weights do not sum to 1
+      {{b, a}, globalOptions(true)},
+  };
+  EXPECT_EQ(expectBatchMatchesOneAtATime(mesh, queries), 2);
+  const std::vector<GeodesicResult> results = computePaths(mesh, queries, {});
+  EXPECT_TRUE(results[0].status.ok());
+  EXPECT_TRUE(results[7].status.ok());
+  for (int q = 1; q <= 6; ++q) EXPECT_FALSE(results[q].status.ok()) << "query " << q;
+  EXPECT_EQ(results[4].status.code, StatusCode::Disconnected);
+  EXPECT_NE(results[5].status.message.find("leg 1"), std::string::npos) << results[5].status.message;
+}
+
+std::vector<PathQuery> manyPairs(const TriangleMesh& mesh, int count, bool global) {
+  testing::Random random(7);
+  std::vector<PathQuery> queries;
+  for (int i = 0; i < count; ++i) {
+    queries.push_back({{testing::randomFacePoint(mesh, random), testing::randomFacePoint(mesh, random)},
+                       globalOptions(global)});
+  }
+  return queries;
+}
+
+TEST(Batch, ProgressOnTheCallingThreadOnlyAndNeverDecreasing) {
+  const BuiltMesh sphere(testing::icosphere(4));
+  const std::vector<PathQuery> queries = manyPairs(sphere.mesh, 16, true);
+  const std::thread::id caller = std::this_thread::get_id();
+  std::vector<double> fractions;
+  bool otherThread = false;
+  BatchOptions options;
+  options.threads = 2;
+  options.progress = [&](double fraction) {
+    otherThread = otherThread || std::this_thread::get_id() != caller;
+    fractions.push_back(fraction);
+    return true;
+  };
+  const std::vector<GeodesicResult> results = computePaths(sphere.mesh, queries, options);
+  EXPECT_FALSE(otherThread);
+  ASSERT_FALSE(fractions.empty());
+  for (std::size_t i = 1; i < fractions.size(); ++i) EXPECT_GE(fractions[i], fractions[i - 1]);
+  EXPECT_GE(fractions.front(), 0.0);
+  EXPECT_LE(fractions.back(), 1.0);
+  for (const GeodesicResult& r : results) EXPECT_TRUE(r.status.ok()) << r.status.message;
+}
+
+TEST(Batch, CancellingStopsEveryThread) {
+  const BuiltMesh sphere(testing::icosphere(4));
+  const std::vector<PathQuery> queries = manyPairs(sphere.mesh, 40, true);
+  for (int threads : {1, 2}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    // Cancelled at the first report: no query finishes.
+    BatchOptions options;
+    options.threads = threads;
+    options.progress = [](double) { return false; };
+    std::vector<GeodesicResult> results = computePaths(sphere.mesh, queries, options);
+    int cancelled = 0;
+    for (const GeodesicResult& r : results) {
+      cancelled += r.status.code == StatusCode::NotConverged &&
+                   r.status.message == "cancelled by the caller" && r.points.empty();
+    }
+    EXPECT_GE(cancelled, static_cast<int>(queries.size()) / 2);
+    // Cancelled halfway: what finished is what computePath gives, the rest is cancelled.
+    options.progress = [](double fraction) { return fraction < 0.5; };
+    results = computePaths(sphere.mesh, queries, options);
+    int finished = 0;
+    cancelled = 0;
+    GeodesicSolver solver(sphere.mesh);
+    for (std::size_t q = 0; q < queries.size(); ++q) {
+      if (results[q].status.ok()) {
+        ++finished;
+        expectIdentical(solver.computePath(queries[q].waypoints, queries[q].options), results[q],
+                        "query " + std::to_string(q));
+      } else {
+        ++cancelled;
+        EXPECT_EQ(results[q].status.message, "cancelled by the caller");
+      }
+    }
+    EXPECT_GT(finished, 0);
+    EXPECT_GT(cancelled, 0);
+    std::printf("%d threads: %d finished, %d cancelled halfway\n", threads, finished, cancelled);
+  }
+}
+
+TEST(Batch, ReusedBatchAndMoreThreadsThanLegs) {
+  const BuiltMesh plane(testing::planeWithRandomInteriorVertices(10, 2));
+  const std::vector<PathQuery> queries = manyPairs(plane.mesh, 3, false);
+  PathBatch batch(plane.mesh);
+  BatchOptions options;
+  options.threads = 8;
+  const std::vector<GeodesicResult> first = batch.computePaths(queries, options);
+  options.threads = 0;  // all cores
+  const std::vector<GeodesicResult> second = batch.computePaths(queries, options);
+  for (std::size_t q = 0; q < queries.size(); ++q) {
+    expectIdentical(batch.solver().computePath(queries[q].waypoints, queries[q].options), first[q],
+                    "first batch, query " + std::to_string(q));
+    expectIdentical(first[q], second[q], "second batch, query " + std::to_string(q));
+  }
+  EXPECT_TRUE(batch.computePaths({}, options).empty());
+}
+
+}  // namespace
+}  // namespace geodesic
