@@ -22,7 +22,7 @@ add_library(geodesic_bench_io STATIC mesh_io.cpp bench_stats.cpp)
 target_compile_features(geodesic_bench_io PUBLIC cxx_std_17)
 target_include_directories(geodesic_bench_io PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
-add_executable(bench_geodesic bench_geodesic.cpp)
+add_executable(bench_geodesic bench_geodesic.cpp bench_batch.cpp)
 target_link_libraries(bench_geodesic PRIVATE SurfaceGeodesics::Core geodesic_bench_io)
 
 add_executable(subdivide_mesh subdivide_mesh.cpp)

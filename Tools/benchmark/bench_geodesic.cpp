@@ -5,13 +5,18 @@
 //   bench_geodesic --mesh FILE.obj [--pairs PAIRS.csv [--mesh-name NAME]]
 //                  [--random N] [--seed S] [--vertex-limit M] [--write-pairs OUT.csv]
 //                  [--json OUT.json] [--start edges|faces|best] [--global] [--budget S]
-//                  [--quiet]
+//                  [--quiet] [--threads N [--rounds R]]
 //
 // --global measures the certified global mode (GeodesicOptions::global): the
 // status column then says whether each path was certified, and the summary
 // gives the exact search's windows and peak memory. --budget S stops after
 // the path that ends S seconds into the timed paths; the rest are counted as
 // skipped.
+//
+// --threads N is the batch mode (bench_batch.h): instead of timing each
+// path, the pairs run as one batch (geodesic::computePaths) on 1 thread and
+// on N threads, R rounds (default 3), and it prints the pairs per second of
+// both and their ratio.
 //
 // PAIRS.csv has a header with `source` and `target` columns (0-based vertex
 // ids of the file); when it also has a `mesh` column, only the rows naming
@@ -29,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_batch.h"
 #include "bench_stats.h"
 #include "geodesic/geodesic_solver.h"
 #include "geodesic/triangle_mesh.h"
@@ -51,6 +57,8 @@ struct Args {
   bool quiet = false;
   bool global = false;
   double budget = 0;  // seconds; 0: no limit
+  int threads = 0;    // batch mode on this many threads; 0: per-path timing
+  int rounds = 3;
 };
 
 bool parseArgs(int argc, char** argv, Args& a) {
@@ -87,6 +95,14 @@ bool parseArgs(int argc, char** argv, Args& a) {
       a.quiet = true;
     } else if (k == "--global") {
       a.global = true;
+    } else if (k == "--threads") {
+      if (!value(v)) return false;
+      a.threads = std::stoi(v);
+      if (a.threads < 1) return false;
+    } else if (k == "--rounds") {
+      if (!value(v)) return false;
+      a.rounds = std::stoi(v);
+      if (a.rounds < 1) return false;
     } else if (k == "--budget") {
       if (!value(v)) return false;
       a.budget = std::stod(v);
@@ -149,7 +165,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "usage: %s --mesh FILE.obj [--pairs PAIRS.csv [--mesh-name NAME]] [--random N]"
                  " [--seed S] [--vertex-limit M] [--write-pairs OUT.csv] [--json OUT.json]"
-                 " [--start edges|faces|best] [--global] [--budget S] [--quiet]\n",
+                 " [--start edges|faces|best] [--global] [--budget S] [--quiet]"
+                 " [--threads N [--rounds R]]\n",
                  argv[0]);
     return 2;
   }
@@ -203,6 +220,9 @@ int main(int argc, char** argv) {
                   : args.start == "faces" ? geodesic::StartPath::AcrossFaces
                                           : geodesic::StartPath::BestOfBoth;
   options.global = args.global;
+  if (args.threads > 0) {
+    return geodesic::bench::runBatchBenchmark(mesh, pairs, options, args.threads, args.rounds);
+  }
   t0 = Clock::now();
   geodesic::GeodesicSolver solver(mesh);
   const double solverSeconds = secondsSince(t0);

@@ -2,6 +2,7 @@
 # polyline file. Built inside the top-level project (which has found VTK or
 # ParaView and built the module SurfaceGeodesics::FiltersGeodesic).
 add_executable(geodesic-path
+  exit_codes.h
   geodesic-path.cxx
   mesh_io.cxx
   mesh_io.h
@@ -10,10 +11,18 @@ add_executable(geodesic-path
   mesh_parsers.h
   obj_parser.cxx
   ply_parser.cxx
+  pairs_csv.cxx
+  pairs_csv.h
+  pairs_mode.cxx
+  pairs_mode.h
   stl_parser.cxx)
+# --pairs (pairs_mode.cxx) uses the module's topology and endpoint checks
+# (its internal headers, exported by the library) and the core's batch.
+target_include_directories(geodesic-path PRIVATE "${CMAKE_SOURCE_DIR}/Filters/Geodesic")
 target_link_libraries(geodesic-path
   PRIVATE
     SurfaceGeodesics::FiltersGeodesic
+    SurfaceGeodesics::Core
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::FiltersCore

@@ -4,10 +4,15 @@
 // file (.vtp .vtk), plus a one-line summary on stdout. The path is the
 // certified shortest path (the filter's global mode), or with --local the
 // locally-shortest geodesic of D. Eberly, "Geodesics on Triangle Meshes".
+// With --pairs, many paths at once: one per line of a CSV file, on all cores,
+// lengths and status as CSV (pairs_mode.h).
+#include "exit_codes.h"
 #include "mesh_io.h"
+#include "pairs_mode.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkDataArray.h>
+#include <vtkDataSet.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
@@ -26,20 +31,15 @@
 namespace
 {
 
-// Exit codes, so that scripts can tell the failures apart.
-enum ExitCode
-{
-  Success = 0,
-  PathFailed = 1,  // the filter reported an error (bad endpoint, disconnected, ...)
-  UsageError = 2,  // bad command line
-  ReadFailed = 3,  // the mesh file cannot be read
-  WriteFailed = 4, // the output file cannot be written
-};
+using namespace geodesic_path; // ExitCode
 
 const char* const kUsage =
   R"(usage: geodesic-path MESH (--ids ID ID [ID ...] | --points X,Y,Z X,Y,Z [X,Y,Z ...])
                      [-o PATH] [--loop] [--max-iterations N] [--tolerance T]
-                     [--initial] [--split-legs] [--global | --local]
+                     [--initial] [--split-legs] [--global | --local] [--threads N]
+       geodesic-path MESH --pairs PAIRS.csv [-o OUT.csv] [--threads N]
+                     [--max-iterations N] [--tolerance T] [--initial]
+                     [--global | --local]
 
 Computes the shortest geodesic path over the triangle mesh MESH (.vtp .vtk
 .stl .obj .ply) through the given waypoints, in order, with the VTK filter
@@ -70,16 +70,31 @@ vtkSurfaceGeodesicPath, and prints one summary line:
                         certified by an exact search (globally_shortest=yes)
   --local               only the local geodesic of Eberly's relaxation:
                         faster, but not always the shortest path
+  --threads N           threads for the legs between waypoints, or for the
+                        pairs (default 0: all cores); the paths do not
+                        depend on it
+  --pairs PAIRS.csv     one path per line of the CSV file PAIRS.csv, whose
+                        header names the columns: source,target (point ids)
+                        or source_x,source_y,source_z,target_x,target_y,
+                        target_z (coordinates); other columns are ignored.
+                        Writes CSV to stdout (or -o OUT.csv), one row per
+                        pair in order:
+  line,length,initial_length,iterations,locally_shortest,globally_shortest,points,status,message
+                        where line is the pair's line in PAIRS.csv and
+                        status ok, not_converged or error (message: why)
   -h, --help            show this help
 
-Exit status: 0 success, 1 no path (the error says why), 2 usage error,
-3 unreadable mesh, 4 unwritable output.
+Exit status: 0 success, 1 no path (with --pairs: for some pair), 2 usage
+error (or a malformed PAIRS.csv, with its line), 3 unreadable mesh,
+4 unwritable output.
 )";
 
 struct Options
 {
   std::string mesh;
   std::string output;
+  std::string pairs; // --pairs file
+  int threads = 0;
   std::vector<vtkIdType> ids;
   std::vector<std::array<double, 3>> points;
   bool haveIds = false;
@@ -208,6 +223,22 @@ int ParseArguments(int argc, char* argv[], Options& options)
     {
       options.global = arg == "--global";
     }
+    else if (arg == "--pairs")
+    {
+      if (!value(options.pairs) || options.pairs.empty())
+      {
+        return Usage("--pairs needs a CSV file name");
+      }
+    }
+    else if (arg == "--threads")
+    {
+      long long n = 0;
+      if (!value(text) || !ParseLong(text, n) || n < 0 || n > 2147483647LL)
+      {
+        return Usage("--threads needs a whole number N >= 0 (0: all cores)");
+      }
+      options.threads = static_cast<int>(n);
+    }
     else if (arg == "--max-iterations")
     {
       long long n = 0;
@@ -244,9 +275,22 @@ int ParseArguments(int argc, char* argv[], Options& options)
   {
     return Usage("no mesh file given");
   }
+  if (!options.pairs.empty())
+  {
+    if (options.haveIds || options.havePoints || options.loop || options.splitLegs)
+    {
+      return Usage("--pairs takes the endpoints from its file: no --ids, --points, --loop or "
+                   "--split-legs with it");
+    }
+    if (!options.output.empty() && geodesic_path::Extension(options.output) != ".csv")
+    {
+      return Usage("-o '" + options.output + "': with --pairs the output is a .csv file");
+    }
+    return -1;
+  }
   if (options.haveIds == options.havePoints)
   {
-    return Usage("give the waypoints with either --ids or --points");
+    return Usage("give the waypoints with either --ids or --points (or a file with --pairs)");
   }
   const std::size_t count = options.haveIds ? options.ids.size() : options.points.size();
   if (count < 2)
@@ -283,12 +327,30 @@ int main(int argc, char* argv[])
   }
   geodesic_path::MessageCollector* messages = geodesic_path::MessageCollector::Install();
 
-  geodesic_path::MeshSource mesh;
   std::string error;
+  geodesic_path::PairsFile pairs;
+  if (!options.pairs.empty() && !geodesic_path::ReadPairsFile(options.pairs, pairs, error))
+  {
+    std::cerr << "geodesic-path: " << error << "\n";
+    return UsageError;
+  }
+  geodesic_path::MeshSource mesh;
   if (!geodesic_path::ReadMesh(options.mesh, mesh, error))
   {
     std::cerr << "geodesic-path: " << error << "\n";
     return ReadFailed;
+  }
+  if (!options.pairs.empty())
+  {
+    geodesic_path::PairsSettings settings;
+    settings.Output = options.output;
+    settings.Threads = options.threads;
+    settings.Global = options.global;
+    settings.Initial = options.initial;
+    settings.MaxIterations = options.maxIterations;
+    settings.Tolerance = options.tolerance;
+    return geodesic_path::RunPairs(
+      vtkDataSet::SafeDownCast(mesh.Output->GetOutputDataObject(0)), pairs, settings);
   }
 
   vtkNew<vtkSurfaceGeodesicPath> filter;
@@ -315,6 +377,7 @@ int main(int argc, char* argv[])
   filter->SetClosedLoop(options.loop);
   filter->SetOutputInitialPath(options.initial);
   filter->SetSplitLegs(options.splitLegs);
+  filter->SetNumberOfThreads(options.threads);
   filter->SetGlobal(options.global);
   if (options.maxIterations >= 0)
   {
