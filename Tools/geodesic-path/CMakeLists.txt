@@ -45,6 +45,18 @@ if (BUILD_TESTING)
     ENVIRONMENT "PYTHONPATH=${SURFACEGEODESICS_PYTHONPATH};SURFACEGEODESICS_DATA_DIR=${CMAKE_SOURCE_DIR}/Data;SURFACEGEODESICS_TEST_OUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/test-output;SURFACEGEODESICS_SHARED_DATA_DIR=${SURFACEGEODESICS_SHARED_DATA_DIR}")
 endif ()
 
+# --pairs: the batch against the filter on each pair, threads, bad pairs and
+# malformed pairs files.
+if (BUILD_TESTING)
+  add_test(NAME cli.geodesic-path-pairs
+    COMMAND "${SURFACEGEODESICS_PYTHON_EXECUTABLE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/test_pairs.py"
+            "$<TARGET_FILE:geodesic-path>")
+  set_tests_properties(cli.geodesic-path-pairs PROPERTIES
+    LABELS "cli"
+    ENVIRONMENT "PYTHONPATH=${SURFACEGEODESICS_PYTHONPATH};SURFACEGEODESICS_DATA_DIR=${CMAKE_SOURCE_DIR}/Data;SURFACEGEODESICS_TEST_OUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/test-output")
+endif ()
+
 # Malformed and fuzzed OBJ/PLY/STL files: exit 3 with the line or byte,
 # never a crash.
 if (BUILD_TESTING)

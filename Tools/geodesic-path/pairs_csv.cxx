@@ -1,11 +1,11 @@
 // Reading the pairs file (pairs_csv.h): the header is matched by name, every
 // data line must have the header's number of fields, ids are whole numbers
-// from 0 and coordinates numbers (what the surface then makes of them, e.g.
+// from 0 and coordinates finite numbers (what the surface then makes of them, e.g.
 // an id past the last point, is the path's error, not the file's).
 #include "pairs_csv.h"
 
-#include <cerrno>
-#include <cstdlib>
+#include "mesh_parser_support.h"
+
 #include <fstream>
 #include <map>
 
@@ -40,27 +40,10 @@ std::vector<std::string> SplitFields(const std::string& line)
   }
 }
 
+// A point id: a whole number from 0.
 bool ParseId(const std::string& text, long long& value)
 {
-  if (text.empty() || text[0] == '-' || text[0] == '+')
-  {
-    return false;
-  }
-  char* end = nullptr;
-  errno = 0;
-  value = std::strtoll(text.c_str(), &end, 10);
-  return errno == 0 && *end == '\0';
-}
-
-bool ParseCoordinate(const std::string& text, double& value)
-{
-  if (text.empty())
-  {
-    return false;
-  }
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return *end == '\0';
+  return ParseInteger(text, value) && value >= 0;
 }
 
 const char* const kIdColumns[] = { "source", "target" };
@@ -143,12 +126,12 @@ bool ReadPairsFile(const std::string& path, PairsFile& pairs, std::string& error
     {
       const std::string& text = fields[wanted[k]];
       const bool parsed = points
-        ? ParseCoordinate(text, k < 3 ? pair.SourcePoint[k] : pair.TargetPoint[k - 3])
+        ? ParseFiniteDouble(text, k < 3 ? pair.SourcePoint[k] : pair.TargetPoint[k - 3])
         : ParseId(text, k == 0 ? pair.Source : pair.Target);
       if (!parsed)
       {
         error = at + "'" + text + "' in column " + header[wanted[k]] + " is not " +
-          (points ? "a number" : "a point id (a whole number from 0)");
+          (points ? "a finite number" : "a point id (a whole number from 0)");
         return false;
       }
     }

@@ -280,16 +280,21 @@ class Paths(unittest.TestCase):
 
 
 class ReadmeExamples(unittest.TestCase):
-    """The README's `$ build/bin/geodesic-path ...` lines print what the README says."""
+    """The README's `$ build/bin/geodesic-path ...` lines print what the README says (the
+    `$ printf ... > FILE` lines before them write the files they read)."""
 
     def test_readme_command_lines(self):
         root = os.path.dirname(os.path.abspath(DATA))
         with open(os.path.join(root, "README.md"), encoding="utf-8") as f:
             lines = f.read().splitlines()
-        examples = [(i, line[2:].split()) for i, line in enumerate(lines)
-                    if line.startswith("$ build/bin/geodesic-path ")]
+        examples = [i for i, line in enumerate(lines)
+                    if line.startswith("$ build/bin/geodesic-path ") or line.startswith("$ printf ")]
         self.assertGreaterEqual(len(examples), 2)
-        for i, command in examples:
+        for i in examples:
+            if lines[i].startswith("$ printf "):
+                subprocess.run(lines[i][2:], shell=True, cwd=out(""), check=True)
+                continue
+            command = lines[i][2:].split()
             with self.subTest(command=" ".join(command)):
                 args = [os.path.join(root, a) if a.startswith("Data/") else a for a in command[1:]]
                 result = subprocess.run([TOOL, *args], cwd=out(""), capture_output=True, text=True,
@@ -301,6 +306,12 @@ class ReadmeExamples(unittest.TestCase):
                     for a, b in zip(got[:2], want[:2]):
                         self.assertAlmostEqual(a, b, delta=1e-9 * b)
                     self.assertEqual(got[2:], want[2:])
+                elif shown.startswith("line,length,"):  # --pairs: the CSV up to the next command
+                    end = i + 1
+                    while not lines[end].startswith(("$ ", "```")):
+                        end += 1
+                    self.assertIn(result.returncode, (0, 1), result.stderr)
+                    self.assertEqual(result.stdout.splitlines(), lines[i + 1:end])
                 else:
                     self.assertNotEqual(result.returncode, 0)
                     self.assertEqual(result.stderr.strip(), shown)
