@@ -2,11 +2,16 @@
 // batch, solvers included (a PathBatch keeps them between rounds, so after
 // the first round only the paths count): pairs/s is pairs / wall-clock
 // seconds. The best round of each thread count is the figure least disturbed
-// by other work on the machine; the load average says how busy it was.
+// by other work on the machine; the load average says how busy it was, and
+// the cores the run kept busy (process CPU time / wall-clock time) whether
+// the threads got the cores: on a loaded machine (Linux gives each session a
+// fair share, whatever its thread count) 2 threads may get little more than
+// one core.
 #include "bench_batch.h"
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -62,20 +67,24 @@ int runBatchBenchmark(const TriangleMesh& mesh, const std::vector<VertexPair>& p
   bool identical = true;
   std::vector<GeodesicResult> results[2];
   for (int round = 1; round <= rounds; ++round) {
-    double rate[2] = {0, 0};
+    double rate[2] = {0, 0}, cores[2] = {0, 0};
     for (int run = 0; run < 2; ++run) {
       BatchOptions batchOptions;
       batchOptions.threads = run == 0 ? 1 : threads;
       const auto t0 = std::chrono::steady_clock::now();
+      const std::clock_t cpu0 = std::clock();
       results[run] = batch.computePaths(queries, batchOptions);
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      rate[run] = queries.size() / std::max(seconds, 1e-9);
+      const double cpuSeconds = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+      const double seconds = std::max(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1e-9);
+      rate[run] = queries.size() / seconds;
+      cores[run] = cpuSeconds / seconds;
       best[run] = std::max(best[run], rate[run]);
     }
     identical = identical && sameResults(results[0], results[1]);
-    std::printf("round %d: 1 thread %.3f pairs/s, %d threads %.3f pairs/s, ratio %.3f\n", round,
-                rate[0], threads, rate[1], rate[1] / rate[0]);
+    std::printf("round %d: 1 thread %.3f pairs/s (%.2f cores busy), %d threads %.3f pairs/s "
+                "(%.2f cores busy), ratio %.3f\n",
+                round, rate[0], cores[0], threads, rate[1], cores[1], rate[1] / rate[0]);
   }
   int failed = 0;
   for (const GeodesicResult& r : results[0]) failed += !r.status.ok();

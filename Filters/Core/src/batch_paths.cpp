@@ -1,6 +1,8 @@
 // The threads of a batch (batch_paths.h): the queries are validated and cut
 // into legs on the calling thread; the legs are handed out by an atomic
-// counter to the threads, each with its own solver; the calling thread, one
+// counter to the threads, each with its own solver, longest first (by the
+// straight distance between its ends: a long leg left for the end would keep
+// one thread busy while the others idle; the order does not change results); the calling thread, one
 // of them, alone calls the progress callback (so that a GUI's callback never
 // runs elsewhere) and keeps calling it while the others finish; the legs are
 // joined per query once all threads are done.
@@ -32,6 +34,7 @@ int threadCount(int requested) {
 struct LegUnit {
   std::size_t query;
   int leg;
+  double span;  // straight distance between the leg's ends: its expected cost
 };
 
 // What the threads of one computePaths call share.
@@ -140,8 +143,13 @@ std::vector<GeodesicResult> PathBatch::computePaths(const std::vector<PathQuery>
     }
     const int numLegs = static_cast<int>(stops[q].size()) - 1;
     legs[q].assign(numLegs, notRun);
-    for (int leg = 0; leg < numLegs; ++leg) units.push_back({q, leg});
+    for (int leg = 0; leg < numLegs; ++leg) {
+      units.push_back({q, leg,
+                       distance(positionOf(mesh_, stops[q][leg]), positionOf(mesh_, stops[q][leg + 1]))});
+    }
   }
+  std::stable_sort(units.begin(), units.end(),
+                   [](const LegUnit& a, const LegUnit& b) { return a.span > b.span; });
   if (!units.empty()) {
     const int threads = static_cast<int>(
         std::min<std::size_t>(static_cast<std::size_t>(threadCount(options.threads)), units.size()));
