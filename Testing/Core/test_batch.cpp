@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
 #include <thread>
 
 #include "geodesic/batch_paths.h"
@@ -231,6 +232,18 @@ TEST(Batch, CancellingStopsEveryThread) {
     EXPECT_GT(finished, 0);
     EXPECT_GT(cancelled, 0);
     std::printf("%d threads: %d finished, %d cancelled halfway\n", threads, finished, cancelled);
+  }
+}
+
+TEST(Batch, AnExceptionOfTheProgressCallbackReachesTheCaller) {
+  const BuiltMesh sphere(testing::icosphere(4));
+  const std::vector<PathQuery> queries = manyPairs(sphere.mesh, 12, true);
+  for (int threads : {1, 2}) {
+    BatchOptions options;
+    options.threads = threads;
+    options.progress = [](double) -> bool { throw std::runtime_error("stop here"); };
+    EXPECT_THROW(computePaths(sphere.mesh, queries, options), std::runtime_error)
+        << threads << " threads";
   }
 }
 

@@ -59,18 +59,15 @@ class BatchRun {
         within_[t] = std::min(1.0, fraction);
         return t == 0 ? report() : !stop_;
       };
-      PathLeg& leg = legs_[unit.query][unit.leg];
       try {
-        leg = solver.computeLeg(stops_[unit.query], unit.leg, queries_[unit.query].options,
-                                progress);
-      } catch (const std::exception& e) {  // out of memory: this leg fails, not the process
-        leg = PathLeg();
-        leg.status = Status::error(StatusCode::InvalidMesh,
-                                   std::string("the computation failed: ") + e.what());
+        legs_[unit.query][unit.leg] = solver.computeLeg(
+            stops_[unit.query], unit.leg, queries_[unit.query].options, progress);
+        within_[t] = 0;  // before counting the leg done: the sum never overshoots
+        ++done_;
+        if (t == 0) report();
+      } catch (...) {
+        fail(std::current_exception());
       }
-      within_[t] = 0;  // before counting the leg done: the sum never overshoots
-      ++done_;
-      if (t == 0) report();
     }
     if (t != 0) {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -86,12 +83,29 @@ class BatchRun {
     while (finished_ < others) {
       finishedChanged_.wait_for(lock, std::chrono::milliseconds(20));
       lock.unlock();
-      report();
+      try {
+        report();
+      } catch (...) {
+        fail(std::current_exception());
+      }
       lock.lock();
     }
   }
 
+  // After every thread is done: what computePath would have thrown (out of
+  // memory, or the progress callback's own exception), on the caller.
+  void rethrow() {
+    if (failure_) std::rethrow_exception(failure_);
+  }
+
  private:
+  // The first exception of any thread stops them all.
+  void fail(std::exception_ptr failure) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!failure_) failure_ = failure;
+    stop_ = true;
+  }
+
   // Calling thread only. False once cancelled.
   bool report() {
     if (options_.progress && !stop_) {
@@ -117,6 +131,7 @@ class BatchRun {
   std::mutex mutex_;
   std::condition_variable finishedChanged_;
   int finished_ = 0;  // threads other than the calling one that have left work()
+  std::exception_ptr failure_;
 };
 
 }  // namespace
@@ -168,6 +183,7 @@ std::vector<GeodesicResult> PathBatch::computePaths(const std::vector<PathQuery>
     run.work(0, *solvers_[0]);
     run.waitForOthers(static_cast<int>(pool.size()));
     for (std::thread& thread : pool) thread.join();
+    run.rethrow();
   }
   for (std::size_t q = 0; q < queries.size(); ++q) {
     if (!legs[q].empty()) results[q] = solver().joinLegs(legs[q], queries[q].options);

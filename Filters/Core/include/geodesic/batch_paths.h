@@ -47,7 +47,9 @@ class PathBatch {
   PathBatch& operator=(const PathBatch&) = delete;
 
   // results[i] is the path of queries[i]; a bad query gets its own error
-  // result (as computePath gives it) and does not affect the others.
+  // result (as computePath gives it) and does not affect the others. An
+  // exception in any thread (std::bad_alloc, or one thrown by the progress
+  // callback) stops every thread and is rethrown here, as computePath would.
   std::vector<GeodesicResult> computePaths(const std::vector<PathQuery>& queries,
                                            const BatchOptions& options = {});
 
