@@ -8,7 +8,8 @@
 #     ParaView's bundled VTK config) in build-vtk/ and runs its Python tests,
 #     so that the module never silently depends on ParaView;
 #  4. builds the core and its GoogleTest suite with AddressSanitizer and
-#     UndefinedBehaviorSanitizer in build-sanitizers/ and runs it;
+#     UndefinedBehaviorSanitizer in build-sanitizers/ and runs it, and the
+#     tests of the batch's threads with ThreadSanitizer;
 #  5. builds the pip package's wheel and runs its tests in virtual
 #     environments with pip vtk and pyvista (Tools/run-pip-tests.sh,
 #     build-pip/), comparing with the C++ filter of step 2.

@@ -64,6 +64,17 @@ def test_mesh_is_reused_for_many_queries():
     np.testing.assert_allclose(path.arc_length[-1], path.length, rtol=1e-12)
 
 
+def test_legs_on_threads_give_the_same_path():
+    # The legs run in parallel (threads=, 0 by default: all cores); the path
+    # is the same to the last bit on any number of threads.
+    mesh, _ = mesh_of("data_sphere_ids")
+    paths = [mesh.path_through([0, 300, 700, 1, 1000], closed_loop=True, threads=n) for n in (1, 2, 0)]
+    for path in paths[1:]:
+        for name, value in as_filter_arrays(path).items():
+            assert np.array_equal(value, as_filter_arrays(paths[0])[name]), name
+        assert path.leg_starts.tolist() == paths[0].leg_starts.tolist()
+
+
 def test_flat_cell_array_faces():
     points = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.2]], float)
     flat = np.array([3, 0, 1, 2, 3, 1, 3, 2])

@@ -2,10 +2,10 @@
 // into legs on the calling thread; the legs are handed out by an atomic
 // counter to the threads, each with its own solver, longest first (by the
 // straight distance between its ends: a long leg left for the end would keep
-// one thread busy while the others idle; the order does not change results); the calling thread, one
-// of them, alone calls the progress callback (so that a GUI's callback never
-// runs elsewhere) and keeps calling it while the others finish; the legs are
-// joined per query once all threads are done.
+// one thread busy while the others idle; the order does not change results).
+// The calling thread, one of them, alone calls the progress callback (so
+// that a GUI's callback never runs elsewhere) and keeps calling it while the
+// others finish; the legs are joined per query once all threads are done.
 #include "geodesic/batch_paths.h"
 
 #include <algorithm>
