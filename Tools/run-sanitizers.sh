@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Builds the VTK-free core (Filters/Core) and its GoogleTest suite
 # (Testing/Core) with AddressSanitizer + UndefinedBehaviorSanitizer through
-# the standalone project Testing/Sanitizers, and runs every test. Any
+# the standalone project Testing/Sanitizers, and runs every test; then the
+# tests of the batch's threads (Batch.*, but the real meshes) with
+# ThreadSanitizer, in <build dir>-thread. Any
 # sanitizer report aborts its test, so the script fails on it. Needs only
 # cmake, g++ and libgtest-dev (no VTK, no ParaView).
 # Overrides: SURFACEGEODESICS_SANITIZER_BUILD_DIR (default build-sanitizers/),
@@ -31,9 +33,16 @@ cmake -S "$root/Testing/Sanitizers" -B "$build" -DCMAKE_CXX_COMPILER=g++
 cmake --build "$build" -j "$jobs"
 status=0
 (cd "$build" && ctest --output-on-failure -j "$jobs") || status=1
+
+echo "== ThreadSanitizer build: $build-thread"
+cmake -S "$root/Testing/Sanitizers" -B "$build-thread" -DCMAKE_CXX_COMPILER=g++ \
+  -DSURFACEGEODESICS_SANITIZE=thread
+cmake --build "$build-thread" -j "$jobs" --target geodesic_core_tests
+TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1}" "$build-thread/core-tests/geodesic_core_tests" \
+  --gtest_filter='Batch.*:-Batch.RealMeshes*' || status=1
 if [ "$status" -ne 0 ]; then
   echo "run-sanitizers: some tests FAILED (or a sanitizer reported an error)" >&2
 else
-  echo "run-sanitizers: all core tests passed under ASan + UBSan"
+  echo "run-sanitizers: all core tests passed under ASan + UBSan, the batch's threads under TSan"
 fi
 exit "$status"

@@ -4,7 +4,10 @@
 # -fno-sanitize-recover=all makes any undefined-behaviour report fatal, so a
 # test that triggers one fails; _GLIBCXX_ASSERTIONS adds the standard
 # library's bounds checks (an index past size() but within capacity is not
-# seen by AddressSanitizer). Driven by Tools/run-sanitizers.sh.
+# seen by AddressSanitizer). With -DSURFACEGEODESICS_SANITIZE=thread it is a
+# ThreadSanitizer build instead (it cannot be combined with AddressSanitizer),
+# for the threads of computePaths (batch_paths.h). Driven by
+# Tools/run-sanitizers.sh.
 cmake_minimum_required(VERSION 3.16)
 project(SurfaceGeodesicsSanitizers LANGUAGES CXX)
 
@@ -20,9 +23,15 @@ set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g" CACHE STRING "Flags of the sanitizer
 if (NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   message(FATAL_ERROR "The sanitizer build needs GCC or Clang.")
 endif ()
-set(_sanitize -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+set(SURFACEGEODESICS_SANITIZE "address" CACHE STRING
+  "address (AddressSanitizer + UndefinedBehaviorSanitizer) or thread (ThreadSanitizer)")
+if (SURFACEGEODESICS_SANITIZE STREQUAL "thread")
+  set(_sanitize -fsanitize=thread -fno-omit-frame-pointer)
+else ()
+  set(_sanitize -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_definitions(_GLIBCXX_ASSERTIONS)
+endif ()
 add_compile_options(${_sanitize})
-add_compile_definitions(_GLIBCXX_ASSERTIONS)
 add_link_options(${_sanitize})
 
 get_filename_component(_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
