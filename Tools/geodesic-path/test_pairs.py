@@ -163,6 +163,19 @@ class Pairs(unittest.TestCase):
                 self.assertIn("malformed_%d.csv" % i, stderr)
                 self.assertEqual(stdout, "")
 
+    def test_threads_for_the_legs_of_one_path(self):
+        # Without --pairs, --threads is the filter's NumberOfThreads: the legs
+        # of a path through waypoints in parallel, the same file either way.
+        written = []
+        for threads in (1, 2):
+            path = os.path.join(OUT, "loop_threads_%d.vtp" % threads)
+            code, stdout, stderr = tool(TERRAIN, "--ids", 8085, 3630, 5450, 8205, "--loop",
+                                        "--split-legs", "--threads", threads, "-o", path)
+            self.assertEqual(code, 0, stderr)
+            with open(path, "rb") as f:
+                written.append((stdout, f.read()))
+        self.assertEqual(written[0], written[1])
+
     def test_a_header_alone_is_an_empty_table(self):
         name = pairs_file("pairs_none.csv", "source,target\n")
         code, stdout, stderr = tool(TERRAIN, "--pairs", name)
