@@ -245,7 +245,10 @@ public:
    * Threads that compute the legs of a path with several legs (waypoints or
    * a closed loop), each leg on one thread: 0 (the default) uses all cores
    * (std::thread::hardware_concurrency()), 1 computes every leg on the
-   * calling thread. The output does not depend on it.
+   * calling thread. The output does not depend on it. Each thread keeps its
+   * own scratch memory until the input changes (in the global mode up to a
+   * few hundred bytes per triangle: about 0.4 GB on a 1M-triangle mesh), so
+   * limit it on large meshes when memory is short.
    */
   vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
   vtkGetMacro(NumberOfThreads, int);

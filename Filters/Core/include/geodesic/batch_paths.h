@@ -40,7 +40,9 @@ struct BatchOptions {
 class PathBatch {
  public:
   // The mesh must outlive the batch. The solvers are kept from one call to
-  // the next, so that repeated batches reuse their scratch memory.
+  // the next, so that repeated batches reuse their scratch memory (one
+  // solver's is up to a few hundred bytes per triangle in the global mode:
+  // count it once per thread).
   explicit PathBatch(const TriangleMesh& mesh);
   ~PathBatch();
   PathBatch(const PathBatch&) = delete;
