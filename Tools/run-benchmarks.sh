@@ -16,6 +16,9 @@
 #   requery         the C++ VTK filter on bunny-1M's far pairs, local and global
 #                   mode: each Update changes only the end points, the topology
 #                   is built once (bench_filter.py; needs the CMake build)
+#   batch           the pairs of the bunny, Nefertiti and bunny-1M as one batch
+#                   (geodesic::computePaths) on 1 and 2 threads: pairs/s, and
+#                   whether both give the same results to the last bit
 # Meshes: spot, stanford-bunny, nefertiti (pairs and exact lengths from
 # reference/exact-vertex-pairs.csv) and the bunny midpoint-subdivided to
 # 1.1M and 4.4M triangles (random far-apart pairs between original vertices,
@@ -50,7 +53,7 @@ data="${BENCH_DATA_DIR:-$root/../shared/data}"
 mesh_dir="${BENCH_MESH_DIR:-$data/meshes}"
 ref_csv="$data/reference/exact-vertex-pairs.csv"
 budget="${BENCH_BUDGET:-300}"
-methods="${BENCH_METHODS:-ours,ours-global,meshlib,flipout,vtk-dijkstra,paraview-fmm,mmp,long-paths,requery}"
+methods="${BENCH_METHODS:-ours,ours-global,meshlib,flipout,vtk-dijkstra,paraview-fmm,mmp,long-paths,requery,batch}"
 meshes="${BENCH_MESHES:-spot,stanford-bunny,nefertiti,bunny-1M,bunny-4M}"
 big_pairs="${BENCH_BIG_PAIRS:-20}"
 grid_sizes="${BENCH_GRID_SIZES:-200,400,800}"
@@ -274,6 +277,36 @@ if want requery; then
       tail -1 "$logs/bunny-1M--$name.log" | sed 's/^/   /'
     done
   fi
+fi
+
+# 3d. Many paths on threads (issue 13): each mesh's pairs as one batch, local mode.
+if want batch; then
+  for mesh in stanford-bunny nefertiti bunny-1M; do
+    [[ ",$meshes," == *",$mesh,"* ]] || continue
+    case "$mesh" in
+      bunny-1M) file="$cache/$mesh.obj"; label="$mesh"; pairs="$cache/pairs-$mesh.csv" ;;
+      *) file="$mesh_dir/$mesh.obj"; label="$mesh.obj"; pairs="$ref_csv" ;;
+    esac
+    [ -f "$pairs" ] || continue
+    log "batch on $label (1 and 2 threads)"
+    "$bin/bench_geodesic" --mesh "$file" --mesh-name "$label" --pairs "$pairs" --threads 2 \
+      --rounds 3 >"$logs/$mesh--batch.log" 2>&1 ||
+      echo "   batch on $label FAILED (or results differ), see $logs/$mesh--batch.log"
+    grep -E "^pairs/s" "$logs/$mesh--batch.log" | sed 's/^/   /'
+    /usr/bin/python3 - "$logs/$mesh--batch.log" "$label" "$results/$mesh" <<'PY'
+import json, re, sys
+log, label, stem = sys.argv[1:]
+text = open(log).read()
+m = re.search(r"pairs/s \(best round\): 1 thread ([0-9.]+), (\d+) threads ([0-9.]+), .*"
+              r"results identical: (\w+)", text)
+n = re.search(r"batch: (\d+) pairs", text)
+if m and n:
+    for threads, rate in ((1, m.group(1)), (int(m.group(2)), m.group(3))):
+        with open("%s--batch-%d.json" % (stem, threads), "w") as f:
+            json.dump({"mesh": label, "threads": threads, "paths": int(n.group(1)),
+                       "pairs_per_s": float(rate), "identical": m.group(4) == "yes"}, f)
+PY
+  done
 fi
 
 # 4. The table, with the versions measured. BENCH_METHODS=none rebuilds it from the
