@@ -171,15 +171,20 @@ run() {
   fi
 }
 
+# Sets file, label (the mesh name in results) and pairs of a benchmark mesh.
+mesh_files() {
+  case "$1" in
+    spot|stanford-bunny|nefertiti)
+      file="$mesh_dir/$1.obj"; label="$1.obj"; pairs="$ref_csv" ;;
+    bunny-1M|bunny-4M)
+      file="$cache/$1.obj"; label="$1"; pairs="$cache/pairs-$1.csv" ;;
+    *) echo "run-benchmarks: unknown mesh '$1'" >&2; exit 1 ;;
+  esac
+}
+
 seed=7
 for mesh in ${meshes//,/ }; do
-  case "$mesh" in
-    spot|stanford-bunny|nefertiti)
-      file="$mesh_dir/$mesh.obj"; label="$mesh.obj"; pairs="$ref_csv" ;;
-    bunny-1M|bunny-4M)
-      file="$cache/$mesh.obj"; label="$mesh"; pairs="$cache/pairs-$mesh.csv" ;;
-    *) echo "run-benchmarks: unknown mesh '$mesh'" >&2; exit 1 ;;
-  esac
+  mesh_files "$mesh"
   seed=$((seed + 1))
   if want ours; then
     out="$results/$mesh--ours.json"
@@ -283,10 +288,7 @@ fi
 if want batch; then
   for mesh in stanford-bunny nefertiti bunny-1M; do
     [[ ",$meshes," == *",$mesh,"* ]] || continue
-    case "$mesh" in
-      bunny-1M) file="$cache/$mesh.obj"; label="$mesh"; pairs="$cache/pairs-$mesh.csv" ;;
-      *) file="$mesh_dir/$mesh.obj"; label="$mesh.obj"; pairs="$ref_csv" ;;
-    esac
+    mesh_files "$mesh"
     [ -f "$pairs" ] || continue
     log "batch on $label (1 and 2 threads)"
     "$bin/bench_geodesic" --mesh "$file" --mesh-name "$label" --pairs "$pairs" --threads 2 \
@@ -313,8 +315,8 @@ fi
 #    results and run description of the last run.
 labels=""
 for mesh in ${meshes//,/ }; do
-  case "$mesh" in bunny-*) l="$mesh" ;; *) l="$mesh.obj" ;; esac
-  labels="${labels:+$labels,}$l"
+  mesh_files "$mesh"
+  labels="${labels:+$labels,}$label"
 done
 run_info="$results/run-info.sh"
 if [ "$methods" = none ]; then

@@ -7,6 +7,7 @@ library only.
 """
 
 import math
+import statistics
 
 # Fractions of pairs within 1e-6 of the exact length that the local mode had
 # before issue 13 (BENCHMARKS.md of issue 7): speed must not cost accuracy.
@@ -17,11 +18,7 @@ BATCH_TARGET = 1.7
 
 
 def _median(values):
-    v = sorted(values)
-    if not v:
-        return float("nan")
-    mid = len(v) // 2
-    return v[mid] if len(v) % 2 else 0.5 * (v[mid - 1] + v[mid])
+    return statistics.median(values) if values else float("nan")
 
 
 def _ok_pairs(data):

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "edge_faces.h"
+#include "path_relaxer.h"
 
 namespace geodesic {
 
@@ -231,13 +232,7 @@ void EdgePathSearch::trace(const SurfacePoint& source, const SurfacePoint& targe
   // The search summed float weights: the length is that of the polyline,
   // summed from the source as a forward search does (so, for a path along
   // edges, what a search in double precision would have found).
-  length = 0;
-  Vec3 previous = positionOf(mesh_, path.front());
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const Vec3 next = positionOf(mesh_, path[i]);
-    length += distance(previous, next);
-    previous = next;
-  }
+  length = PathRelaxer::length(mesh_, path);
 }
 
 Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoint& target,
