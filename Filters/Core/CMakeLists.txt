@@ -12,6 +12,7 @@ add_library(geodesic_core STATIC
   src/fan_search.cpp
   src/front_end.cpp
   src/geodesic_solver.cpp
+  src/parallel_starts.cpp
   src/path_relaxer.cpp
   src/point_welding.cpp
   src/search_graph.cpp

@@ -2,6 +2,7 @@
 add_executable(geodesic_core_tests
   test_bad_input.cpp
   test_batch.cpp
+  test_both_starts_at_once.cpp
   test_bad_meshes.cpp
   test_closest_point.cpp
   test_developable.cpp

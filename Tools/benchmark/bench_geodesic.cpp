@@ -5,7 +5,7 @@
 //   bench_geodesic --mesh FILE.obj [--pairs PAIRS.csv [--mesh-name NAME]]
 //                  [--random N] [--seed S] [--vertex-limit M] [--write-pairs OUT.csv]
 //                  [--json OUT.json] [--start edges|faces|best] [--global] [--budget S]
-//                  [--quiet] [--threads N [--rounds R]]
+//                  [--quiet] [--threads N [--rounds R]] [--leg-threads N]
 //
 // --global measures the certified global mode (GeodesicOptions::global): the
 // status column then says whether each path was certified, and the summary
@@ -17,6 +17,10 @@
 // path, the pairs run as one batch (geodesic::computePaths) on 1 thread and
 // on N threads, R rounds (default 3), and it prints the pairs per second of
 // both and their ratio.
+//
+// --leg-threads N sets GeodesicOptions::legThreads (default 1): with 2, each
+// path relaxes its two starts at the same time, as the VTK filter does on a
+// machine with two or more cores.
 //
 // PAIRS.csv has a header with `source` and `target` columns (0-based vertex
 // ids of the file); when it also has a `mesh` column, only the rows naming
@@ -59,6 +63,7 @@ struct Args {
   double budget = 0;  // seconds; 0: no limit
   int threads = 0;    // batch mode on this many threads; 0: per-path timing
   int rounds = 3;
+  int legThreads = 1;  // GeodesicOptions::legThreads
 };
 
 bool parseArgs(int argc, char** argv, Args& a) {
@@ -99,6 +104,10 @@ bool parseArgs(int argc, char** argv, Args& a) {
       if (!value(v)) return false;
       a.threads = std::stoi(v);
       if (a.threads < 1) return false;
+    } else if (k == "--leg-threads") {
+      if (!value(v)) return false;
+      a.legThreads = std::stoi(v);
+      if (a.legThreads < 1) return false;
     } else if (k == "--rounds") {
       if (!value(v)) return false;
       a.rounds = std::stoi(v);
@@ -166,7 +175,7 @@ int main(int argc, char** argv) {
                  "usage: %s --mesh FILE.obj [--pairs PAIRS.csv [--mesh-name NAME]] [--random N]"
                  " [--seed S] [--vertex-limit M] [--write-pairs OUT.csv] [--json OUT.json]"
                  " [--start edges|faces|best] [--global] [--budget S] [--quiet]"
-                 " [--threads N [--rounds R]]\n",
+                 " [--threads N [--rounds R]] [--leg-threads N]\n",
                  argv[0]);
     return 2;
   }
@@ -220,6 +229,7 @@ int main(int argc, char** argv) {
                   : args.start == "faces" ? geodesic::StartPath::AcrossFaces
                                           : geodesic::StartPath::BestOfBoth;
   options.global = args.global;
+  options.legThreads = args.legThreads;
   if (args.threads > 0) {
     return geodesic::bench::runBatchBenchmark(mesh, pairs, options, args.threads, args.rounds);
   }

@@ -43,9 +43,9 @@ class BatchRun {
   BatchRun(const std::vector<PathQuery>& queries, const BatchOptions& options,
            const std::vector<std::vector<SurfacePoint>>& stops,
            std::vector<std::vector<PathLeg>>& legs, const std::vector<LegUnit>& units,
-           int threads)
+           int threads, int legThreads)
       : queries_(queries), options_(options), stops_(stops), legs_(legs), units_(units),
-        within_(new std::atomic<double>[threads]), threads_(threads) {
+        within_(new std::atomic<double>[threads]), threads_(threads), legThreads_(legThreads) {
     for (int t = 0; t < threads; ++t) within_[t] = 0;
   }
 
@@ -60,8 +60,10 @@ class BatchRun {
         return t == 0 ? report() : !stop_;
       };
       try {
-        legs_[unit.query][unit.leg] = solver.computeLeg(
-            stops_[unit.query], unit.leg, queries_[unit.query].options, progress);
+        GeodesicOptions legOptions = queries_[unit.query].options;
+        legOptions.legThreads = legThreads_;
+        legs_[unit.query][unit.leg] =
+            solver.computeLeg(stops_[unit.query], unit.leg, legOptions, progress);
         within_[t] = 0;  // before counting the leg done: the sum never overshoots
         ++done_;
         if (t == 0) report();
@@ -124,6 +126,7 @@ class BatchRun {
   const std::vector<LegUnit>& units_;
   std::unique_ptr<std::atomic<double>[]> within_;  // fraction of each thread's current leg
   const int threads_;
+  const int legThreads_;  // GeodesicOptions::legThreads of every leg
   std::atomic<std::size_t> next_{0};  // the next unit to hand out
   std::atomic<std::size_t> done_{0};
   std::atomic<bool> stop_{false};
@@ -177,7 +180,11 @@ std::vector<GeodesicResult> PathBatch::computePaths(const std::vector<PathQuery>
         solvers_.push_back(std::make_unique<GeodesicSolver>(mesh_, graph));
       }
     }
-    BatchRun run(queries, options, stops, legs, units, threads);
+    // Threads to spare (at least two per leg, as for a single path): each leg
+    // relaxes its two starts at once.
+    const int legThreads =
+        static_cast<std::size_t>(threadCount(options.threads)) >= 2 * units.size() ? 2 : 1;
+    BatchRun run(queries, options, stops, legs, units, threads, legThreads);
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t) {
       try {

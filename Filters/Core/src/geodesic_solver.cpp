@@ -1,5 +1,6 @@
 #include "geodesic/geodesic_solver.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -7,15 +8,23 @@
 #include "edge_path.h"
 #include "exact_geodesic.h"
 #include "geodesic/closest_point.h"
+#include "parallel_starts.h"
 #include "path_relaxer.h"
 
 namespace geodesic {
+namespace {
+// Path points (of both initial paths) from which a leg's two relaxations run
+// on two threads when it may use them (GeodesicOptions::legThreads): below,
+// starting a thread (tens of microseconds) costs about what it saves.
+constexpr std::size_t kPointsForThread = 64;
+}  // namespace
 
 struct GeodesicSolver::Workspace {
   Workspace(const TriangleMesh& mesh, std::shared_ptr<const SearchGraph> graph)
-      : search(mesh, std::move(graph)), relaxer(mesh), exact(mesh) {}
+      : search(mesh, std::move(graph)), relaxer(mesh), otherRelaxer(mesh), exact(mesh) {}
   EdgePathSearch search;
   PathRelaxer relaxer;
+  PathRelaxer otherRelaxer;  // relaxes the second start when both run at once
   ExactGeodesicSearch exact;
   std::unique_ptr<ClosestPointLocator> locator;  // built on the first projection
   std::vector<SurfacePoint> leg, otherLeg;
@@ -167,12 +176,32 @@ PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int l
       return report;
     };
     RelaxationReport report;
-    if (options.start != StartPath::AcrossFaces) report = relaxLeg(leg);
+    BothStartsReport both;
+    // Both at once only when the paths are long enough to repay a thread's start.
+    const bool atOnce =
+        bothStarts && options.legThreads >= 2 && leg.size() + other.size() >= kPointsForThread &&
+        relaxBothStartsAtOnce(
+            work_->relaxer, leg, work_->otherRelaxer, other, options.maxIterations,
+            options.lengthTolerance, options.fan, onPass,
+            [&] { return !progress || progress(relaxShare * 0.5); }, both);
+    if (atOnce) {
+      result.relaxationThreads = 2;
+      report = both.first;
+      result.iterations += both.first.passes;
+    } else if (options.start != StartPath::AcrossFaces) {
+      report = relaxLeg(leg);
+    }
     if (options.start != StartPath::Edges && !report.cancelled) {
       // Relax from the refined start too and keep the shorter local geodesic.
       double across = 0;
       if (!bothStarts) work_->search.shortestPath(from, to, other, across, true);
-      const RelaxationReport otherReport = relaxLeg(other);
+      RelaxationReport otherReport;
+      if (atOnce) {
+        otherReport = both.second;
+        result.iterations += both.second.passes;
+      } else {
+        otherReport = relaxLeg(other);
+      }
       if (options.start == StartPath::AcrossFaces || otherReport.cancelled ||
           PathRelaxer::length(mesh_, other) < PathRelaxer::length(mesh_, leg)) {
         leg.swap(other);
@@ -251,6 +280,7 @@ GeodesicResult GeodesicSolver::joinLegs(const std::vector<PathLeg>& legs,
     result.initialLength += leg.initialLength;
     result.iterations += leg.iterations;
     result.globalWindows += leg.globalWindows;
+    result.relaxationThreads = std::max(result.relaxationThreads, leg.relaxationThreads);
     if (!leg.converged) {
       converged = false;
       result.notShortestReason = leg.notShortestReason;

@@ -214,16 +214,15 @@ void PathRelaxer::straightenRuns(std::vector<Node>& path, int since, int stamp) 
         runPoints_.push_back(path[r].point);
       }
       bool accepted = false;
-      if (sleeve_.straighten(path[i].point, runEdges_, path[j].point, runOut_)) {
+      if (sleeve_.straighten(path[i].point, runEdges_, path[j].point, runOut_) &&
+          // Unchanged: keep the old stamps (and skip the lengths).
+          !(runOut_.size() == runPoints_.size() &&
+            std::equal(runOut_.begin(), runOut_.end(), runPoints_.begin(), samePoint))) {
         const double before =
             runLength(path[i].point, runPoints_.data(), runPoints_.size(), path[j].point);
         const double after =
             runLength(path[i].point, runOut_.data(), runOut_.size(), path[j].point);
         accepted = after <= before;  // never lengthen, even by rounding
-      }
-      if (accepted && runOut_.size() == runPoints_.size() &&
-          std::equal(runOut_.begin(), runOut_.end(), runPoints_.begin(), samePoint)) {
-        accepted = false;  // unchanged: keep the old stamps
       }
       if (accepted) {
         for (const SurfacePoint& q : runOut_) scratch_.push_back({q, stamp});
@@ -244,20 +243,25 @@ RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& points, int maxPa
                                     const std::function<bool(int)>& progress) {
   fanOptions_ = fanOptions;
   RelaxationReport report;
-  // Stamps: the pass in which a point last appeared or moved. A vertex whose
-  // neighbours and itself did not change since it passed the test passes it
-  // again, so each pass only revisits what the previous one changed.
+  // Stamps: the step in which a point last appeared or moved. Pass p has two
+  // steps: straightening (stamp 2p) and bypassing (2p + 1); the start path
+  // counts as the bypassing step of pass 0. A vertex whose neighbours and
+  // itself did not change since it passed the test passes it again, and a run
+  // that no bypass touched since it was straightened is still straight, so
+  // each step only revisits what changed since it last ran.
   nodes_.clear();
-  for (const SurfacePoint& p : points) nodes_.push_back({p, 0});
+  for (const SurfacePoint& p : points) nodes_.push_back({p, 1});
   removeDegenerate(mesh_, nodes_, 0);
   double previous = length(mesh_, points);
   std::vector<SurfacePoint> replacement;
   for (int pass = 1; pass <= maxPasses; ++pass) {
     report.passes = pass;
-    // Pass p revisits what pass p - 1 changed (everything in pass 1).
-    const int since = pass - 1;
-    straightenRuns(nodes_, since, pass);
-    removeDegenerate(mesh_, nodes_, pass);
+    const int straightened = 2 * pass, bypassedStamp = 2 * pass + 1;
+    // Straighten the runs the previous bypassing step changed (all in pass 1).
+    straightenRuns(nodes_, straightened - 1, straightened);
+    removeDegenerate(mesh_, nodes_, straightened);
+    // Test the vertices that changed in the previous pass or in this one.
+    const int since = straightened - 2;
     bool bypassed = false;
     next_.clear();
     next_.push_back(nodes_[0]);
@@ -269,9 +273,9 @@ RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& points, int maxPa
           bypassVertex(next_.back().point, p.point.id, nodes_[i + 1].point, replacement)) {
         // The neighbours now belong to a new run (even when the replacement is
         // empty), so they count as changed too.
-        next_.back().stamp = pass;
-        nodes_[i + 1].stamp = pass;
-        for (const SurfacePoint& q : replacement) next_.push_back({q, pass});
+        next_.back().stamp = bypassedStamp;
+        nodes_[i + 1].stamp = bypassedStamp;
+        for (const SurfacePoint& q : replacement) next_.push_back({q, bypassedStamp});
         bypassed = true;
       } else {
         next_.push_back(p);
@@ -279,7 +283,7 @@ RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& points, int maxPa
     }
     next_.push_back(nodes_.back());
     nodes_.swap(next_);
-    removeDegenerate(mesh_, nodes_, pass);
+    removeDegenerate(mesh_, nodes_, bypassedStamp);
     if (!bypassed) {
       report.converged = true;
       break;
@@ -297,8 +301,8 @@ RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& points, int maxPa
     }
   }
   if (!report.converged) {  // the last pass bypassed vertices: straighten once more
-    straightenRuns(nodes_, report.passes, report.passes + 1);
-    removeDegenerate(mesh_, nodes_, report.passes + 1);
+    straightenRuns(nodes_, 2 * report.passes + 1, 2 * report.passes + 2);
+    removeDegenerate(mesh_, nodes_, 2 * report.passes + 2);
   }
   points.clear();
   for (const Node& node : nodes_) points.push_back(node.point);

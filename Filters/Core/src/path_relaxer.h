@@ -55,7 +55,7 @@ class PathRelaxer {
                     std::vector<SurfacePoint>& replacement);
 
  public:
-  // A path point and the pass in which it last appeared or moved.
+  // A path point and the step (see relax) in which it last appeared or moved.
   struct Node {
     SurfacePoint point;
     int stamp;

@@ -6,24 +6,6 @@
 
 namespace geodesic {
 
-Vec3 positionOf(const TriangleMesh& mesh, const SurfacePoint& p) {
-  switch (p.kind) {
-    case SurfacePoint::Kind::Vertex:
-      return mesh.position(p.id);
-    case SurfacePoint::Kind::Edge: {
-      const auto& ev = mesh.edgeVertices(p.id);
-      const double t = p.edgeT();
-      return mesh.position(ev[0]) * (1 - t) + mesh.position(ev[1]) * t;
-    }
-    case SurfacePoint::Kind::Face: {
-      const auto& fv = mesh.faceVertices(p.id);
-      return mesh.position(fv[0]) * p.coords[0] + mesh.position(fv[1]) * p.coords[1] +
-             mesh.position(fv[2]) * p.coords[2];
-    }
-  }
-  return {};
-}
-
 SurfacePoint simplify(const TriangleMesh& mesh, const SurfacePoint& p, double eps) {
   if (p.kind == SurfacePoint::Kind::Edge) {
     const auto& ev = mesh.edgeVertices(p.id);
@@ -61,21 +43,6 @@ SurfacePoint simplify(const TriangleMesh& mesh, const SurfacePoint& p, double ep
     return SurfacePoint::onEdge(e, forward ? towardNext : 1 - towardNext);
   }
   return p;
-}
-
-bool faceContains(const TriangleMesh& mesh, int f, const SurfacePoint& p) {
-  switch (p.kind) {
-    case SurfacePoint::Kind::Vertex:
-      return mesh.cornerOf(f, p.id) >= 0;
-    case SurfacePoint::Kind::Edge:
-      for (int k = 0; k < 3; ++k) {
-        if (mesh.faceEdge(f, k) == p.id) return true;
-      }
-      return false;
-    case SurfacePoint::Kind::Face:
-      return f == p.id;
-  }
-  return false;
 }
 
 bool shareFace(const TriangleMesh& mesh, const SurfacePoint& a, const SurfacePoint& b, int* face) {

@@ -201,11 +201,6 @@ int TriangleMesh::findEdge(int u, int v) const {
   return kNone;
 }
 
-int TriangleMesh::cornerOf(int f, int v) const {
-  const auto& fv = faces_[f];
-  return fv[0] == v ? 0 : (fv[1] == v ? 1 : (fv[2] == v ? 2 : -1));
-}
-
 std::size_t TriangleMesh::memoryBytes() const {
   return positions_.capacity() * sizeof(Vec3) + faces_.capacity() * sizeof(faces_[0]) +
          inputTriangle_.capacity() * sizeof(std::int64_t) +

@@ -23,7 +23,9 @@ namespace geodesic {
 
 struct PathQuery {
   std::vector<SurfacePoint> waypoints;  // in order; two for a pair
-  GeodesicOptions options;              // options.progress is not used (BatchOptions has it)
+  // options.progress is not used (BatchOptions has it); options.legThreads
+  // is set by the batch: 2 when it has at least two threads per leg, else 1.
+  GeodesicOptions options;
 };
 
 struct BatchOptions {

@@ -59,6 +59,13 @@ struct GeodesicOptions {
   // both, keeping the shorter result (local geodesics from different starts
   // can differ; the best of both is more often the global one).
   StartPath start = StartPath::BestOfBoth;
+  // Threads one leg may use. With 2 or more and the best of both starts, the
+  // two starts are relaxed at the same time, on the calling thread and one
+  // more: the same result, to the last bit, as on one thread, in about the
+  // time of the slower start (the progress callback still runs on the calling
+  // thread only). computePaths (batch_paths.h) sets it from its own thread
+  // count when it has more threads than legs.
+  int legThreads = 1;
   // The fan minimization at a path vertex only has to find the side and the
   // fan vertices the path passes; the run straightening that follows places
   // the points exactly. So a few coordinate sweeps suffice here.
@@ -95,6 +102,8 @@ struct GeodesicResult {
   bool globallyShortest = false;
   std::string notGloballyShortestReason;  // why globallyShortest is false
   std::int64_t globalWindows = 0;         // windows the exact search created
+  // 2 when a leg relaxed its two starts at once (GeodesicOptions::legThreads).
+  int relaxationThreads = 1;
 };
 
 // The read-only graph the initial-path search runs on (vertices in spatial
@@ -115,6 +124,7 @@ struct PathLeg {
   bool certified = false;            // global mode: proven globally shortest
   std::string notGloballyShortestReason;  // why not certified (global mode)
   std::int64_t globalWindows = 0;
+  int relaxationThreads = 1;  // 2: its two starts were relaxed at once
 };
 
 class GeodesicSolver {

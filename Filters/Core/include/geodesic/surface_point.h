@@ -25,8 +25,25 @@ struct SurfacePoint {
   double edgeT() const { return coords[0]; }
 };
 
-// 3D position of a surface point.
-Vec3 positionOf(const TriangleMesh& mesh, const SurfacePoint& p);
+// 3D position of a surface point. (This and faceContains are inline: the
+// relaxation calls them for every path point of every pass.)
+inline Vec3 positionOf(const TriangleMesh& mesh, const SurfacePoint& p) {
+  switch (p.kind) {
+    case SurfacePoint::Kind::Vertex:
+      return mesh.position(p.id);
+    case SurfacePoint::Kind::Edge: {
+      const auto& ev = mesh.edgeVertices(p.id);
+      const double t = p.edgeT();
+      return mesh.position(ev[0]) * (1 - t) + mesh.position(ev[1]) * t;
+    }
+    case SurfacePoint::Kind::Face: {
+      const auto& fv = mesh.faceVertices(p.id);
+      return mesh.position(fv[0]) * p.coords[0] + mesh.position(fv[1]) * p.coords[1] +
+             mesh.position(fv[2]) * p.coords[2];
+    }
+  }
+  return {};
+}
 
 // Turns face points with (near) zero weights into edge or vertex points and
 // edge points at (near) 0 or 1 into vertex points, so that each point has the
@@ -34,7 +51,20 @@ Vec3 positionOf(const TriangleMesh& mesh, const SurfacePoint& p);
 SurfacePoint simplify(const TriangleMesh& mesh, const SurfacePoint& p, double eps = 1e-12);
 
 // Whether face f (its closure) holds the point.
-bool faceContains(const TriangleMesh& mesh, int f, const SurfacePoint& p);
+inline bool faceContains(const TriangleMesh& mesh, int f, const SurfacePoint& p) {
+  switch (p.kind) {
+    case SurfacePoint::Kind::Vertex:
+      return mesh.cornerOf(f, p.id) >= 0;
+    case SurfacePoint::Kind::Edge:
+      for (int k = 0; k < 3; ++k) {
+        if (mesh.faceEdge(f, k) == p.id) return true;
+      }
+      return false;
+    case SurfacePoint::Kind::Face:
+      return f == p.id;
+  }
+  return false;
+}
 
 // Whether two surface points lie in the closure of a common face; if so and
 // `face` is not null, stores one such face.

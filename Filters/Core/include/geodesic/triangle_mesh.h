@@ -69,8 +69,12 @@ class TriangleMesh {
 
   // Edge joining u and v, or kNone.
   int findEdge(int u, int v) const;
-  // Corner index (0..2) of vertex v in face f, or -1.
-  int cornerOf(int f, int v) const;
+  // Corner index (0..2) of vertex v in face f, or -1. Inline: the
+  // relaxation asks it for every path point it moves.
+  int cornerOf(int f, int v) const {
+    const auto& fv = faces_[f];
+    return fv[0] == v ? 0 : (fv[1] == v ? 1 : (fv[2] == v ? 2 : -1));
+  }
   // Connected component of vertex v (isolated vertices get their own).
   int component(int v) const { return component_[v]; }
   int numComponents() const { return numComponents_; }

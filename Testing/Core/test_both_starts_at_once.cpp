@@ -1,0 +1,131 @@
+// GeodesicOptions::legThreads (parallel_starts.h): a leg that relaxes its two
+// starts at once, on two threads, gives the bits it gives on one thread; the
+// batch uses it when it has threads to spare; progress stays on the calling
+// thread; cancelling and exceptions end it cleanly. Run under ThreadSanitizer
+// by Tools/run-sanitizers.sh.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <thread>
+
+#include "geodesic/batch_paths.h"
+#include "result_compare.h"
+#include "test_meshes.h"
+
+namespace geodesic {
+namespace {
+
+using testing::BuiltMesh;
+using testing::expectIdentical;
+
+const testing::MeshArrays kBumpySphere = testing::perturbed(testing::icosphere(5), 0.01, 4);
+
+GeodesicOptions withLegThreads(int threads, bool global = false) {
+  GeodesicOptions options;
+  options.legThreads = threads;
+  options.global = global;
+  return options;
+}
+
+// Face points at least `apart` apart: long enough initial paths for the
+// second thread (64 points of both together).
+std::vector<std::vector<SurfacePoint>> farPairs(const TriangleMesh& mesh, int count, unsigned seed,
+                                                double apart) {
+  testing::Random random(seed);
+  std::vector<std::vector<SurfacePoint>> pairs;
+  while (static_cast<int>(pairs.size()) < count) {
+    const SurfacePoint a = testing::randomFacePoint(mesh, random);
+    const SurfacePoint b = testing::randomFacePoint(mesh, random);
+    if (distance(positionOf(mesh, a), positionOf(mesh, b)) > apart) pairs.push_back({a, b});
+  }
+  return pairs;
+}
+
+// Each pair on one thread and on two; returns how many used two.
+int expectSameBitsOnTwoThreads(const TriangleMesh& mesh, double apart, unsigned seed,
+                               bool global) {
+  int atOnce = 0;
+  GeodesicSolver one(mesh), two(mesh);
+  for (const auto& pair : farPairs(mesh, 8, seed, apart)) {
+    const GeodesicResult expected = one.computePath(pair, withLegThreads(1, global));
+    const GeodesicResult actual = two.computePath(pair, withLegThreads(2, global));
+    EXPECT_TRUE(expected.status.ok()) << expected.status.message;
+    EXPECT_EQ(expected.relaxationThreads, 1);
+    expectIdentical(expected, actual, "seed " + std::to_string(seed));
+    atOnce += actual.relaxationThreads == 2;
+  }
+  return atOnce;
+}
+
+TEST(BothStartsAtOnce, SameBitsAsOneThread) {
+  const BuiltMesh plane(testing::planeWithRandomInteriorVertices(48, 3));
+  EXPECT_GE(expectSameBitsOnTwoThreads(plane.mesh, 1.1, 1, false), 6);
+  const BuiltMesh saddle(testing::saddle(64));
+  EXPECT_GE(expectSameBitsOnTwoThreads(saddle.mesh, 2.2, 2, false), 6);
+  // The unit sphere, bumpy: local geodesics from the two starts often differ.
+  const BuiltMesh sphere(kBumpySphere);
+  EXPECT_GE(expectSameBitsOnTwoThreads(sphere.mesh, 1.7, 3, false), 6);
+  EXPECT_GE(expectSameBitsOnTwoThreads(sphere.mesh, 1.7, 4, true), 6);
+}
+
+TEST(BothStartsAtOnce, BatchWithThreadsToSpare) {
+  const BuiltMesh plane(testing::planeWithRandomInteriorVertices(48, 5));
+  const auto pairs = farPairs(plane.mesh, 2, 6, 1.1);
+  GeodesicSolver solver(plane.mesh);
+  // One leg on two threads: both starts at once; two legs on two threads: one each.
+  BatchOptions options;
+  options.threads = 2;
+  const std::vector<GeodesicResult> single = computePaths(plane.mesh, {{pairs[0], {}}}, options);
+  ASSERT_EQ(single.size(), 1u);
+  EXPECT_EQ(single[0].relaxationThreads, 2);
+  expectIdentical(solver.computePath(pairs[0]), single[0], "one leg");
+  const std::vector<GeodesicResult> two =
+      computePaths(plane.mesh, {{pairs[0], {}}, {pairs[1], {}}}, options);
+  ASSERT_EQ(two.size(), 2u);
+  for (int q = 0; q < 2; ++q) {
+    EXPECT_EQ(two[q].relaxationThreads, 1);
+    expectIdentical(solver.computePath(pairs[q]), two[q], "two legs, query " + std::to_string(q));
+  }
+}
+
+TEST(BothStartsAtOnce, ProgressOnTheCallingThreadAndCancelling) {
+  const BuiltMesh sphere(kBumpySphere);
+  const auto pairs = farPairs(sphere.mesh, 4, 7, 1.7);
+  const std::thread::id caller = std::this_thread::get_id();
+  GeodesicSolver solver(sphere.mesh);
+  for (const auto& pair : pairs) {
+    bool otherThread = false;
+    int calls = 0;
+    GeodesicOptions options = withLegThreads(2);
+    options.progress = [&](double) {
+      otherThread = otherThread || std::this_thread::get_id() != caller;
+      ++calls;
+      return false;  // cancel at the first report (the first pass)
+    };
+    const GeodesicResult cancelled = solver.computePath(pair, options);
+    EXPECT_FALSE(otherThread);
+    EXPECT_GE(calls, 1);
+    EXPECT_EQ(cancelled.status.code, StatusCode::NotConverged);
+    EXPECT_EQ(cancelled.status.message, "cancelled by the caller");
+    EXPECT_TRUE(cancelled.points.empty());
+    // The solver is unharmed: the next query is the one-thread result.
+    const GeodesicResult next = solver.computePath(pair, withLegThreads(2));
+    EXPECT_EQ(next.relaxationThreads, 2);
+    expectIdentical(GeodesicSolver(sphere.mesh).computePath(pair, withLegThreads(1)), next,
+                    "after cancelling");
+  }
+}
+
+TEST(BothStartsAtOnce, AnExceptionOfTheProgressCallbackReachesTheCaller) {
+  const BuiltMesh sphere(kBumpySphere);
+  const auto pairs = farPairs(sphere.mesh, 2, 8, 1.7);
+  GeodesicSolver solver(sphere.mesh);
+  GeodesicOptions options = withLegThreads(2);
+  options.progress = [](double) -> bool { throw std::runtime_error("stop here"); };
+  for (const auto& pair : pairs) EXPECT_THROW(solver.computePath(pair, options), std::runtime_error);
+  expectIdentical(GeodesicSolver(sphere.mesh).computePath(pairs[0]),
+                  solver.computePath(pairs[0], withLegThreads(2)), "after the exception");
+}
+
+}  // namespace
+}  // namespace geodesic
