@@ -2,7 +2,9 @@
 # Benchmarks SurfaceGeodesics against the peers a user would pick instead
 # (issue 7), on the same meshes and vertex pairs in one run, and prints one
 # table (also written to BENCHMARKS.md at the top of the repository):
-#   ours            Tools/benchmark/bench_geodesic (C++, the VTK-free core), local mode
+#   ours            Tools/benchmark/bench_geodesic (C++, the VTK-free core), local mode,
+#                   two threads per path (--leg-threads 2: the filter's default on 2+ cores)
+#   ours-1thread    the same on one thread per path
 #   ours-global     the same in the certified global mode (bench_geodesic --global)
 #   meshlib         MeshLib computeGeodesicPath         (PyPI, in a venv)
 #   flipout         potpourri3d EdgeFlipGeodesicSolver  (PyPI, in a venv)
@@ -53,7 +55,7 @@ data="${BENCH_DATA_DIR:-$root/../shared/data}"
 mesh_dir="${BENCH_MESH_DIR:-$data/meshes}"
 ref_csv="$data/reference/exact-vertex-pairs.csv"
 budget="${BENCH_BUDGET:-300}"
-methods="${BENCH_METHODS:-ours,ours-global,meshlib,flipout,vtk-dijkstra,paraview-fmm,mmp,long-paths,requery,batch}"
+methods="${BENCH_METHODS:-ours,ours-1thread,ours-global,meshlib,flipout,vtk-dijkstra,paraview-fmm,mmp,long-paths,requery,batch}"
 meshes="${BENCH_MESHES:-spot,stanford-bunny,nefertiti,bunny-1M,bunny-4M}"
 big_pairs="${BENCH_BIG_PAIRS:-20}"
 grid_sizes="${BENCH_GRID_SIZES:-200,400,800}"
@@ -197,13 +199,21 @@ for mesh in ${meshes//,/ }; do
                  --write-pairs "$pairs")
     fi
     "$bin/bench_geodesic" --mesh "$file" --mesh-name "$label" "${pair_args[@]}" \
-      --json "$out" >"$logs/$mesh--ours.log" 2>&1 ||
+      --leg-threads 2 --json "$out" >"$logs/$mesh--ours.log" 2>&1 ||
       { tail -5 "$logs/$mesh--ours.log"; exit 1; }
     grep -E "^(load|topology|paths)" "$logs/$mesh--ours.log" | sed 's/^/   /'
   fi
   if [ ! -f "$pairs" ]; then
     echo "run-benchmarks: $pairs is missing: run with the 'ours' method first" >&2
     exit 1
+  fi
+  if want ours-1thread; then
+    log "ours-1thread on $mesh"
+    "$bin/bench_geodesic" --mesh "$file" --mesh-name "$label" --pairs "$pairs" \
+      --leg-threads 1 --record-as ours-1thread --json "$results/$mesh--ours-1thread.json" \
+      >"$logs/$mesh--ours-1thread.log" 2>&1 ||
+      { tail -5 "$logs/$mesh--ours-1thread.log"; exit 1; }
+    grep -E "^paths" "$logs/$mesh--ours-1thread.log" | sed 's/^/   /'
   fi
   if want ours-global; then
     log "ours-global on $mesh"
@@ -250,7 +260,7 @@ if want long-paths; then
     fi
     log "ours on $label"
     "$bin/bench_geodesic" --mesh "$file" --mesh-name "$label" --pairs "$pairs" \
-      --json "$results/$label--ours.json" >"$logs/$label--ours.log" 2>&1 ||
+      --leg-threads 2 --json "$results/$label--ours.json" >"$logs/$label--ours.log" 2>&1 ||
       echo "   ours on $label FAILED, see $logs/$label--ours.log"
     grep -E "^(topology|paths)|^ +0 " "$logs/$label--ours.log" | sed 's/^/   /'
     run meshlib "$label" "$file" "$pairs" "$venv/bin/python" "$bench_src/bench_peers.py" \

@@ -6,6 +6,7 @@
 //                  [--random N] [--seed S] [--vertex-limit M] [--write-pairs OUT.csv]
 //                  [--json OUT.json] [--start edges|faces|best] [--global] [--budget S]
 //                  [--quiet] [--threads N [--rounds R]] [--leg-threads N]
+//                  [--record-as METHOD]
 //
 // --global measures the certified global mode (GeodesicOptions::global): the
 // status column then says whether each path was certified, and the summary
@@ -20,7 +21,8 @@
 //
 // --leg-threads N sets GeodesicOptions::legThreads (default 1): with 2, each
 // path relaxes its two starts at the same time, as the VTK filter does on a
-// machine with two or more cores.
+// machine with two or more cores. --record-as names the method in the JSON
+// (default ours, or ours-global).
 //
 // PAIRS.csv has a header with `source` and `target` columns (0-based vertex
 // ids of the file); when it also has a `mesh` column, only the rows naming
@@ -64,6 +66,7 @@ struct Args {
   int threads = 0;    // batch mode on this many threads; 0: per-path timing
   int rounds = 3;
   int legThreads = 1;  // GeodesicOptions::legThreads
+  std::string recordAs;  // the method name in the JSON (default ours / ours-global)
 };
 
 bool parseArgs(int argc, char** argv, Args& a) {
@@ -104,6 +107,8 @@ bool parseArgs(int argc, char** argv, Args& a) {
       if (!value(v)) return false;
       a.threads = std::stoi(v);
       if (a.threads < 1) return false;
+    } else if (k == "--record-as") {
+      if (!value(a.recordAs)) return false;
     } else if (k == "--leg-threads") {
       if (!value(v)) return false;
       a.legThreads = std::stoi(v);
@@ -175,7 +180,7 @@ int main(int argc, char** argv) {
                  "usage: %s --mesh FILE.obj [--pairs PAIRS.csv [--mesh-name NAME]] [--random N]"
                  " [--seed S] [--vertex-limit M] [--write-pairs OUT.csv] [--json OUT.json]"
                  " [--start edges|faces|best] [--global] [--budget S] [--quiet]"
-                 " [--threads N [--rounds R]] [--leg-threads N]\n",
+                 " [--threads N [--rounds R]] [--leg-threads N] [--record-as METHOD]\n",
                  argv[0]);
     return 2;
   }
@@ -315,7 +320,7 @@ int main(int argc, char** argv) {
 
   if (!args.json.empty()) {
     geodesic::bench::RunInfo info;
-    info.method = args.global ? "ours-global" : "ours";
+    info.method = !args.recordAs.empty() ? args.recordAs : (args.global ? "ours-global" : "ours");
     info.mesh = meshName;
     info.vertices = mesh.numVertices();
     info.triangles = mesh.numFaces();

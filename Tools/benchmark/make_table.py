@@ -22,6 +22,7 @@ import speed_tables
 
 METHODS = [
     ("ours", "ours (SurfaceGeodesics)"),
+    ("ours-1thread", "ours, one thread per path"),
     ("ours-global", "ours, global mode (certified)"),
     ("meshlib", "MeshLib computeGeodesicPath"),
     ("flipout", "potpourri3d FlipOut"),
@@ -31,7 +32,7 @@ METHODS = [
 ]
 # Methods whose result is a path on the surface, so never shorter than the
 # exact length: candidates for the "best found" reference.
-SURFACE_PATHS = {"ours", "ours-global", "meshlib", "flipout", "vtk-dijkstra", "mmp"}
+SURFACE_PATHS = {"ours", "ours-1thread", "ours-global", "meshlib", "flipout", "vtk-dijkstra", "mmp"}
 WITHIN = 1e-6
 WITHIN_EXACT = 1e-9
 METHOD_NOTES = [
@@ -40,7 +41,11 @@ METHOD_NOTES = [
     "exact window propagation bounded by its length; `certified` counts the paths the search "
     "proved shortest. Its time per path includes the local geodesic.",
     "ours: `GeodesicSolver::computePath` with default options (relaxation from both the "
-    "edge path and the across-face start path, the shorter kept), vertex to vertex; setup is "
+    "edge path and the across-face start path, the shorter kept), vertex to vertex, with "
+    "`GeodesicOptions::legThreads = 2`: the two starts are relaxed at the same time on two "
+    "threads, as the VTK filter, the pip module and `geodesic-path` do on a machine with two or "
+    "more cores (`NumberOfThreads` 0, the default); `ours, one thread per path` is the same on "
+    "one thread (the same lengths, to the last bit). Setup is "
     "`TriangleMesh::build` and the search graph (`GeodesicSolver::searchGraph()`). One untimed "
     "warm-up path first (as for MeshLib and FlipOut).",
     "MeshLib: `computeGeodesicPath(mesh, start, end, GeodesicPathApprox.DijkstraAStar)` with "

@@ -38,15 +38,15 @@ def _verdict(ok):
 
 
 def local_speed_table(summary, mesh_order):
-    lines = ["| mesh | ours ms | MeshLib ms | ours / MeshLib | FlipOut ms | FlipOut / ours | "
-             "within 1e-6 (before) |", "|---|---|---|---|---|---|---|"]
+    lines = ["| mesh | ours ms | ours, 1 thread ms | MeshLib ms | ours / MeshLib | FlipOut ms | "
+             "FlipOut / ours | within 1e-6 (before) |", "|---|---|---|---|---|---|---|---|"]
     for mesh in mesh_order:
-        o, m, f = (summary.get((mesh, k)) for k in ("ours", "meshlib", "flipout"))
+        o, o1, m, f = (summary.get((mesh, k)) for k in ("ours", "ours-1thread", "meshlib", "flipout"))
         if not o:
             continue
         floor = ACCURACY_FLOOR.get(mesh)
-        lines.append("| %s | %s | %s | %s | %s | %s | %.0f%% (%s) |" % (
-            mesh, _fmt(o["median"]), _fmt(m and m["median"]),
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %.0f%% (%s) |" % (
+            mesh, _fmt(o["median"]), _fmt(o1 and o1["median"]), _fmt(m and m["median"]),
             _fmt(m and o["median"] / m["median"], "%.2f"), _fmt(f and f["median"]),
             _fmt(f and f["median"] / o["median"], "%.2f"), 100 * o["within"],
             "-" if floor is None else "%.0f%%" % (100 * floor)))
