@@ -260,9 +260,10 @@
         <IntRangeDomain name="range" min="0" />
         <Documentation>
           Threads that compute the legs of a path through several waypoints
-          (or a closed loop) in parallel, one leg per thread at a time. 0 (the
-          default) uses all cores; 1 computes the legs one after the other.
-          The path is the same whatever the number.
+          (or a closed loop) in parallel, one leg per thread at a time; with
+          two threads or more per leg, each leg also relaxes its two start
+          paths at the same time. 0 (the default) uses all cores; 1 computes
+          everything on one thread. The path is the same whatever the number.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations"
