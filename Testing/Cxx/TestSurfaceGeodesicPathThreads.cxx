@@ -2,7 +2,8 @@
 // several waypoints (and of a closed loop) run in parallel, and the output is
 // the same, to the last bit, on 1, 2 and all threads, with SplitLegs on and
 // off: points, cells, every point and field array; and it is the path the
-// core's computePath gives through all the waypoints at once.
+// core's computePath gives through all the waypoints at once. A path of one
+// leg relaxes its two starts at once on two threads, with the same output.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -135,6 +136,33 @@ TEST(SurfaceGeodesicPathThreads, LegsInParallelGiveTheSameOutput)
         EXPECT_EQ(core.iterations, FieldValue(one, "Iterations")) << what;
         EXPECT_EQ(core.globallyShortest ? 1.0 : 0.0, FieldValue(one, "GloballyShortest")) << what;
       }
+    }
+  }
+  EXPECT_EQ(filter->GetTopologyBuildCount(), 1);
+}
+
+// A path of one leg: with two threads or more, its two start paths are
+// relaxed at once (GeodesicOptions::legThreads); the output stays the same.
+TEST(SurfaceGeodesicPathThreads, OneLegOnTwoThreadsGivesTheSameOutput)
+{
+  vtkSmartPointer<vtkPolyData> surface = MakeSphere(1.0, 96, 48);
+  vtkNew<vtkSurfaceGeodesicPath> filter;
+  filter->SetInputData(surface);
+  for (bool global : { false, true })
+  {
+    filter->SetGlobal(global);
+    // From the north pole (point 0) to the south pole and to points of the
+    // southern half (point 2 + 46 i + j is meridian i, ring j of 46).
+    for (vtkIdType end : { 1, 502, 2346, 3717 })
+    {
+      filter->SetStartVertex(0);
+      filter->SetEndVertex(end);
+      const std::string what =
+        std::string(global ? "global" : "local") + ", 0 to " + std::to_string(end);
+      vtkSmartPointer<vtkPolyData> one = RunWithThreads(filter, 1);
+      CheckPathInvariants(one, surface, 1);
+      ExpectSameOutput(one, RunWithThreads(filter, 2), what + ", 2 threads");
+      ExpectSameOutput(one, RunWithThreads(filter, 0), what + ", all cores");
     }
   }
   EXPECT_EQ(filter->GetTopologyBuildCount(), 1);
