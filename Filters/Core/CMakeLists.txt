@@ -4,6 +4,7 @@ add_library(geodesic_core STATIC
   src/closest_point.cpp
   src/default_endpoints.cpp
   src/edge_path.cpp
+  src/landmark_bounds.cpp
   src/exact_geodesic.cpp
   src/exact_geodesic_mesh.cpp
   src/exact_geodesic_trace.cpp

@@ -122,16 +122,30 @@ int EdgePathSearch::search(const std::vector<Link>& starts, const std::vector<Li
     generation_ = 1;
   }
   // The heuristic of a vertex, fixed when the search first sees it: the
-  // straight line to the goal or, guided, what the previous search proved.
-  // Guided bounds are shrunk by a margin (1e-6 relative) against the float
-  // weights' rounding, which could otherwise make them overestimate.
+  // larger of the straight line to the goal and the landmarks' bound or,
+  // guided, what the previous search proved if more. Guided bounds are
+  // shrunk by a margin (1e-6 relative) against the float weights' rounding,
+  // which could otherwise make them overestimate, and by the landmarks'
+  // slack: the guiding search's heuristic was consistent only up to it, and
+  // its distances exact up to it.
   const double margin = 1 - 1e-6;
+  const LandmarkBounds& landmarks = graph.landmarks(acrossFaces);
+  const LandmarkBounds& guideLandmarks = graph.landmarks(true);
+  const LandmarkBounds::Goal goalLandmarks = landmarks.goal(goals);
+  const bool reopen = guide || !landmarks.empty();
   auto heuristic = [&](int v, const VertexState& previous) {
-    if (guide && previous.closed == guide->generation) return previous.dist * margin;
-    const double straight = distance(graph.position(v), goal);
-    if (!guide) return straight;
-    // Not settled by the guiding search: d(v, goal) + |v origin| >= bound.
-    return std::max(straight, (guide->bound - distance(graph.position(v), guide->origin)) * margin);
+    const double own =
+        std::max(distance(graph.position(v), goal), landmarks.lowerBound(v, goalLandmarks));
+    if (!guide) return own;
+    if (previous.closed == guide->generation) {
+      return std::max(own, (previous.dist - guideLandmarks.slack()) * margin);
+    }
+    // Not settled by the guiding search: d(v, goal) + h(v) >= bound, h the
+    // guiding search's heuristic (towards its goal, the origin).
+    const double guideHeuristic =
+        std::max(distance(graph.position(v), guide->origin),
+                 guideLandmarks.lowerBound(v, guide->originLandmarks));
+    return std::max(own, (guide->bound - guideHeuristic - guideLandmarks.slack()) * margin);
   };
   // Vertices seen for the first time in this search start at infinity.
   auto touch = [&](int v) -> VertexState& {
@@ -181,12 +195,12 @@ int EdgePathSearch::search(const std::vector<Link>& starts, const std::vector<Li
     for (int a = graph.arcBegin(u); a < end; ++a) {
       const SearchGraph::Arc& arc = graph.arc(a);
       VertexState& sw = touch(arc.to);
-      if (guide) {
-        // A guided heuristic is admissible but not consistent at the edge of
-        // the guiding search's region. Raised to h(u) - |uw| (still a lower
-        // bound), keys never decrease along arcs, as the monotone queue
-        // needs; a settled vertex reached again by a shorter path is
-        // expanded again.
+      if (reopen) {
+        // The heuristic is admissible but not consistent: guided, at the
+        // edge of the guiding search's region; the landmarks' bound, by its
+        // float rounding. Raised to h(u) - |uw| (still a lower bound), keys
+        // never decrease along arcs, as the monotone queue needs; a settled
+        // vertex reached again by a shorter path is expanded again.
         sw.heuristic = std::max(sw.heuristic, su.heuristic - arc.length);
       } else if (sw.closed == generation_) {
         continue;
@@ -274,7 +288,7 @@ Status EdgePathSearch::bothShortestPaths(const SurfacePoint& source, const Surfa
       search(targetLinks_, sourceLinks_, sourcePos, true, nullptr, across, &frontier);
   if (acrossLast == TriangleMesh::kNone) return noEdgePath();
   trace(source, target, acrossLast, true, acrossPath, unused);
-  const Guide guide{generation_, frontier, sourcePos};
+  const Guide guide{generation_, frontier, sourcePos, graph_->landmarks(true).goal(sourceLinks_)};
   double best;
   const int last = search(sourceLinks_, targetLinks_, targetPos, false, &guide, best);
   if (last == TriangleMesh::kNone) return noEdgePath();

@@ -2,8 +2,9 @@
 // points (Eberly, Section 5), with the end points inserted virtually: a face
 // point is joined to the 3 corners of its face (the 1->3 split), an edge point
 // to the 2 ends of its edge and the 2 opposite corners (the 2->4 split).
-// A* search with the Euclidean distance to the target as heuristic (it never
-// overestimates an edge path, so the result is the Dijkstra path).
+// A* search with the larger of the Euclidean distance to the target and the
+// landmarks' bound (landmark_bounds.h) as heuristic (neither overestimates a
+// path of the graph, so the result is the Dijkstra path).
 //
 // Optionally the graph also joins the two vertices opposite each interior
 // edge when the straight line between them, in the two faces unfolded, crosses
@@ -73,6 +74,7 @@ class EdgePathSearch {
     std::uint32_t generation;
     double bound;
     Vec3 origin;
+    LandmarkBounds::Goal originLandmarks;  // of the across-face graph
   };
   // The checks before a search and the end points' links; done: the points
   // share a face, `direct` is the segment joining them.

@@ -7,7 +7,9 @@
 // neighbours of a vertex lie anywhere in memory, so every relaxed arc misses
 // the cache for the neighbour's position, its search state and its adjacency.
 // In Morton order vertices close in space are close in memory, and one
-// vertex's arcs (targets and weights) are read in one go.
+// vertex's arcs (targets and weights) are read in one go. The landmark
+// distances of both graphs (landmark_bounds.h) are part of it: the search's
+// lower bounds around curved surfaces.
 //
 // The graph is immutable once built: several searches (one per thread, each
 // with its own scratch state) may share one through a
@@ -20,6 +22,7 @@
 
 #include "geodesic/triangle_mesh.h"
 #include "geodesic/vec3.h"
+#include "landmark_bounds.h"
 
 namespace geodesic {
 
@@ -46,6 +49,9 @@ class SearchGraph {
     float length;
   };
 
+  // Meshes of fewer vertices get no landmarks.
+  static constexpr int kLandmarksFrom = 10000;
+
   explicit SearchGraph(const TriangleMesh& mesh);
 
   int numVertices() const { return static_cast<int>(meshId_.size()); }
@@ -61,6 +67,12 @@ class SearchGraph {
   int arcEnd(int s) const { return arcBegin_[s + 1]; }
   const Arc& arc(int a) const { return arcs_[a]; }
 
+  // Lower bounds of distances in the graph with the links across faces, or
+  // in the edge graph.
+  const LandmarkBounds& landmarks(bool acrossFaces) const {
+    return acrossFaces ? acrossLandmarks_ : edgeLandmarks_;
+  }
+
   // Heap memory of the graph, in bytes.
   std::size_t memoryBytes() const;
 
@@ -70,6 +82,7 @@ class SearchGraph {
   std::vector<int> arcBegin_;     // numVertices() + 1 entries
   std::vector<int> acrossBegin_;  // numVertices() entries
   std::vector<Arc> arcs_;
+  LandmarkBounds acrossLandmarks_, edgeLandmarks_;
 };
 
 }  // namespace geodesic
