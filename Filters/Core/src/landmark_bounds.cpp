@@ -40,7 +40,7 @@ void distancesFrom(const SearchGraph& graph, int source, bool acrossFaces,
 }  // namespace
 
 LandmarkBounds::LandmarkBounds(const SearchGraph& graph, const TriangleMesh& mesh,
-                               bool acrossFaces) {
+                               bool acrossFaces, int count) {
   const int n = graph.numVertices();
   // Components too small to matter get no landmark of their own (many
   // isolated vertices would take them all); their bounds are 0.
@@ -70,11 +70,12 @@ LandmarkBounds::LandmarkBounds(const SearchGraph& graph, const TriangleMesh& mes
   const double inf = std::numeric_limits<double>::infinity();
   // Unreached vertices keep 0: such a vertex and the goal lie in different
   // components, or both are unreached and the landmark bounds nothing.
-  distances_.assign(std::size_t(n) * kCount, 0.0f);
+  count_ = std::min(count, kMaxCount);
+  distances_.assign(std::size_t(n) * count_, 0.0f);
   std::vector<double> dist(n), nearest(n, inf);
   RadixHeap heap;
   double largest = 0;
-  for (int k = 0; k < kCount; ++k) {
+  for (int k = 0; k < count_; ++k) {
     distancesFrom(graph, next, acrossFaces, dist, heap);
     farthest = -1;
     for (int s = 0; s < n; ++s) {

@@ -30,16 +30,16 @@ class TriangleMesh;
 
 class LandmarkBounds {
  public:
-  // Landmarks per graph. Each costs a Dijkstra search of the whole graph at
-  // setup (about 0.1 s per million triangles); on the bunny-1M pairs two
-  // take the median search time from 68 to 24 ms, four to 19 ms.
-  static constexpr int kCount = 2;
+  // Landmarks per graph at most. Each costs a Dijkstra search of the whole
+  // graph at setup (about 0.1 s per million triangles).
+  static constexpr int kMaxCount = 4;
 
   LandmarkBounds() = default;
-  // Landmarks chosen by farthest-point sampling over the graph's vertices
-  // (search ids) in components of at least a hundredth of the vertices,
-  // with distances over its edge arcs only or over all its arcs.
-  LandmarkBounds(const SearchGraph& graph, const TriangleMesh& mesh, bool acrossFaces);
+  // `count` landmarks (at most kMaxCount) chosen by farthest-point sampling
+  // over the graph's vertices (search ids) in components of at least a
+  // hundredth of the vertices, with distances over its edge arcs only or
+  // over all its arcs.
+  LandmarkBounds(const SearchGraph& graph, const TriangleMesh& mesh, bool acrossFaces, int count);
 
   bool empty() const { return distances_.empty(); }
 
@@ -48,13 +48,13 @@ class LandmarkBounds {
   // landmark, d(v, goal) = min_g d(v, g) + c_g >= max(d(L, v) - above,
   // below - d(L, v)) with above = max_g d(L, g) - c_g, below = min_g d(L, g) + c_g.
   struct Goal {
-    float above[kCount];
-    float below[kCount];
+    float above[kMaxCount];
+    float below[kMaxCount];
   };
   template <class Links>
   Goal goal(const Links& links) const {
     Goal g;
-    for (int k = 0; k < kCount; ++k) {
+    for (int k = 0; k < count_; ++k) {
       g.above[k] = -std::numeric_limits<float>::infinity();
       g.below[k] = std::numeric_limits<float>::infinity();
       for (const auto& l : links) {
@@ -70,7 +70,7 @@ class LandmarkBounds {
   double lowerBound(int s, const Goal& g) const {
     if (distances_.empty()) return 0;
     float best = 0;
-    for (int k = 0; k < kCount; ++k) {
+    for (int k = 0; k < count_; ++k) {
       const float d = distances_[index(s, k)];
       best = std::max(best, std::max(d - g.above[k], g.below[k] - d));
     }
@@ -81,9 +81,10 @@ class LandmarkBounds {
   std::size_t memoryBytes() const { return distances_.capacity() * sizeof(float); }
 
  private:
-  static std::size_t index(int s, int k) { return std::size_t(s) * kCount + k; }
+  std::size_t index(int s, int k) const { return std::size_t(s) * count_ + k; }
 
-  std::vector<float> distances_;  // kCount per vertex, vertex by vertex
+  int count_ = 0;
+  std::vector<float> distances_;  // count_ per vertex, vertex by vertex
   double slack_ = 0;
 };
 
