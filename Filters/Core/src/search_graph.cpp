@@ -14,10 +14,11 @@ namespace geodesic {
 namespace {
 
 // Landmarks per graph. On the bunny-1M pairs (search alone, median per pair)
-// 2 and 2 take 68 ms to 24, 2 and 3 to 22.6, 4 and 4 to 19 but cost 0.2 s
-// per million triangles more at setup.
+// 2 and 2 take 68 ms to 24, 2 and 3 to 22.6, 4 and 4 to 19; each costs 0.07
+// (edges) to 0.09 s (across faces) per million triangles at setup, doubled
+// when the other core is busy, and setup is to stay under 1 s per million.
 constexpr int kAcrossLandmarks = 2;
-constexpr int kEdgeLandmarks = 3;
+constexpr int kEdgeLandmarks = 2;
 
 // Spreads the low 10 bits of x so that two zero bits follow each one.
 std::uint64_t spreadBits(std::uint64_t x) {
@@ -169,9 +170,7 @@ SearchGraph::SearchGraph(const TriangleMesh& mesh) {
   // shortest edge paths of the tests' regular grids depend).
   if (n < kLandmarksFrom) return;
   // The landmarks' full Dijkstra searches are most of the graph's build
-  // time: the two graphs' on two threads when there are two cores. One more
-  // landmark for the edge graph, whose searches read fewer arcs (80 ms on
-  // bunny-1M, 110 across faces): the threads take about as long.
+  // time: the two graphs' on two threads when there are two cores.
   auto buildAcross = [&] { acrossLandmarks_ = LandmarkBounds(*this, mesh, true, kAcrossLandmarks); };
   if (std::thread::hardware_concurrency() > 1) {
     std::thread across(buildAcross);
