@@ -8,6 +8,7 @@ add_executable(geodesic_core_tests
   test_fan_minimizer.cpp
   test_fuzz.cpp
   test_hard_meshes.cpp
+  test_initial_path.cpp
   test_real_meshes.cpp
   test_global.cpp
   test_seed_examples.cpp

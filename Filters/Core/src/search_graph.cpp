@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <system_error>
 #include <thread>
 #include <utility>
 
@@ -171,15 +172,23 @@ SearchGraph::SearchGraph(const TriangleMesh& mesh) {
   if (n < kLandmarksFrom) return;
   // The landmarks' full Dijkstra searches are most of the graph's build
   // time: the two graphs' on two threads when there are two cores.
+  // Without a thread (one core, or none to be had) they run one after the
+  // other; the thread is joined however this function is left.
   auto buildAcross = [&] { acrossLandmarks_ = LandmarkBounds(*this, mesh, true, kAcrossLandmarks); };
+  struct JoinedThread {
+    std::thread thread;
+    ~JoinedThread() {
+      if (thread.joinable()) thread.join();
+    }
+  } across;
   if (std::thread::hardware_concurrency() > 1) {
-    std::thread across(buildAcross);
-    edgeLandmarks_ = LandmarkBounds(*this, mesh, false, kEdgeLandmarks);
-    across.join();
-  } else {
-    buildAcross();
-    edgeLandmarks_ = LandmarkBounds(*this, mesh, false, kEdgeLandmarks);
+    try {
+      across.thread = std::thread(buildAcross);
+    } catch (const std::system_error&) {
+    }
   }
+  if (!across.thread.joinable()) buildAcross();
+  edgeLandmarks_ = LandmarkBounds(*this, mesh, false, kEdgeLandmarks);
 }
 
 std::size_t SearchGraph::memoryBytes() const {
