@@ -1,15 +1,25 @@
 // Construction of the search graph: Morton renumbering, then the arcs of
-// each vertex (mesh edges, then links across faces) in one array.
+// each vertex (mesh edges, then links across faces) in one array, then the
+// landmark distances.
 #include "search_graph.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <system_error>
+#include <thread>
 #include <utility>
 
 namespace geodesic {
 namespace {
+
+// Landmarks per graph. On the bunny-1M pairs (search alone, median per pair)
+// 2 and 2 take 68 ms to 24, 2 and 3 to 22.6, 4 and 4 to 19; each costs 0.07
+// (edges) to 0.09 s (across faces) per million triangles at setup, doubled
+// when the other core is busy, and setup is to stay under 1 s per million.
+constexpr int kAcrossLandmarks = 2;
+constexpr int kEdgeLandmarks = 2;
 
 // Spreads the low 10 bits of x so that two zero bits follow each one.
 std::uint64_t spreadBits(std::uint64_t x) {
@@ -156,13 +166,37 @@ SearchGraph::SearchGraph(const TriangleMesh& mesh) {
   arcBegin_[n] = out;
   arcs_.resize(out);
   arcs_.shrink_to_fit();
+  // Small meshes get none: their searches take well under a millisecond
+  // (and keep the tie-breaking of the straight-line heuristic, on which the
+  // shortest edge paths of the tests' regular grids depend).
+  if (n < kLandmarksFrom) return;
+  // The landmarks' full Dijkstra searches are most of the graph's build
+  // time: the two graphs' on two threads when there are two cores.
+  // Without a thread (one core, or none to be had) they run one after the
+  // other; the thread is joined however this function is left.
+  auto buildAcross = [&] { acrossLandmarks_ = LandmarkBounds(*this, mesh, true, kAcrossLandmarks); };
+  struct JoinedThread {
+    std::thread thread;
+    ~JoinedThread() {
+      if (thread.joinable()) thread.join();
+    }
+  } across;
+  if (std::thread::hardware_concurrency() > 1) {
+    try {
+      across.thread = std::thread(buildAcross);
+    } catch (const std::system_error&) {
+    }
+  }
+  if (!across.thread.joinable()) buildAcross();
+  edgeLandmarks_ = LandmarkBounds(*this, mesh, false, kEdgeLandmarks);
 }
 
 std::size_t SearchGraph::memoryBytes() const {
   return (searchId_.capacity() + meshId_.capacity() + arcBegin_.capacity() +
           acrossBegin_.capacity()) *
              sizeof(int) +
-         positions_.capacity() * sizeof(Vec3) + arcs_.capacity() * sizeof(Arc);
+         positions_.capacity() * sizeof(Vec3) + arcs_.capacity() * sizeof(Arc) +
+         acrossLandmarks_.memoryBytes() + edgeLandmarks_.memoryBytes();
 }
 
 }  // namespace geodesic
