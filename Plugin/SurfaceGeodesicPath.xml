@@ -263,7 +263,8 @@
           (or a closed loop) in parallel, one leg per thread at a time; with
           two threads or more per leg, each leg also relaxes its two start
           paths at the same time. 0 (the default) uses all cores; 1 computes
-          everything on one thread. The path is the same whatever the number.
+          the legs one after the other, each on one thread. The path is the
+          same whatever the number.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations"
