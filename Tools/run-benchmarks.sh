@@ -360,6 +360,8 @@ if [ "${BENCH_WRITE_MD:-1}" = 1 ]; then write_args=(--write "$root/BENCHMARKS.md
   --extra-note "Versions: $versions." --analysis "$bench_src/profile-notes.md" \
   --extra-note "Methods run one after another on a 2-core machine that other jobs may share \
 (load average $load_start at the start, $load_end at the end; this run took $elapsed min): \
-the times are single-threaded wall-clock times and can be noisy." \
+the times are wall-clock times (ours, also on the long paths, on two threads per path, as the \
+filter runs one path on 2 cores; ours, one thread per path and every other method on one \
+thread) and can be noisy." \
   --extra-note "Time budget $budget s per method and mesh; pairs left when it is spent are \
 skipped (the paths column says how many were done)."
