@@ -175,38 +175,36 @@ PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int l
       result.iterations += report.passes;
       return report;
     };
-    RelaxationReport report;
-    BothStartsReport both;
     // Both at once only when the paths are long enough to repay a thread's start.
-    const bool atOnce =
-        bothStarts && options.legThreads >= 2 && leg.size() + other.size() >= kPointsForThread &&
+    RelaxationReport report, otherReport;
+    BothStartsReport both;
+    bool relaxedOther = false;
+    if (bothStarts && options.legThreads >= 2 && leg.size() + other.size() >= kPointsForThread &&
         relaxBothStartsAtOnce(
             work_->relaxer, leg, work_->otherRelaxer, other, options.maxIterations,
             options.lengthTolerance, options.fan, onPass,
-            [&] { return !progress || progress(relaxShare * 0.5); }, both);
-    if (atOnce) {
+            [&] { return !progress || progress(relaxShare * 0.5); }, both)) {
       result.relaxationThreads = 2;
+      result.iterations += both.first.passes + both.second.passes;
       report = both.first;
-      result.iterations += both.first.passes;
-    } else if (options.start != StartPath::AcrossFaces) {
-      report = relaxLeg(leg);
-    }
-    if (options.start != StartPath::Edges && !report.cancelled) {
-      // Relax from the refined start too and keep the shorter local geodesic.
-      double across = 0;
-      if (!bothStarts) work_->search.shortestPath(from, to, other, across, true);
-      RelaxationReport otherReport;
-      if (atOnce) {
-        otherReport = both.second;
-        result.iterations += both.second.passes;
-      } else {
+      otherReport = both.second;
+      relaxedOther = true;
+    } else {
+      if (options.start != StartPath::AcrossFaces) report = relaxLeg(leg);
+      if (options.start != StartPath::Edges && !report.cancelled) {
+        // Relax from the refined start too.
+        double across = 0;
+        if (!bothStarts) work_->search.shortestPath(from, to, other, across, true);
         otherReport = relaxLeg(other);
+        relaxedOther = true;
       }
-      if (options.start == StartPath::AcrossFaces || otherReport.cancelled ||
-          PathRelaxer::length(mesh_, other) < PathRelaxer::length(mesh_, leg)) {
-        leg.swap(other);
-        report = otherReport;
-      }
+    }
+    // Keep the shorter local geodesic.
+    if (relaxedOther && !report.cancelled &&
+        (options.start == StartPath::AcrossFaces || otherReport.cancelled ||
+         PathRelaxer::length(mesh_, other) < PathRelaxer::length(mesh_, leg))) {
+      leg.swap(other);
+      report = otherReport;
     }
     if (report.cancelled) return cancelled();
     if (!report.converged) {
