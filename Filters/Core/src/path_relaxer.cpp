@@ -143,29 +143,43 @@ bool PathRelaxer::bypassVertex(const SurfacePoint& prev, int apex, const Surface
     starts_.push_back({from.face, mesh_.faceEdge(from.face, (c + 2) % 3)});
   }
   double best = current - minGain;
-  int bestSide = -1;  // the slot of spokes_ and solutions holding the best side
-  FanSolution solutions[2];
+  int bestSide = -1;  // the slot of spokes_ and fanPaths_ holding the best side
   for (const std::array<int, 2>& start : starts_) {
     const int side = bestSide == 0 ? 1 : 0;  // a slot not holding the best side
     if (!sweep(apex, start[0], start[1], to, spokes_[side])) continue;
-    fan_.apex = a;
-    fan_.p0 = p0;
-    fan_.p1 = p1;
-    fan_.spokes.clear();
-    for (int e : spokes_[side]) {
-      const auto& ev = mesh_.edgeVertices(e);
-      fan_.spokes.push_back(mesh_.position(ev[0] == apex ? ev[1] : ev[0]));
+    double length;
+    if (sleeve_.straighten(prev, spokes_[side], next, fanPaths_[side])) {
+      length = runLength(prev, fanPaths_[side].data(), fanPaths_[side].size(), next);
+    } else if (!fanByMinimizer(apex, prev, next, spokes_[side], fanPaths_[side], length)) {
+      continue;
     }
-    solutions[side] = minimizeFan(fan_, fanOptions_);
-    if (solutions[side].shortened && solutions[side].length < best) {
-      best = solutions[side].length;
+    if (length < best) {  // false for NaN (degenerate fan triangles)
+      best = length;
       bestSide = side;
     }
   }
   if (bestSide < 0) return false;
-  const FanSolution& sol = solutions[bestSide];
-  for (std::size_t i = 0; i < spokes_[bestSide].size(); ++i) {
-    const int e = spokes_[bestSide][i];
+  replacement.swap(fanPaths_[bestSide]);
+  return true;
+}
+
+bool PathRelaxer::fanByMinimizer(int apex, const SurfacePoint& prev, const SurfacePoint& next,
+                                 const std::vector<int>& spokes, std::vector<SurfacePoint>& path,
+                                 double& length) {
+  path.clear();
+  fan_.apex = mesh_.position(apex);
+  fan_.p0 = positionOf(mesh_, prev);
+  fan_.p1 = positionOf(mesh_, next);
+  fan_.spokes.clear();
+  for (int e : spokes) {
+    const auto& ev = mesh_.edgeVertices(e);
+    fan_.spokes.push_back(mesh_.position(ev[0] == apex ? ev[1] : ev[0]));
+  }
+  const FanSolution sol = minimizeFan(fan_, fanOptions_);
+  if (!sol.shortened) return false;
+  length = sol.length;
+  for (std::size_t i = 0; i < spokes.size(); ++i) {
+    const int e = spokes[i];
     const auto& ev = mesh_.edgeVertices(e);
     const double t = sol.t[i];
     SurfacePoint q;
@@ -176,7 +190,7 @@ bool PathRelaxer::bypassVertex(const SurfacePoint& prev, int apex, const Surface
     } else {
       q = SurfacePoint::onEdge(e, ev[0] == apex ? t : 1 - t);
     }
-    if (replacement.empty() || !samePoint(replacement.back(), q)) replacement.push_back(q);
+    if (path.empty() || !samePoint(path.back(), q)) path.push_back(q);
   }
   return true;
 }

@@ -3,9 +3,14 @@
 // Each pass first straightens every run of edge-interior points between two
 // fixed points (sleeve_straightener.h), then visits every interior path
 // vertex and tries to bypass it: through a common face directly (the
-// one-triangle case), or through the fan of triangles on either side
-// (fan_minimizer.h), keeping the shorter side. A pass that bypasses no vertex
-// ends the relaxation: the path is then locally shortest.
+// one-triangle case), or through the fan of triangles on either side,
+// keeping the shorter side. A side's length is the convex function of
+// Eberly's Sections 3-4; like a run's, its exact minimum over the parameter
+// box is the shortest path in the unfolded fan, so the funnel of the run
+// straightening computes it in O(spokes), with no iteration to converge on
+// needle triangles. Eberly's minimizer (fan_minimizer.h) is the fallback for
+// a fan the unfolding cannot lay out. A pass that bypasses no vertex ends the
+// relaxation: the path is then locally shortest.
 #pragma once
 
 #include <array>
@@ -53,6 +58,11 @@ class PathRelaxer {
   // vertex stays.
   bool bypassVertex(const SurfacePoint& prev, int apex, const SurfacePoint& next,
                     std::vector<SurfacePoint>& replacement);
+  // The fan side through Eberly's minimizer (fan_minimizer.h), for a fan the
+  // strip unfolding cannot lay out; false when it does not shorten the path.
+  bool fanByMinimizer(int apex, const SurfacePoint& prev, const SurfacePoint& next,
+                      const std::vector<int>& spokes, std::vector<SurfacePoint>& path,
+                      double& length);
 
  public:
   // A path point and the step (see relax) in which it last appeared or moved.
@@ -74,6 +84,7 @@ class PathRelaxer {
   std::vector<Node> nodes_, next_, scratch_;
   std::vector<SurfacePoint> runPoints_, runOut_;
   std::vector<int> runEdges_, spokes_[2];
+  std::vector<SurfacePoint> fanPaths_[2];  // each side's replacement points
   std::vector<std::array<int, 2>> starts_;  // (face, exit spoke) of each side of a vertex
   FanProblem fan_;
 };

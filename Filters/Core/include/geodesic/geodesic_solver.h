@@ -7,7 +7,8 @@
 // shortest edge path is found (A* with the Euclidean heuristic), and the path
 // is relaxed until no vertex on it can be bypassed:
 //  - at a path vertex, the fan of triangles on each side is minimized
-//    (fan_minimizer.h, Sections 3-4) and the shorter side replaces the vertex;
+//    (the convex function of Sections 3-4, whose minimum is the shortest
+//    path in the unfolded fan) and the shorter side replaces the vertex;
 //  - runs of edge-interior points between two vertices are straightened
 //    jointly: the length of such a run is the convex function of Section 2
 //    and 4 summed over a strip of triangles, whose exact minimizer is the
@@ -66,9 +67,11 @@ struct GeodesicOptions {
   // thread only). computePaths (batch_paths.h) sets it from its own thread
   // count when it has more threads than legs.
   int legThreads = 1;
-  // The fan minimization at a path vertex only has to find the side and the
-  // fan vertices the path passes; the run straightening that follows places
-  // the points exactly. So a few coordinate sweeps suffice here.
+  // Eberly's fan minimizer, for the rare fan at a path vertex that cannot be
+  // unfolded (the relaxation otherwise solves each fan exactly by unfolding
+  // it). It only has to find the side and the fan vertices the path passes;
+  // the run straightening that follows places the points exactly. So a few
+  // coordinate sweeps suffice here.
   FanOptions fan = relaxationFanOptions();
   // Make each leg the globally shortest path (exact window propagation pruned
   // by the local geodesic's length) and certify it; false: the local
