@@ -50,7 +50,7 @@ double edgeDistance(const TriangleMesh& mesh, const SurfacePoint& a, const Surfa
 }
 
 TEST(InitialPath, ShortestEdgePathWithLandmarkBounds) {
-  // 160 x 81 = 12,960 vertices (landmarks from 10,000), jittered so that
+  // 160 x 81 = 12,960 vertices (landmarks from 1,000), jittered so that
   // edge paths have few ties.
   const testing::MeshArrays arrays =
       testing::perturbed(testing::cylinder(1.0, 3.0, 160, 80), 0.008, 5);

@@ -414,7 +414,7 @@ def main():
         md += table + [""]
         md += ["## Our setup and memory", "",
                "Setup is `TriangleMesh::build` and the search graph (`GeodesicSolver::searchGraph()`: "
-               "vertex order, edge and across-face arcs, landmark distances on meshes of 10,000 vertices or more); the first path (an untimed warm-up, "
+               "vertex order, edge and across-face arcs, landmark distances on meshes of 1,000 vertices or more); the first path (an untimed warm-up, "
                "not in the table above) touches the scratch memory, so build + first path bounds "
                "the real setup. Memory: "
                "`TriangleMesh::memoryBytes()` and `GeodesicSolver::memoryBytes()` after the "

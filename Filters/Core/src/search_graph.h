@@ -49,8 +49,11 @@ class SearchGraph {
     float length;
   };
 
-  // Meshes of fewer vertices get no landmarks.
-  static constexpr int kLandmarksFrom = 10000;
+  // Meshes of fewer vertices get no landmarks: their whole search settles a
+  // few hundred vertices, and the straight-line bound alone keeps the
+  // tie-breaking of equally long edge paths that Global.AroundAHoleTheShorterSide
+  // (a 289-vertex grid) depends on.
+  static constexpr int kLandmarksFrom = 1000;
 
   explicit SearchGraph(const TriangleMesh& mesh);
 
