@@ -261,8 +261,8 @@
         <Documentation>
           Threads that compute the legs of a path through several waypoints
           (or a closed loop) in parallel, one leg per thread at a time; with
-          two threads or more per leg, each leg also relaxes its two start
-          paths at the same time. 0 (the default) uses all cores; 1 computes
+          two threads or more per leg, each leg also searches and relaxes its
+          two start paths at the same time. 0 (the default) uses all cores; 1 computes
           the legs one after the other, each on one thread. The path is the
           same whatever the number.
         </Documentation>

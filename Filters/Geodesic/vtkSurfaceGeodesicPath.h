@@ -76,7 +76,8 @@
  * are independent, so they are computed in parallel, on NumberOfThreads
  * threads (default 0: all cores); the output is the same, to the last bit,
  * whatever the thread count. With two threads or more per leg, each leg also
- * relaxes its two start paths at the same time (GeodesicOptions::legThreads),
+ * searches and relaxes its two start paths at the same time
+ * (GeodesicOptions::legThreads),
  * so a path of one leg uses two cores.
  *
  * The mesh topology is built once and reused while only the endpoints or the

@@ -147,7 +147,7 @@ class GeodesicMesh:
         cancels (ValueError, whose .warning says so); it is called on this
         thread only. threads: the legs of a path with several legs run in
         parallel on this many threads, and with two threads or more per leg
-        each leg relaxes its two start paths at once (0, the default: all
+        each leg computes its two start paths at once (0, the default: all
         cores; the path is the same whatever the number). Returns a GeodesicPath,
         whose `warnings` the filter would report (warn: also warnings.warn
         them)."""

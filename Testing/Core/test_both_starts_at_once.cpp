@@ -1,5 +1,5 @@
-// GeodesicOptions::legThreads (parallel_starts.h): a leg that relaxes its two
-// starts at once, on two threads, gives the bits it gives on one thread; the
+// GeodesicOptions::legThreads (parallel_starts.h): a leg that searches and
+// relaxes its two starts at once, on two threads, gives the bits it gives on one thread; the
 // batch uses it when it has threads to spare; progress stays on the calling
 // thread; cancelling and exceptions end it cleanly. Run under ThreadSanitizer
 // by Tools/run-sanitizers.sh.
@@ -28,7 +28,7 @@ GeodesicOptions withLegThreads(int threads, bool global = false) {
 }
 
 // Face points at least `apart` apart: long enough initial paths for the
-// second thread (64 points of both together).
+// second thread (16 typical edge lengths apart).
 std::vector<std::vector<SurfacePoint>> farPairs(const TriangleMesh& mesh, int count, unsigned seed,
                                                 double apart) {
   testing::Random random(seed);
@@ -66,6 +66,33 @@ TEST(BothStartsAtOnce, SameBitsAsOneThread) {
   const BuiltMesh sphere(kBumpySphere);
   EXPECT_GE(expectSameBitsOnTwoThreads(sphere.mesh, 1.7, 3, false), 6);
   EXPECT_GE(expectSameBitsOnTwoThreads(sphere.mesh, 1.7, 4, true), 6);
+}
+
+// The searches run on the two threads too: a leg they refuse gives the
+// refusal of one thread, and the solver stays usable.
+TEST(BothStartsAtOnce, ARefusalIsTheOneOfOneThread) {
+  testing::MeshArrays m = testing::planeWithRandomInteriorVertices(48, 9);
+  const testing::MeshArrays lower = m;
+  const std::int64_t offset = m.numVertices();
+  for (std::size_t i = 0; i < lower.points.size(); ++i) {
+    m.points.push_back(lower.points[i] + (i % 3 == 2 ? 1.0 : 0.0));  // a plane 1 above
+  }
+  for (std::int64_t v : lower.triangles) m.triangles.push_back(v + offset);
+  const BuiltMesh planes(m);
+  ASSERT_EQ(planes.mesh.numComponents(), 2);
+  const SurfacePoint below = SurfacePoint::inFace(0, 0.2, 0.3, 0.5);
+  const SurfacePoint above = SurfacePoint::inFace(planes.mesh.numFaces() - 1, 0.2, 0.3, 0.5);
+  GeodesicSolver one(planes.mesh), two(planes.mesh);
+  const GeodesicResult expected = one.computePath({below, above}, withLegThreads(1));
+  const GeodesicResult actual = two.computePath({below, above}, withLegThreads(2));
+  EXPECT_EQ(expected.status.code, StatusCode::Disconnected);
+  EXPECT_EQ(actual.status.code, expected.status.code);
+  EXPECT_EQ(actual.status.message, expected.status.message);
+  EXPECT_TRUE(actual.points.empty());
+  const SurfacePoint farBelow = SurfacePoint::inFace(lower.numFaces() - 1, 0.2, 0.3, 0.5);
+  const GeodesicResult next = two.computePath({below, farBelow}, withLegThreads(2));
+  EXPECT_EQ(next.relaxationThreads, 2);
+  expectIdentical(one.computePath({below, farBelow}, withLegThreads(1)), next, "after a refusal");
 }
 
 TEST(BothStartsAtOnce, BatchWithThreadsToSpare) {

@@ -114,44 +114,25 @@ Status EdgePathSearch::prepare(const SurfacePoint& source, const SurfacePoint& t
 }
 
 int EdgePathSearch::search(const std::vector<Link>& starts, const std::vector<Link>& goals,
-                           const Vec3& goal, bool acrossFaces, const Guide* guide,
-                           double& best, double* frontier) {
+                           const Vec3& goal, bool acrossFaces, double& best) {
   const SearchGraph& graph = *graph_;
   if (++generation_ == 0) {  // wrapped: reset the stamps once every 2^32 queries
     for (VertexState& st : state_) st.stamp = st.closed = 0;
     generation_ = 1;
   }
   // The heuristic of a vertex, fixed when the search first sees it: the
-  // larger of the straight line to the goal and the landmarks' bound or,
-  // guided, what the previous search proved if more. Guided bounds are
-  // shrunk by a margin (1e-6 relative) against the float weights' rounding,
-  // which could otherwise make them overestimate, and by the landmarks'
-  // slack: the guiding search's heuristic was consistent only up to it, and
-  // its distances exact up to it.
-  const double margin = 1 - 1e-6;
+  // larger of the straight line to the goal and the landmarks' bound.
   const LandmarkBounds& landmarks = graph.landmarks(acrossFaces);
-  const LandmarkBounds& guideLandmarks = graph.landmarks(true);
   const LandmarkBounds::Goal goalLandmarks = landmarks.goal(goals);
-  const bool reopen = guide || !landmarks.empty();
-  auto heuristic = [&](int v, const VertexState& previous) {
-    const double own =
-        std::max(distance(graph.position(v), goal), landmarks.lowerBound(v, goalLandmarks));
-    if (!guide) return own;
-    if (previous.closed == guide->generation) {
-      return std::max(own, (previous.dist - guideLandmarks.slack()) * margin);
-    }
-    // Not settled by the guiding search: d(v, goal) + h(v) >= bound, h the
-    // guiding search's heuristic (towards its goal, the origin).
-    const double guideHeuristic =
-        std::max(distance(graph.position(v), guide->origin),
-                 guideLandmarks.lowerBound(v, guide->originLandmarks));
-    return std::max(own, (guide->bound - guideHeuristic - guideLandmarks.slack()) * margin);
+  const bool reopen = !landmarks.empty();
+  auto heuristic = [&](int v) {
+    return std::max(distance(graph.position(v), goal), landmarks.lowerBound(v, goalLandmarks));
   };
   // Vertices seen for the first time in this search start at infinity.
   auto touch = [&](int v) -> VertexState& {
     VertexState& st = state_[v];
     if (st.stamp != generation_) {
-      st = {std::numeric_limits<double>::infinity(), heuristic(v, st), TriangleMesh::kNone,
+      st = {std::numeric_limits<double>::infinity(), heuristic(v), TriangleMesh::kNone,
             TriangleMesh::kNone, generation_, 0};
     }
     return st;
@@ -174,14 +155,10 @@ int EdgePathSearch::search(const std::vector<Link>& starts, const std::vector<Li
     if (l.cost < st.dist) push(l.vertex, st, l.cost, TriangleMesh::kNone, TriangleMesh::kNone);
   }
   best = std::numeric_limits<double>::infinity();
-  if (frontier) *frontier = best;
   int bestVertex = TriangleMesh::kNone;
   while (!heap_.empty()) {
     const RadixHeap::Entry top = heap_.pop();
-    if (top.key >= best) {
-      if (frontier) *frontier = top.key;
-      break;
-    }
+    if (top.key >= best) break;
     const int u = top.vertex;
     VertexState& su = state_[u];
     if (su.closed == generation_) continue;  // a stale entry: expanded already
@@ -201,9 +178,8 @@ int EdgePathSearch::search(const std::vector<Link>& starts, const std::vector<Li
       const SearchGraph::Arc& arc = graph.arc(a);
       VertexState& sw = touch(arc.to);
       if (reopen) {
-        // The heuristic is admissible but not consistent: guided, at the
-        // edge of the guiding search's region; the landmarks' bound, by its
-        // float rounding. Raised to h(u) - |uw| (still a lower bound), keys
+        // The heuristic is admissible but not consistent: the landmarks'
+        // bound, by its float rounding. Raised to h(u) - |uw| (still a lower bound), keys
         // never decrease along arcs, as the monotone queue needs; a settled
         // vertex reached again by a shorter path is expanded again.
         sw.heuristic = std::max(sw.heuristic, su.heuristic - arc.length);
@@ -218,7 +194,7 @@ int EdgePathSearch::search(const std::vector<Link>& starts, const std::vector<Li
 }
 
 void EdgePathSearch::trace(const SurfacePoint& source, const SurfacePoint& target, int last,
-                           bool fromTarget, std::vector<SurfacePoint>& path, double& length) {
+                           std::vector<SurfacePoint>& path, double& length) {
   const SearchGraph& graph = *graph_;
   // The chain of parents from the vertex next to the goal; step k (between
   // chain_[k] and chain_[k + 1]) crossed a face when chain_[k] was reached
@@ -229,10 +205,10 @@ void EdgePathSearch::trace(const SurfacePoint& source, const SurfacePoint& targe
   auto acrossStep = [&](std::size_t k) {
     return state_[chain_[k]].parentArc >= graph.acrossBegin(chain_[k + 1]);
   };
-  // Vertex i of the path from the source (a forward search ends next to the target).
-  auto vertexAt = [&](std::size_t i) { return chain_[fromTarget ? i : n - 1 - i]; };
+  // Vertex i of the path from the source (the search ends next to the target).
+  auto vertexAt = [&](std::size_t i) { return chain_[n - 1 - i]; };
   auto crossesBefore = [&](std::size_t i) {  // the step from vertex i - 1 to i
-    return fromTarget ? acrossStep(i - 1) : acrossStep(n - 1 - i);
+    return acrossStep(n - 1 - i);
   };
   path.clear();
   if (!(source.kind == SurfacePoint::Kind::Vertex && source.id == graph.meshId(vertexAt(0)))) {
@@ -265,39 +241,9 @@ Status EdgePathSearch::shortestPath(const SurfacePoint& source, const SurfacePoi
   }
   double best;
   const int last =
-      search(sourceLinks_, targetLinks_, positionOf(mesh_, target), acrossFaces, nullptr, best);
+      search(sourceLinks_, targetLinks_, positionOf(mesh_, target), acrossFaces, best);
   if (last == TriangleMesh::kNone) return noEdgePath();
-  trace(source, target, last, false, path, length);
-  return Status::success();
-}
-
-Status EdgePathSearch::bothShortestPaths(const SurfacePoint& source, const SurfacePoint& target,
-                                         std::vector<SurfacePoint>& edgePath, double& edgeLength,
-                                         std::vector<SurfacePoint>& acrossPath) {
-  bool done = false;
-  Status status = prepare(source, target, edgePath, done);
-  acrossPath = edgePath;
-  if (!status.ok() || done) {
-    edgeLength = done ? distance(positionOf(mesh_, source), positionOf(mesh_, target)) : 0;
-    return status;
-  }
-  // The across-face search runs from the target, so that its distances are
-  // distances to the target: a lower bound of the edge graph's (a subgraph
-  // with the same weights), which guides the edge search to settle little
-  // more than the vertices near its path.
-  const Vec3 sourcePos = positionOf(mesh_, source), targetPos = positionOf(mesh_, target);
-  double across, unused, frontier;
-  // Where the guide has no distance (vertices it did not settle), the edge
-  // search falls back on d(v, target) >= frontier - |v source|.
-  const int acrossLast =
-      search(targetLinks_, sourceLinks_, sourcePos, true, nullptr, across, &frontier);
-  if (acrossLast == TriangleMesh::kNone) return noEdgePath();
-  trace(source, target, acrossLast, true, acrossPath, unused);
-  const Guide guide{generation_, frontier, sourcePos, graph_->landmarks(true).goal(sourceLinks_)};
-  double best;
-  const int last = search(sourceLinks_, targetLinks_, targetPos, false, &guide, best);
-  if (last == TriangleMesh::kNone) return noEdgePath();
-  trace(source, target, last, false, edgePath, edgeLength);
+  trace(source, target, last, path, length);
   return Status::success();
 }
 

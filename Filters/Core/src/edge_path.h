@@ -43,13 +43,6 @@ class EdgePathSearch {
   Status shortestPath(const SurfacePoint& source, const SurfacePoint& target,
                       std::vector<SurfacePoint>& path, double& length, bool acrossFaces = false);
 
-  // Both initial paths of one pair: the shortest edge path (edgeLength its
-  // length) and the shortest path with links across faces. Faster than two
-  // calls of shortestPath: the second search is guided by the first.
-  Status bothShortestPaths(const SurfacePoint& source, const SurfacePoint& target,
-                           std::vector<SurfacePoint>& edgePath, double& edgeLength,
-                           std::vector<SurfacePoint>& acrossPath);
-
   // The read-only search graph, built now if it was not yet: hand it to
   // other searches of the same mesh.
   std::shared_ptr<const SearchGraph> graph();
@@ -58,8 +51,7 @@ class EdgePathSearch {
   // may be shared with other searches).
   std::size_t memoryBytes() const;
 
-  // Number of vertices settled by the last call (both searches of
-  // bothShortestPaths; for benchmarks).
+  // Number of vertices settled by the last call (for benchmarks).
   int settledVertices() const { return settled_; }
 
  private:
@@ -67,28 +59,17 @@ class EdgePathSearch {
     int vertex;  // search id
     double cost;
   };
-  // What a search may take from an earlier one from its goal: the
-  // distances that search settled (generation) and its result (bound), found
-  // with straight-line distances to `origin`.
-  struct Guide {
-    std::uint32_t generation;
-    double bound;
-    Vec3 origin;
-    LandmarkBounds::Goal originLandmarks;  // of the across-face graph
-  };
   // The checks before a search and the end points' links; done: the points
   // share a face, `direct` is the segment joining them.
   Status prepare(const SurfacePoint& source, const SurfacePoint& target,
                  std::vector<SurfacePoint>& direct, bool& done);
   // A* from the `starts` links towards the `goals` links (at `goal`); returns
   // the vertex the best path leaves for the goal (kNone: none) and its length
-  // `best`; `frontier` receives the smallest key left unsettled (a lower
-  // bound of d(start, v) + |v goal| for every vertex not settled).
+  // `best`.
   int search(const std::vector<Link>& starts, const std::vector<Link>& goals, const Vec3& goal,
-             bool acrossFaces, const Guide* guide, double& best, double* frontier = nullptr);
-  // The path from source to target through the parents of `last`; a search
-  // fromTarget ends next to the source.
-  void trace(const SurfacePoint& source, const SurfacePoint& target, int last, bool fromTarget,
+             bool acrossFaces, double& best);
+  // The path from source to target through the parents of `last`.
+  void trace(const SurfacePoint& source, const SurfacePoint& target, int last,
              std::vector<SurfacePoint>& path, double& length);
   static Status noEdgePath();
   // Graph vertices a surface point is virtually joined to, with segment lengths.

@@ -1,6 +1,7 @@
 #include "geodesic/geodesic_solver.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -13,21 +14,43 @@
 
 namespace geodesic {
 namespace {
-// Path points (of both initial paths) from which a leg's two relaxations run
-// on two threads when it may use them (GeodesicOptions::legThreads): below,
+// Typical edge lengths between a leg's ends from which its two starts run on
+// two threads when it may use them (GeodesicOptions::legThreads): below,
 // starting a thread (tens of microseconds) costs about what it saves.
-constexpr std::size_t kPointsForThread = 64;
+constexpr double kEdgesForThread = 16;
+
+// The median length of up to 1,025 edges spread over the mesh.
+double typicalEdgeLength(const TriangleMesh& mesh) {
+  const int n = mesh.numEdges();
+  if (n == 0) return 0;
+  std::vector<double> lengths;
+  const int step = std::max(1, n / 1024);
+  for (int e = 0; e < n; e += step) {
+    const auto& ev = mesh.edgeVertices(e);
+    lengths.push_back(distance(mesh.position(ev[0]), mesh.position(ev[1])));
+  }
+  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+  return lengths[lengths.size() / 2];
+}
 }  // namespace
 
 struct GeodesicSolver::Workspace {
   Workspace(const TriangleMesh& mesh, std::shared_ptr<const SearchGraph> graph)
-      : search(mesh, std::move(graph)), relaxer(mesh), otherRelaxer(mesh), exact(mesh) {}
+      : search(mesh, std::move(graph)),
+        relaxer(mesh),
+        otherRelaxer(mesh),
+        exact(mesh),
+        typicalEdge(typicalEdgeLength(mesh)) {}
   EdgePathSearch search;
+  // The across-face start's search and relaxation when both starts run at
+  // once; the search is made on first use and shares the graph.
+  std::unique_ptr<EdgePathSearch> otherSearch;
   PathRelaxer relaxer;
-  PathRelaxer otherRelaxer;  // relaxes the second start when both run at once
+  PathRelaxer otherRelaxer;
   ExactGeodesicSearch exact;
   std::unique_ptr<ClosestPointLocator> locator;  // built on the first projection
   std::vector<SurfacePoint> leg, otherLeg;
+  double typicalEdge;
 };
 
 GeodesicSolver::GeodesicSolver(const TriangleMesh& mesh) : GeodesicSolver(mesh, nullptr) {}
@@ -41,8 +64,12 @@ std::shared_ptr<const SearchGraph> GeodesicSolver::searchGraph() { return work_-
 GeodesicSolver::~GeodesicSolver() = default;
 
 std::size_t GeodesicSolver::memoryBytes() const {
-  return work_->search.memoryBytes() + work_->exact.memoryBytes() + (work_->leg.capacity() + work_->otherLeg.capacity()) *
-                                           sizeof(SurfacePoint);
+  // The second search shares the graph: only its scratch memory counts.
+  const std::size_t otherSearch =
+      work_->otherSearch ? work_->otherSearch->memoryBytes() - work_->search.graph()->memoryBytes()
+                         : 0;
+  return work_->search.memoryBytes() + otherSearch + work_->exact.memoryBytes() +
+         (work_->leg.capacity() + work_->otherLeg.capacity()) * sizeof(SurfacePoint);
 }
 
 Status GeodesicSolver::validate(const SurfacePoint& p) const {
@@ -150,58 +177,93 @@ PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int l
     return fail(Status::error(StatusCode::InvalidEndpoint, msg.str()));
   }
   std::vector<SurfacePoint>& leg = work_->leg;
-  // Both starts at once when both are relaxed: the across-face search then
-  // guides the edge search (far fewer vertices settled than two searches).
   std::vector<SurfacePoint>& other = work_->otherLeg;
-  const bool bothStarts = options.relax && options.start == StartPath::BestOfBoth;
-  Status s = bothStarts
-                 ? work_->search.bothShortestPaths(from, to, leg, result.initialLength, other)
-                 : work_->search.shortestPath(from, to, leg, result.initialLength);
-  if (!s.ok()) {
-    s.message = "leg " + std::to_string(legIndex) + ": " + s.message;
-    return fail(s);
+  // The starts (GeodesicOptions::start): the shortest edge path, always
+  // searched (its length is the result's initialLength), and the path across
+  // faces. Each is searched and relaxed alone, so that the two can run on two
+  // threads and give the same bits as in turn.
+  const bool edgeStart = !options.relax || options.start != StartPath::AcrossFaces;
+  const bool acrossStart = options.relax && options.start != StartPath::Edges;
+  const bool bothStarts = edgeStart && acrossStart;
+  std::function<bool(int)> onPass;
+  if (progress) {
+    onPass = [&](int pass) {
+      const double within = 1.0 - 1.0 / (1.0 + 0.1 * pass);  // unknown total: approach 1
+      return progress(relaxShare * within);
+    };
+  }
+  Status edgeStatus, acrossStatus;
+  RelaxationReport report, otherReport;
+  // The edge start on the calling thread: it alone reports progress.
+  auto edgeJob = [&](std::atomic<bool>& cancel) {
+    edgeStatus = work_->search.shortestPath(from, to, leg, result.initialLength);
+    if (!edgeStatus.ok()) cancel = true;
+    if (!edgeStatus.ok() || !options.relax || !edgeStart) return;
+    // Cancelled (or the other start failed) before relaxing: never a result.
+    if (cancel) {
+      report.cancelled = true;
+      return;
+    }
+    report = work_->relaxer.relax(leg, options.maxIterations, options.lengthTolerance, options.fan,
+                                  [&](int pass) {
+                                    if (cancel.load()) return false;
+                                    if (onPass && !onPass(pass)) cancel = true;
+                                    return !cancel.load();
+                                  });
+    if (report.cancelled) cancel = true;
+  };
+  auto acrossJob = [&](EdgePathSearch& search, PathRelaxer& relaxer, bool reportsProgress,
+                       std::atomic<bool>& cancel) {
+    double unused = 0;
+    acrossStatus = search.shortestPath(from, to, other, unused, true);
+    if (!acrossStatus.ok()) {
+      cancel = true;
+      return;
+    }
+    if (cancel) {
+      otherReport.cancelled = true;
+      return;
+    }
+    otherReport = relaxer.relax(other, options.maxIterations, options.lengthTolerance, options.fan,
+                                [&](int pass) {
+                                  if (cancel.load()) return false;
+                                  if (reportsProgress && onPass && !onPass(pass)) cancel = true;
+                                  return !cancel.load();
+                                });
+    if (otherReport.cancelled) cancel = true;
+  };
+  bool atOnce = false;
+  if (bothStarts && options.legThreads >= 2 &&
+      distance(positionOf(mesh_, from), positionOf(mesh_, to)) >=
+          kEdgesForThread * work_->typicalEdge) {
+    if (!work_->otherSearch) {
+      work_->otherSearch = std::make_unique<EdgePathSearch>(mesh_, work_->search.graph());
+    }
+    atOnce = runBothStartsAtOnce(
+        edgeJob,
+        [&](std::atomic<bool>& cancel) {
+          acrossJob(*work_->otherSearch, work_->otherRelaxer, false, cancel);
+        },
+        [&] { return !progress || progress(relaxShare * 0.5); });
+  }
+  if (atOnce) {
+    result.relaxationThreads = 2;
+  } else {
+    std::atomic<bool> cancel{false};
+    edgeJob(cancel);
+    if (acrossStart && !cancel) acrossJob(work_->search, work_->relaxer, true, cancel);
+  }
+  result.iterations += report.passes + otherReport.passes;
+  for (Status* status : {&edgeStatus, &acrossStatus}) {
+    if (!status->ok()) {
+      status->message = "leg " + std::to_string(legIndex) + ": " + status->message;
+      return fail(*status);
+    }
   }
   if (options.relax) {
-    std::function<bool(int)> onPass;
-    if (progress) {
-      onPass = [&](int pass) {
-        const double within = 1.0 - 1.0 / (1.0 + 0.1 * pass);  // unknown total: approach 1
-        return progress(relaxShare * within);
-      };
-    }
-    auto relaxLeg = [&](std::vector<SurfacePoint>& path) {
-      const RelaxationReport report = work_->relaxer.relax(
-          path, options.maxIterations, options.lengthTolerance, options.fan, onPass);
-      result.iterations += report.passes;
-      return report;
-    };
-    // Both at once only when the paths are long enough to repay a thread's start.
-    RelaxationReport report, otherReport;
-    BothStartsReport both;
-    bool relaxedOther = false;
-    if (bothStarts && options.legThreads >= 2 && leg.size() + other.size() >= kPointsForThread &&
-        relaxBothStartsAtOnce(
-            work_->relaxer, leg, work_->otherRelaxer, other, options.maxIterations,
-            options.lengthTolerance, options.fan, onPass,
-            [&] { return !progress || progress(relaxShare * 0.5); }, both)) {
-      result.relaxationThreads = 2;
-      result.iterations += both.first.passes + both.second.passes;
-      report = both.first;
-      otherReport = both.second;
-      relaxedOther = true;
-    } else {
-      if (options.start != StartPath::AcrossFaces) report = relaxLeg(leg);
-      if (options.start != StartPath::Edges && !report.cancelled) {
-        // Relax from the refined start too.
-        double across = 0;
-        if (!bothStarts) work_->search.shortestPath(from, to, other, across, true);
-        otherReport = relaxLeg(other);
-        relaxedOther = true;
-      }
-    }
     // Keep the shorter local geodesic.
-    if (relaxedOther && !report.cancelled &&
-        (options.start == StartPath::AcrossFaces || otherReport.cancelled ||
+    if (acrossStart && !report.cancelled &&
+        (!edgeStart || otherReport.cancelled ||
          PathRelaxer::length(mesh_, other) < PathRelaxer::length(mesh_, leg))) {
       leg.swap(other);
       report = otherReport;

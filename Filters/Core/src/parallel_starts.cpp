@@ -1,6 +1,5 @@
 #include "parallel_starts.h"
 
-#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <exception>
@@ -10,11 +9,8 @@
 
 namespace geodesic {
 
-bool relaxBothStartsAtOnce(PathRelaxer& firstRelaxer, std::vector<SurfacePoint>& first,
-                           PathRelaxer& secondRelaxer, std::vector<SurfacePoint>& second,
-                           int maxPasses, double lengthTolerance, const FanOptions& fan,
-                           const std::function<bool(int)>& onFirstPass,
-                           const std::function<bool()>& keepGoing, BothStartsReport& report) {
+bool runBothStartsAtOnce(const StartJob& first, const StartJob& second,
+                         const std::function<bool()>& keepGoing) {
   std::atomic<bool> cancel{false};
   std::mutex mutex;
   std::condition_variable finishedChanged;
@@ -24,9 +20,7 @@ bool relaxBothStartsAtOnce(PathRelaxer& firstRelaxer, std::vector<SurfacePoint>&
   try {
     worker = std::thread([&] {
       try {
-        // The second relaxation only learns of a cancel: progress is the first's to report.
-        report.second = secondRelaxer.relax(second, maxPasses, lengthTolerance, fan,
-                                            [&](int) { return !cancel.load(); });
+        second(cancel);
       } catch (...) {
         secondFailure = std::current_exception();
         cancel = true;
@@ -40,12 +34,7 @@ bool relaxBothStartsAtOnce(PathRelaxer& firstRelaxer, std::vector<SurfacePoint>&
   }
   std::exception_ptr firstFailure;
   try {
-    report.first = firstRelaxer.relax(first, maxPasses, lengthTolerance, fan, [&](int pass) {
-      if (cancel.load()) return false;  // the second failed: stop too
-      if (onFirstPass && !onFirstPass(pass)) cancel = true;
-      return !cancel.load();
-    });
-    if (report.first.cancelled) cancel = true;
+    first(cancel);
   } catch (...) {
     firstFailure = std::current_exception();
     cancel = true;

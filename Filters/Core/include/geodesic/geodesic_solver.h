@@ -61,10 +61,11 @@ struct GeodesicOptions {
   // can differ; the best of both is more often the global one).
   StartPath start = StartPath::BestOfBoth;
   // Threads one leg may use. With 2 or more and the best of both starts, the
-  // two starts are relaxed at the same time, on the calling thread and one
-  // more: the same result, to the last bit, as on one thread, in about the
-  // time of the slower start (the progress callback still runs on the calling
-  // thread only). computePaths (batch_paths.h) sets it from its own thread
+  // two starts are searched and relaxed at the same time, on the calling
+  // thread and one more (for ends at least 16 typical edge lengths apart):
+  // the same result, to the last bit, as on one thread, in about the time of
+  // the slower start (the progress callback still runs on the calling thread
+  // only). computePaths (batch_paths.h) sets it from its own thread
   // count when it has more threads than legs.
   int legThreads = 1;
   // Eberly's fan minimizer, for the rare fan at a path vertex that cannot be
@@ -105,7 +106,7 @@ struct GeodesicResult {
   bool globallyShortest = false;
   std::string notGloballyShortestReason;  // why globallyShortest is false
   std::int64_t globalWindows = 0;         // windows the exact search created
-  // 2 when a leg relaxed its two starts at once (GeodesicOptions::legThreads).
+  // 2 when a leg computed its two starts at once (GeodesicOptions::legThreads).
   int relaxationThreads = 1;
 };
 
@@ -127,7 +128,7 @@ struct PathLeg {
   bool certified = false;            // global mode: proven globally shortest
   std::string notGloballyShortestReason;  // why not certified (global mode)
   std::int64_t globalWindows = 0;
-  int relaxationThreads = 1;  // 2: its two starts were relaxed at once
+  int relaxationThreads = 1;  // 2: its two starts were computed at once
 };
 
 class GeodesicSolver {
