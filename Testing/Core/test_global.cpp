@@ -184,12 +184,9 @@ TEST(Global, LongPathAroundAHoleInAFlatStrip) {
   EXPECT_LT(r.globalWindows, b.mesh.numFaces());
 }
 
-// [0, 4]^2 without [1.5, 2.5]^2, its cells split along (i, j)-(i+1, j+1)
-// below y = 2 and along the other diagonal above: edge paths heading up and
-// to the right are shorter below the hole. For end points where the way over
-// the top is a little shorter, the relaxation from the shortest edge path
-// (Eberly's start) stays below; the global mode takes the shorter way.
-TEST(Global, AroundAHoleTheShorterSide) {
+// [0, 4]^2 without [1.5, 2.5]^2 in cells of 1/4, split along (i, j)-(i+1, j+1)
+// in the lowest `risingRows` rows and along (i+1, j)-(i, j+1) above.
+MeshArrays squareWithAHole(int risingRows) {
   MeshArrays m;
   const int n = 16;
   const double h = 4.0 / n;
@@ -200,10 +197,19 @@ TEST(Global, AroundAHoleTheShorterSide) {
     for (int i = 0; i < n; ++i) {
       if (i >= 6 && i < 10 && j >= 6 && j < 10) continue;  // the hole
       const std::int64_t v00 = j * (n + 1) + i, v10 = v00 + 1, v01 = v00 + n + 1, v11 = v01 + 1;
-      testing::addGridCell(m, v00, v10, v01, v11, j < n / 2);
+      testing::addGridCell(m, v00, v10, v01, v11, j < risingRows);
     }
   }
-  Built b(m);
+  return m;
+}
+
+// [0, 4]^2 without [1.5, 2.5]^2, its cells split along (i, j)-(i+1, j+1)
+// below y = 2 and along the other diagonal above: edge paths heading up and
+// to the right are shorter below the hole. For end points where the way over
+// the top is a little shorter, the relaxation from the shortest edge path
+// (Eberly's start) stays below; the global mode takes the shorter way.
+TEST(Global, AroundAHoleTheShorterSide) {
+  Built b(squareWithAHole(8));
   GeodesicSolver solver(b.mesh);
   GeodesicOptions edgeStart;
   edgeStart.start = StartPath::Edges;
@@ -224,6 +230,40 @@ TEST(Global, AroundAHoleTheShorterSide) {
   std::printf("[hole] the local geodesic went the longer way for %d of 21 pairs (%d from the "
               "edge path alone)\n", localLonger, edgeStartLonger);
   EXPECT_GE(edgeStartLonger, 1);
+}
+
+// [0, 4]^2 without [1.5, 2.5]^2 again, the targets inside edges of the grid
+// line x = 2.5 above the hole: from below, the shortest path turns round the
+// corner (2.5, 1.5), runs up the hole's side and on along the line, through
+// flat vertices, into the target's edge. No window carries that last ray (it
+// runs along edges): the target is reached from the vertex before it. The
+// cells are split along (i+1, j)-(i, j+1), so that edge paths heading up and
+// to the left are short: from the shortest edge path the relaxation goes
+// round the left of the hole for some pairs, and the global mode started
+// there must find the way on the right.
+TEST(Global, AlongAGridLineIntoTheTargetsEdge) {
+  Built b(squareWithAHole(0));
+  GeodesicSolver solver(b.mesh);
+  GeodesicOptions edgeStart;
+  edgeStart.start = StartPath::Edges;
+  GeodesicOptions globalEdgeStart = edgeStart;
+  globalEdgeStart.global = true;
+  int edgeStartLonger = 0;
+  for (int k = 0; k <= 20; ++k) {
+    const Vec3 a{1.0 + 0.05 * k, 0.3, 0}, c{2.5, 3.1 + 0.03 * k, 0};
+    const double exact = aroundRectangle(a, c, 1.5, 2.5, 1.5, 2.5);
+    SurfacePoint p, q;
+    ASSERT_TRUE(solver.projectToSurface(a, p).ok());
+    ASSERT_TRUE(solver.projectToSurface(c, q).ok());
+    SCOPED_TRACE(::testing::Message() << "k = " << k);
+    const GeodesicResult r = solver.computePath({p, q}, globalEdgeStart);
+    expectCertified(b.mesh, {p, q}, r);
+    EXPECT_NEAR(r.length, exact, 1e-12 * exact);
+    edgeStartLonger += solver.computePath({p, q}, edgeStart).length > exact * (1 + 1e-9);
+  }
+  std::printf("[grid line] from the edge path the local geodesic went the longer way for %d of "
+              "21 pairs\n", edgeStartLonger);
+  EXPECT_GE(edgeStartLonger, 3);
 }
 
 // The saddle z = x^2 - y^2: the shortest path between points on the y axis

@@ -70,6 +70,7 @@ void ExactGeodesicSearch::reset(const SurfacePoint& source, const SurfacePoint& 
   targetPosition_ = positionOf(mesh_, target);
   targetVertex_ = TriangleMesh::kNone;
   targetEdge_ = TriangleMesh::kNone;
+  targetEnds_ = {TriangleMesh::kNone, TriangleMesh::kNone};
   targetFaces_.clear();
   switch (target.kind) {
     case SurfacePoint::Kind::Vertex:
@@ -81,6 +82,7 @@ void ExactGeodesicSearch::reset(const SurfacePoint& source, const SurfacePoint& 
     case SurfacePoint::Kind::Edge: {
       targetEdge_ = target.id;
       const auto& ev = mesh_.edgeVertices(target.id);
+      targetEnds_ = ev;
       targetX_ = target.edgeT() * distance(mesh_.position(ev[0]), mesh_.position(ev[1]));
       anyFaceOfEdge(mesh_, target.id, [&](int f) {
         targetFaces_.push_back(f);
@@ -118,6 +120,13 @@ bool ExactGeodesicSearch::offerVertex(int v, double d, const Origin& origin) {
   vertexDistance_[v] = d;
   vertexOrigin_[v] = origin;
   if (v == targetVertex_) offerTarget(d, origin);
+  // A target inside an edge, from either end along the edge (the header
+  // says why): propagate keeps no window whose source lies on its edge's
+  // line, so the ray along the target's edge is in none.
+  if (v == targetEnds_[0] || v == targetEnds_[1]) {
+    const double along = v == targetEnds_[0] ? targetX_ : edgeLength_[targetEdge_] - targetX_;
+    offerTarget(d + along, Origin{-1, 0, -2 - v});
+  }
   if (pseudoSource_[v]) {
     const double key = d + distance(mesh_.position(v), targetPosition_);
     if (key < pruneBound_) push(key, -1 - v);

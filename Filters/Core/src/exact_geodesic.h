@@ -44,8 +44,15 @@
 //
 // Every vertex and target distance recorded is the length of a real surface
 // path (a straight ray of a window, or the ray to the nearer end of a window
-// and then straight within one face), so the result is never shorter than
-// the true distance, and the trace-back reproduces it.
+// and then straight within one face, or a vertex's path and then along the
+// target's edge), so the result is never shorter than the true distance, and
+// the trace-back reproduces it.
+//
+// A target inside an edge is also offered from the edge's ends: a shortest
+// path that passes a flat vertex in line with the edge runs along it, and
+// that ray is in no window (the windows beside it enter the edge's faces
+// without crossing the edge), so without it the target would be reached
+// only by longer paths, and a longer path certified.
 #pragma once
 
 #include <array>
@@ -170,6 +177,7 @@ class ExactGeodesicSearch {
   int targetVertex_ = TriangleMesh::kNone;
   int targetEdge_ = TriangleMesh::kNone;
   double targetX_ = 0;                   // along targetEdge_, in length units
+  std::array<int, 2> targetEnds_{};      // targetEdge_'s vertices (kNone: no target edge)
   std::vector<int> targetFaces_;         // faces whose closure holds the target
   double best_ = 0;                      // best path length to the target
   double pruneBound_ = 0;                // best_ less the certification margin
