@@ -311,6 +311,60 @@ TEST(Global, WaypointsAndClosedLoopsLegByLeg) {
 // Holes, a non-manifold book spine, an hourglass vertex, unwelded copies and
 // needles: certified paths that respect the invariants, and the same refusals
 // as the local mode.
+// A unit square split along its diagonal, with one more vertex `height`
+// above the diagonal's middle, in planes of random orientation: the face
+// between the diagonal and that vertex is a needle, and every straight path
+// from below the diagonal to beside the vertex is unfolded across it. Its
+// corner's height over the diagonal, from the three side lengths, came out
+// wrong by about 1e-16 / height (cancellation), and so did the distances and
+// bounds unfolded across it: up to 3e-8 of the length at these heights; when
+// too short, the global mode refused to certify the path it traced (more
+// often when no relaxation pass shortened the bound first).
+TEST(Global, StraightAcrossANeedle) {
+  GeodesicOptions noPasses = globalMode();
+  noPasses.maxIterations = 0;
+  Random random(41);
+  for (const double height : {1e-8, 1e-9}) {
+    for (int plane = 0; plane < 10; ++plane) {
+      const Vec3 origin(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+      Vec3 e1(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+      Vec3 e2(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+      e1 = e1 / norm(e1);
+      e2 = e2 - e1 * dot(e1, e2);
+      e2 = e2 / norm(e2);
+      auto at = [&](double s, double t) { return origin + e1 * s + e2 * t; };
+      MeshArrays m;
+      const double lift = height / std::sqrt(2.0);
+      for (const Vec3& p : {at(0, 0), at(1, 0), at(1, 1), at(0, 1), at(0.5 - lift, 0.5 + lift)}) {
+        testing::addPoint(m, p.x, p.y, p.z);
+      }
+      for (const std::int64_t t : {0, 1, 2, 0, 2, 4, 2, 3, 4, 3, 0, 4}) m.triangles.push_back(t);
+      Built b(m);
+      GeodesicSolver solver(b.mesh);
+      for (int trial = 0; trial < 20; ++trial) {
+        const double u = random.uniform(0.05, 0.45), v = random.uniform(0.55, 0.95);
+        const Vec3 a = at(v, u * random.uniform(0.1, 0.9));
+        const Vec3 c = at(u * random.uniform(0.1, 0.9), v);
+        SurfacePoint p, q;
+        ASSERT_TRUE(solver.projectToSurface(a, p).ok());
+        ASSERT_TRUE(solver.projectToSurface(c, q).ok());
+        SCOPED_TRACE(::testing::Message() << "height " << height << " plane " << plane
+                                          << " trial " << trial);
+        const double straight = distance(positionOf(b.mesh, p), positionOf(b.mesh, q));
+        const GeodesicResult r = solver.computePath({p, q}, globalMode());
+        expectCertified(b.mesh, {p, q}, r);
+        EXPECT_NEAR(r.length, straight, 1e-12 * straight);
+        // Without a relaxation pass the exact search starts from the edge
+        // path: the path is the one it traced, and must be as short.
+        const GeodesicResult traced = solver.computePath({p, q}, noPasses);
+        EXPECT_EQ(testing::checkResult(b.mesh, {p, q}, false, traced), "");
+        EXPECT_TRUE(traced.globallyShortest) << traced.notGloballyShortestReason;
+        EXPECT_NEAR(traced.length, straight, 1e-12 * straight);
+      }
+    }
+  }
+}
+
 TEST(Global, AwkwardMeshesAsInTheLocalMode) {
   Random random(29);
   for (int variant = 0; variant < 4; ++variant) {

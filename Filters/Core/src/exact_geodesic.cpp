@@ -155,7 +155,7 @@ void ExactGeodesicSearch::emit(int f, const Vec3& p, const SurfacePoint& where, 
     const Vec3& p0 = mesh_.position(ev[0]);
     const Vec3& p1 = mesh_.position(ev[1]);
     const double L = distance(p0, p1);
-    const Vec2 s = placeAbove(distance(p, p0), distance(p, p1), L);
+    const Vec2 s = placeAbove(p, p0, p1, L);
     if (!(s.y > 0)) continue;  // p lies on the edge's line
     addWindow(e, mesh_.faceAcross(f, k), 0, L, s.x, -s.y, sigma, emitter);
   }
@@ -180,8 +180,12 @@ double ExactGeodesicSearch::lowerBoundTo(const Window& w) const {
   const Vec3 axis = mesh_.position(ev[1]) - p0;
   const Vec3 toTarget = targetPosition_ - p0;
   const double L = edgeLength_[w.edge];
+  // The target's height over the edge's line from the cross product, as in
+  // unfolding::placeAbove: for a target on or near that line (on the next
+  // edge of a straight run, say) sqrt(|T p0|^2 - tx^2) is all rounding, up to
+  // 1e-8 of |T p0|, and the bound would be too high by as much.
   const double tx = dot(toTarget, axis) / L;
-  const double ty = std::sqrt(std::max(0.0, norm2(toTarget) - tx * tx));
+  const double ty = norm(cross(axis, toTarget)) / L;
   const double xc = w.sx + (tx - w.sx) * (-w.sy) / (ty - w.sy);
   const double x = std::min(w.b1, std::max(w.b0, xc));
   return w.sigma + length2(x - w.sx, w.sy) + length2(tx - x, ty);
@@ -325,8 +329,7 @@ void ExactGeodesicSearch::propagate(int id) {
     return xq;
   };
   if (target_.kind == SurfacePoint::Kind::Face && target_.id == f) {
-    const Vec2 t = placeAbove(distance(targetPosition_, mesh_.position(ev[0])),
-                              distance(targetPosition_, mesh_.position(ev[1])), L);
+    const Vec2 t = placeAbove(targetPosition_, mesh_.position(ev[0]), mesh_.position(ev[1]), L);
     if (t.y > 0) reachPoint(t, {id, 0, -1}, false);
   }
   const double xa = reachPoint(a, {id, 0, -1}, true);

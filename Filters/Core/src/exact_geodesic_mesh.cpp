@@ -97,8 +97,7 @@ void ExactGeodesicSearch::prepareMesh() {
       const int e = mesh_.faceEdge(f, k);
       const auto& ev = mesh_.edgeVertices(e);
       const Vec3& apex = mesh_.position(mesh_.faceVertices(f)[(k + 2) % 3]);
-      const Vec2 a = placeAbove(distance(apex, mesh_.position(ev[0])),
-                                distance(apex, mesh_.position(ev[1])), edgeLength_[e]);
+      const Vec2 a = placeAbove(apex, mesh_.position(ev[0]), mesh_.position(ev[1]), edgeLength_[e]);
       apexInFrame_[3 * std::size_t(f) + k] = {a.x, a.y};
     }
   }

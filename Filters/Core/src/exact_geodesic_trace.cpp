@@ -67,7 +67,7 @@ void ExactGeodesicSearch::traceWindow(int id, double x, std::vector<SurfacePoint
     auto local = [&](int v) {
       if (v == pe[0]) return Vec2{0, 0};
       if (v == pe[1]) return Vec2{L, 0};
-      return placeAbove(distance(mesh_.position(v), p0), distance(mesh_.position(v), p1), L);
+      return placeAbove(mesh_.position(v), p0, p1, L);
     };
     const Vec2 q0 = local(we[0]), q1 = local(we[1]);
     const double wl = distance(mesh_.position(we[0]), mesh_.position(we[1]));

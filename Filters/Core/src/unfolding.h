@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geodesic/vec3.h"
+
 namespace geodesic {
 namespace unfolding {
 
@@ -12,11 +14,15 @@ struct Vec2 {
   double x, y;
 };
 
-// The point at distance d0 from (0, 0) and d1 from (L, 0), with y >= 0.
-inline Vec2 placeAbove(double d0, double d1, double L) {
-  const double x = (d0 * d0 - d1 * d1 + L * L) / (2 * L);
-  const double y2 = d0 * d0 - x * x;
-  return {x, y2 > 0 ? std::sqrt(y2) : 0.0};
+// Point q in the frame of the edge from p0 (at (0, 0)) to p1 (at (L, 0),
+// L = |p1 - p0|), on the side y >= 0. From the vectors, not from the three
+// distances: the height sqrt(|q p0|^2 - x^2) of a needle loses all but a few
+// digits to cancellation (a height of 1e-7 L comes out wrong by 1e-9 L, and
+// so do the distances unfolded across it), while the cross product gives it
+// to rounding in the coordinates.
+inline Vec2 placeAbove(const Vec3& q, const Vec3& p0, const Vec3& p1, double L) {
+  const Vec3 axis = p1 - p0, u = q - p0;
+  return {dot(u, axis) / L, norm(cross(axis, u)) / L};
 }
 
 inline double length2(double x, double y) { return std::sqrt(x * x + y * y); }
