@@ -184,12 +184,9 @@ TEST(Global, LongPathAroundAHoleInAFlatStrip) {
   EXPECT_LT(r.globalWindows, b.mesh.numFaces());
 }
 
-// [0, 4]^2 without [1.5, 2.5]^2, its cells split along (i, j)-(i+1, j+1)
-// below y = 2 and along the other diagonal above: edge paths heading up and
-// to the right are shorter below the hole. For end points where the way over
-// the top is a little shorter, the relaxation from the shortest edge path
-// (Eberly's start) stays below; the global mode takes the shorter way.
-TEST(Global, AroundAHoleTheShorterSide) {
+// [0, 4]^2 without [1.5, 2.5]^2 in cells of 1/4, split along (i, j)-(i+1, j+1)
+// in the lowest `risingRows` rows and along (i+1, j)-(i, j+1) above.
+MeshArrays squareWithAHole(int risingRows) {
   MeshArrays m;
   const int n = 16;
   const double h = 4.0 / n;
@@ -200,10 +197,19 @@ TEST(Global, AroundAHoleTheShorterSide) {
     for (int i = 0; i < n; ++i) {
       if (i >= 6 && i < 10 && j >= 6 && j < 10) continue;  // the hole
       const std::int64_t v00 = j * (n + 1) + i, v10 = v00 + 1, v01 = v00 + n + 1, v11 = v01 + 1;
-      testing::addGridCell(m, v00, v10, v01, v11, j < n / 2);
+      testing::addGridCell(m, v00, v10, v01, v11, j < risingRows);
     }
   }
-  Built b(m);
+  return m;
+}
+
+// [0, 4]^2 without [1.5, 2.5]^2, its cells split along (i, j)-(i+1, j+1)
+// below y = 2 and along the other diagonal above: edge paths heading up and
+// to the right are shorter below the hole. For end points where the way over
+// the top is a little shorter, the relaxation from the shortest edge path
+// (Eberly's start) stays below; the global mode takes the shorter way.
+TEST(Global, AroundAHoleTheShorterSide) {
+  Built b(squareWithAHole(8));
   GeodesicSolver solver(b.mesh);
   GeodesicOptions edgeStart;
   edgeStart.start = StartPath::Edges;
@@ -224,6 +230,40 @@ TEST(Global, AroundAHoleTheShorterSide) {
   std::printf("[hole] the local geodesic went the longer way for %d of 21 pairs (%d from the "
               "edge path alone)\n", localLonger, edgeStartLonger);
   EXPECT_GE(edgeStartLonger, 1);
+}
+
+// [0, 4]^2 without [1.5, 2.5]^2 again, the targets inside edges of the grid
+// line x = 2.5 above the hole: from below, the shortest path turns round the
+// corner (2.5, 1.5), runs up the hole's side and on along the line, through
+// flat vertices, into the target's edge. No window carries that last ray (it
+// runs along edges): the target is reached from the vertex before it. The
+// cells are split along (i+1, j)-(i, j+1), so that edge paths heading up and
+// to the left are short: from the shortest edge path the relaxation goes
+// round the left of the hole for some pairs, and the global mode started
+// there must find the way on the right.
+TEST(Global, AlongAGridLineIntoTheTargetsEdge) {
+  Built b(squareWithAHole(0));
+  GeodesicSolver solver(b.mesh);
+  GeodesicOptions edgeStart;
+  edgeStart.start = StartPath::Edges;
+  GeodesicOptions globalEdgeStart = edgeStart;
+  globalEdgeStart.global = true;
+  int edgeStartLonger = 0;
+  for (int k = 0; k <= 20; ++k) {
+    const Vec3 a{1.0 + 0.05 * k, 0.3, 0}, c{2.5, 3.1 + 0.03 * k, 0};
+    const double exact = aroundRectangle(a, c, 1.5, 2.5, 1.5, 2.5);
+    SurfacePoint p, q;
+    ASSERT_TRUE(solver.projectToSurface(a, p).ok());
+    ASSERT_TRUE(solver.projectToSurface(c, q).ok());
+    SCOPED_TRACE(::testing::Message() << "k = " << k);
+    const GeodesicResult r = solver.computePath({p, q}, globalEdgeStart);
+    expectCertified(b.mesh, {p, q}, r);
+    EXPECT_NEAR(r.length, exact, 1e-12 * exact);
+    edgeStartLonger += solver.computePath({p, q}, edgeStart).length > exact * (1 + 1e-9);
+  }
+  std::printf("[grid line] from the edge path the local geodesic went the longer way for %d of "
+              "21 pairs\n", edgeStartLonger);
+  EXPECT_GE(edgeStartLonger, 3);
 }
 
 // The saddle z = x^2 - y^2: the shortest path between points on the y axis
@@ -271,6 +311,60 @@ TEST(Global, WaypointsAndClosedLoopsLegByLeg) {
 // Holes, a non-manifold book spine, an hourglass vertex, unwelded copies and
 // needles: certified paths that respect the invariants, and the same refusals
 // as the local mode.
+// A unit square split along its diagonal, with one more vertex `height`
+// above the diagonal's middle, in planes of random orientation: the face
+// between the diagonal and that vertex is a needle, and every straight path
+// from below the diagonal to beside the vertex is unfolded across it. Its
+// corner's height over the diagonal, from the three side lengths, came out
+// wrong by about 1e-16 / height (cancellation), and so did the distances and
+// bounds unfolded across it: up to 3e-8 of the length at these heights; when
+// too short, the global mode refused to certify the path it traced (more
+// often when no relaxation pass shortened the bound first).
+TEST(Global, StraightAcrossANeedle) {
+  GeodesicOptions noPasses = globalMode();
+  noPasses.maxIterations = 0;
+  Random random(41);
+  for (const double height : {1e-8, 1e-9}) {
+    for (int plane = 0; plane < 10; ++plane) {
+      const Vec3 origin(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+      Vec3 e1(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+      Vec3 e2(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+      e1 = e1 / norm(e1);
+      e2 = e2 - e1 * dot(e1, e2);
+      e2 = e2 / norm(e2);
+      auto at = [&](double s, double t) { return origin + e1 * s + e2 * t; };
+      MeshArrays m;
+      const double lift = height / std::sqrt(2.0);
+      for (const Vec3& p : {at(0, 0), at(1, 0), at(1, 1), at(0, 1), at(0.5 - lift, 0.5 + lift)}) {
+        testing::addPoint(m, p.x, p.y, p.z);
+      }
+      for (const std::int64_t t : {0, 1, 2, 0, 2, 4, 2, 3, 4, 3, 0, 4}) m.triangles.push_back(t);
+      Built b(m);
+      GeodesicSolver solver(b.mesh);
+      for (int trial = 0; trial < 20; ++trial) {
+        const double u = random.uniform(0.05, 0.45), v = random.uniform(0.55, 0.95);
+        const Vec3 a = at(v, u * random.uniform(0.1, 0.9));
+        const Vec3 c = at(u * random.uniform(0.1, 0.9), v);
+        SurfacePoint p, q;
+        ASSERT_TRUE(solver.projectToSurface(a, p).ok());
+        ASSERT_TRUE(solver.projectToSurface(c, q).ok());
+        SCOPED_TRACE(::testing::Message() << "height " << height << " plane " << plane
+                                          << " trial " << trial);
+        const double straight = distance(positionOf(b.mesh, p), positionOf(b.mesh, q));
+        const GeodesicResult r = solver.computePath({p, q}, globalMode());
+        expectCertified(b.mesh, {p, q}, r);
+        EXPECT_NEAR(r.length, straight, 1e-12 * straight);
+        // Without a relaxation pass the exact search starts from the edge
+        // path: the path is the one it traced, and must be as short.
+        const GeodesicResult traced = solver.computePath({p, q}, noPasses);
+        EXPECT_EQ(testing::checkResult(b.mesh, {p, q}, false, traced), "");
+        EXPECT_TRUE(traced.globallyShortest) << traced.notGloballyShortestReason;
+        EXPECT_NEAR(traced.length, straight, 1e-12 * straight);
+      }
+    }
+  }
+}
+
 TEST(Global, AwkwardMeshesAsInTheLocalMode) {
   Random random(29);
   for (int variant = 0; variant < 4; ++variant) {

@@ -70,6 +70,7 @@ void ExactGeodesicSearch::reset(const SurfacePoint& source, const SurfacePoint& 
   targetPosition_ = positionOf(mesh_, target);
   targetVertex_ = TriangleMesh::kNone;
   targetEdge_ = TriangleMesh::kNone;
+  targetEnds_ = {TriangleMesh::kNone, TriangleMesh::kNone};
   targetFaces_.clear();
   switch (target.kind) {
     case SurfacePoint::Kind::Vertex:
@@ -81,6 +82,7 @@ void ExactGeodesicSearch::reset(const SurfacePoint& source, const SurfacePoint& 
     case SurfacePoint::Kind::Edge: {
       targetEdge_ = target.id;
       const auto& ev = mesh_.edgeVertices(target.id);
+      targetEnds_ = ev;
       targetX_ = target.edgeT() * distance(mesh_.position(ev[0]), mesh_.position(ev[1]));
       anyFaceOfEdge(mesh_, target.id, [&](int f) {
         targetFaces_.push_back(f);
@@ -118,6 +120,13 @@ bool ExactGeodesicSearch::offerVertex(int v, double d, const Origin& origin) {
   vertexDistance_[v] = d;
   vertexOrigin_[v] = origin;
   if (v == targetVertex_) offerTarget(d, origin);
+  // A target inside an edge, from either end along the edge (the header
+  // says why): propagate keeps no window whose source lies on its edge's
+  // line, so the ray along the target's edge is in none.
+  if (v == targetEnds_[0] || v == targetEnds_[1]) {
+    const double along = v == targetEnds_[0] ? targetX_ : edgeLength_[targetEdge_] - targetX_;
+    offerTarget(d + along, Origin{-1, 0, -2 - v});
+  }
   if (pseudoSource_[v]) {
     const double key = d + distance(mesh_.position(v), targetPosition_);
     if (key < pruneBound_) push(key, -1 - v);
@@ -146,7 +155,7 @@ void ExactGeodesicSearch::emit(int f, const Vec3& p, const SurfacePoint& where, 
     const Vec3& p0 = mesh_.position(ev[0]);
     const Vec3& p1 = mesh_.position(ev[1]);
     const double L = distance(p0, p1);
-    const Vec2 s = placeAbove(distance(p, p0), distance(p, p1), L);
+    const Vec2 s = placeAbove(p, p0, p1, L);
     if (!(s.y > 0)) continue;  // p lies on the edge's line
     addWindow(e, mesh_.faceAcross(f, k), 0, L, s.x, -s.y, sigma, emitter);
   }
@@ -171,8 +180,12 @@ double ExactGeodesicSearch::lowerBoundTo(const Window& w) const {
   const Vec3 axis = mesh_.position(ev[1]) - p0;
   const Vec3 toTarget = targetPosition_ - p0;
   const double L = edgeLength_[w.edge];
+  // The target's height over the edge's line from the cross product, as in
+  // unfolding::placeAbove: for a target on or near that line (on the next
+  // edge of a straight run, say) sqrt(|T p0|^2 - tx^2) is all rounding, up to
+  // 1e-8 of |T p0|, and the bound would be too high by as much.
   const double tx = dot(toTarget, axis) / L;
-  const double ty = std::sqrt(std::max(0.0, norm2(toTarget) - tx * tx));
+  const double ty = norm(cross(axis, toTarget)) / L;
   const double xc = w.sx + (tx - w.sx) * (-w.sy) / (ty - w.sy);
   const double x = std::min(w.b1, std::max(w.b0, xc));
   return w.sigma + length2(x - w.sx, w.sy) + length2(tx - x, ty);
@@ -316,8 +329,7 @@ void ExactGeodesicSearch::propagate(int id) {
     return xq;
   };
   if (target_.kind == SurfacePoint::Kind::Face && target_.id == f) {
-    const Vec2 t = placeAbove(distance(targetPosition_, mesh_.position(ev[0])),
-                              distance(targetPosition_, mesh_.position(ev[1])), L);
+    const Vec2 t = placeAbove(targetPosition_, mesh_.position(ev[0]), mesh_.position(ev[1]), L);
     if (t.y > 0) reachPoint(t, {id, 0, -1}, false);
   }
   const double xa = reachPoint(a, {id, 0, -1}, true);
