@@ -8,6 +8,11 @@
 #include <stdexcept>
 #include <thread>
 
+#if defined(__unix__) || defined(__APPLE__)
+#include <sys/wait.h>
+#include <unistd.h>
+#endif
+
 #include "geodesic/batch_paths.h"
 #include "result_compare.h"
 #include "test_meshes.h"
@@ -153,6 +158,38 @@ TEST(BothStartsAtOnce, AnExceptionOfTheProgressCallbackReachesTheCaller) {
   expectIdentical(GeodesicSolver(sphere.mesh).computePath(pairs[0]),
                   solver.computePath(pairs[0], withLegThreads(2)), "after the exception");
 }
+
+#if defined(__unix__) || defined(__APPLE__)
+// The second thread is kept by the solver; the child of a fork() (a Python
+// multiprocessing worker that inherited a mesh) has no such thread and must
+// start its own rather than wait forever. Not in the ThreadSanitizer run
+// (threads across a fork are outside what it models).
+TEST(StartWorkerFork, AForkedChildStartsItsOwnThread) {
+  const BuiltMesh sphere(kBumpySphere);
+  const auto pairs = farPairs(sphere.mesh, 2, 9, 1.7);
+  GeodesicSolver solver(sphere.mesh);
+  const GeodesicResult before = solver.computePath(pairs[0], withLegThreads(2));
+  ASSERT_EQ(before.relaxationThreads, 2);
+  const GeodesicResult expected = GeodesicSolver(sphere.mesh).computePath(pairs[1]);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    alarm(60);  // a hang ends the child with SIGALRM
+    const GeodesicResult r = solver.computePath(pairs[1], withLegThreads(2));
+    _exit(r.status.ok() && r.relaxationThreads == 2 && r.length == expected.length &&
+                  r.points.size() == expected.points.size()
+              ? 0
+              : 1);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFEXITED(status)) << "the child did not exit (signal "
+                                 << (WIFSIGNALED(status) ? WTERMSIG(status) : 0) << ")";
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0);
+  // The parent's worker is unharmed.
+  expectIdentical(expected, solver.computePath(pairs[1], withLegThreads(2)), "after the fork");
+}
+#endif
 
 }  // namespace
 }  // namespace geodesic

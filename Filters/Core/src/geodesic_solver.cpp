@@ -51,6 +51,7 @@ struct GeodesicSolver::Workspace {
   std::unique_ptr<ClosestPointLocator> locator;  // built on the first projection
   std::vector<SurfacePoint> leg, otherLeg;
   double typicalEdge;
+  StartWorker worker;  // last: stopped before what its jobs use goes
 };
 
 GeodesicSolver::GeodesicSolver(const TriangleMesh& mesh) : GeodesicSolver(mesh, nullptr) {}
@@ -239,7 +240,7 @@ PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int l
     if (!work_->otherSearch) {
       work_->otherSearch = std::make_unique<EdgePathSearch>(mesh_, work_->search.graph());
     }
-    atOnce = runBothStartsAtOnce(
+    atOnce = work_->worker.runBothAtOnce(
         edgeJob,
         [&](std::atomic<bool>& cancel) {
           acrossJob(*work_->otherSearch, work_->otherRelaxer, false, cancel);

@@ -11,10 +11,19 @@
 // callback: a GUI's callback never runs elsewhere. While it waits for the
 // second it keeps asking `keepGoing`, so that cancelling still works; a
 // cancel stops both starts at their next relaxation pass.
+//
+// The second thread is kept from one leg to the next (a solver's
+// StartWorker): starting a thread costs tens of microseconds, about what a
+// short path on a small mesh takes to relax.
 #pragma once
 
 #include <atomic>
+#include <condition_variable>
+#include <exception>
 #include <functional>
+#include <memory>
+#include <mutex>
+#include <thread>
 
 namespace geodesic {
 
@@ -22,11 +31,39 @@ namespace geodesic {
 // it is set; it may set it itself (its caller cancelled, or it failed).
 using StartJob = std::function<void(std::atomic<bool>& cancel)>;
 
-// Runs `first` on the calling thread and `second` on a new one, and returns
-// when both have finished. Returns false (nothing done) when no thread could
-// be started: the caller then runs the two in turn. An exception of either
-// job (std::bad_alloc) is rethrown here once both have stopped.
-bool runBothStartsAtOnce(const StartJob& first, const StartJob& second,
-                         const std::function<bool()>& keepGoing);
+// A thread that runs one job at a time for its owner, started on first use
+// and stopped with the owner.
+class StartWorker {
+ public:
+  StartWorker() = default;
+  StartWorker(const StartWorker&) = delete;
+  StartWorker& operator=(const StartWorker&) = delete;
+  ~StartWorker();
+
+  // Runs `first` on the calling thread and `second` on the worker, and
+  // returns when both have finished. Returns false (nothing done) when no
+  // thread could be started: the caller then runs the two in turn. An
+  // exception of either job (std::bad_alloc) is rethrown here once both have
+  // stopped.
+  bool runBothAtOnce(const StartJob& first, const StartJob& second,
+                     const std::function<bool()>& keepGoing);
+
+ private:
+  void loop();
+  // False in the child of a fork(): the worker stayed in the parent (a
+  // Python multiprocessing child that inherited the solver must not wait
+  // for it).
+  bool ownsThread() const;
+
+  std::unique_ptr<std::thread> thread_;
+  long owner_ = 0;  // process that started the thread
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  const StartJob* job_ = nullptr;  // set: a job to run; the worker clears it when done
+  std::atomic<bool>* cancel_ = nullptr;
+  std::exception_ptr failure_;
+  bool busy_ = false;
+  bool quit_ = false;
+};
 
 }  // namespace geodesic
