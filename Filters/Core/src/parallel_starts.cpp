@@ -1,6 +1,9 @@
 #include "parallel_starts.h"
 
 #include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
 #include <system_error>
 
 #if defined(__unix__) || defined(__APPLE__)
@@ -18,29 +21,42 @@ long currentProcess() {
 }
 }  // namespace
 
+struct StartWorker::Shared {
+  std::mutex mutex;
+  std::condition_variable changed;
+  const StartJob* job = nullptr;  // set: a job to run; the worker clears it when done
+  std::atomic<bool>* cancel = nullptr;
+  std::exception_ptr failure;
+  bool busy = false;
+  bool quit = false;
+};
+
+StartWorker::StartWorker() = default;
+
 bool StartWorker::ownsThread() const { return thread_ && owner_ == currentProcess(); }
 
 StartWorker::~StartWorker() {
   if (!thread_) return;
-  if (!ownsThread()) {
-    (void)thread_.release();  // a fork's child: no thread to join here
+  if (!ownsThread()) {  // a fork's child: no thread to join here
+    (void)thread_.release();
+    (void)shared_.release();
     return;
   }
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    quit_ = true;
+    std::lock_guard<std::mutex> lock(shared_->mutex);
+    shared_->quit = true;
   }
-  changed_.notify_all();
+  shared_->changed.notify_all();
   thread_->join();
 }
 
-void StartWorker::loop() {
-  std::unique_lock<std::mutex> lock(mutex_);
+void StartWorker::loop(Shared& shared) {
+  std::unique_lock<std::mutex> lock(shared.mutex);
   for (;;) {
-    changed_.wait(lock, [&] { return quit_ || job_ != nullptr; });
-    if (quit_) return;
-    const StartJob& job = *job_;
-    std::atomic<bool>& cancel = *cancel_;
+    shared.changed.wait(lock, [&] { return shared.quit || shared.job != nullptr; });
+    if (shared.quit) return;
+    const StartJob& job = *shared.job;
+    std::atomic<bool>& cancel = *shared.cancel;
     lock.unlock();
     std::exception_ptr failure;
     try {
@@ -50,37 +66,40 @@ void StartWorker::loop() {
       cancel = true;
     }
     lock.lock();
-    failure_ = failure;
-    job_ = nullptr;
-    busy_ = false;
-    changed_.notify_all();
+    shared.failure = failure;
+    shared.job = nullptr;
+    shared.busy = false;
+    shared.changed.notify_all();
   }
 }
 
 bool StartWorker::runBothAtOnce(const StartJob& first, const StartJob& second,
                                 const std::function<bool()>& keepGoing) {
-  if (thread_ && !ownsThread()) {
-    (void)thread_.release();  // a fork's child: start one of its own
-    job_ = nullptr;
-    busy_ = false;
+  if (thread_ && !ownsThread()) {  // a fork's child: start afresh
+    (void)thread_.release();
+    (void)shared_.release();
   }
   if (!thread_) {
+    auto shared = std::make_unique<Shared>();
     try {
-      thread_ = std::make_unique<std::thread>([this] { loop(); });
-      owner_ = currentProcess();
+      Shared* s = shared.get();
+      thread_ = std::make_unique<std::thread>([s] { loop(*s); });
     } catch (const std::system_error&) {
       return false;  // no thread to be had
     }
+    shared_ = std::move(shared);
+    owner_ = currentProcess();
   }
+  Shared& shared = *shared_;
   std::atomic<bool> cancel{false};
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    job_ = &second;
-    cancel_ = &cancel;
-    failure_ = nullptr;
-    busy_ = true;
+    std::lock_guard<std::mutex> lock(shared.mutex);
+    shared.job = &second;
+    shared.cancel = &cancel;
+    shared.failure = nullptr;
+    shared.busy = true;
   }
-  changed_.notify_all();
+  shared.changed.notify_all();
   std::exception_ptr firstFailure;
   try {
     first(cancel);
@@ -90,10 +109,10 @@ bool StartWorker::runBothAtOnce(const StartJob& first, const StartJob& second,
   }
   std::exception_ptr secondFailure;
   {
-    std::unique_lock<std::mutex> lock(mutex_);
-    while (busy_) {
-      changed_.wait_for(lock, std::chrono::milliseconds(20));
-      if (!busy_ || cancel.load()) continue;
+    std::unique_lock<std::mutex> lock(shared.mutex);
+    while (shared.busy) {
+      shared.changed.wait_for(lock, std::chrono::milliseconds(20));
+      if (!shared.busy || cancel.load()) continue;
       lock.unlock();
       try {
         if (keepGoing && !keepGoing()) cancel = true;
@@ -103,8 +122,8 @@ bool StartWorker::runBothAtOnce(const StartJob& first, const StartJob& second,
       }
       lock.lock();
     }
-    secondFailure = failure_;
-    cancel_ = nullptr;
+    secondFailure = shared.failure;
+    shared.cancel = nullptr;
   }
   if (firstFailure) std::rethrow_exception(firstFailure);
   if (secondFailure) std::rethrow_exception(secondFailure);

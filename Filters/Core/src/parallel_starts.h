@@ -18,11 +18,8 @@
 #pragma once
 
 #include <atomic>
-#include <condition_variable>
-#include <exception>
 #include <functional>
 #include <memory>
-#include <mutex>
 #include <thread>
 
 namespace geodesic {
@@ -35,7 +32,7 @@ using StartJob = std::function<void(std::atomic<bool>& cancel)>;
 // and stopped with the owner.
 class StartWorker {
  public:
-  StartWorker() = default;
+  StartWorker();
   StartWorker(const StartWorker&) = delete;
   StartWorker& operator=(const StartWorker&) = delete;
   ~StartWorker();
@@ -49,21 +46,20 @@ class StartWorker {
                      const std::function<bool()>& keepGoing);
 
  private:
-  void loop();
+  // What the worker and its owner share. Kept apart so that the child of a
+  // fork(), where a mutex or condition variable may be caught mid-use by the
+  // worker that stayed in the parent, gets fresh ones (the old ones are
+  // abandoned: neither can be destroyed safely).
+  struct Shared;
+  static void loop(Shared& shared);
   // False in the child of a fork(): the worker stayed in the parent (a
   // Python multiprocessing child that inherited the solver must not wait
   // for it).
   bool ownsThread() const;
 
+  std::unique_ptr<Shared> shared_;
   std::unique_ptr<std::thread> thread_;
   long owner_ = 0;  // process that started the thread
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  const StartJob* job_ = nullptr;  // set: a job to run; the worker clears it when done
-  std::atomic<bool>* cancel_ = nullptr;
-  std::exception_ptr failure_;
-  bool busy_ = false;
-  bool quit_ = false;
 };
 
 }  // namespace geodesic
