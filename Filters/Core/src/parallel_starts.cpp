@@ -19,15 +19,27 @@ long currentProcess() {
   return 0;  // no fork()
 #endif
 }
+
+// Runs one start's job; an exception cancels the other start and is returned
+// to be rethrown once both have stopped.
+std::exception_ptr runCatching(const StartJob& job, std::atomic<bool>& cancel) {
+  try {
+    job(cancel);
+  } catch (...) {
+    cancel = true;
+    return std::current_exception();
+  }
+  return nullptr;
+}
 }  // namespace
 
 struct StartWorker::Shared {
   std::mutex mutex;
   std::condition_variable changed;
-  const StartJob* job = nullptr;  // set: a job to run; the worker clears it when done
+  // Set: a job to run, or running; the worker clears it when done.
+  const StartJob* job = nullptr;
   std::atomic<bool>* cancel = nullptr;
   std::exception_ptr failure;
-  bool busy = false;
   bool quit = false;
 };
 
@@ -58,17 +70,10 @@ void StartWorker::loop(Shared& shared) {
     const StartJob& job = *shared.job;
     std::atomic<bool>& cancel = *shared.cancel;
     lock.unlock();
-    std::exception_ptr failure;
-    try {
-      job(cancel);
-    } catch (...) {
-      failure = std::current_exception();
-      cancel = true;
-    }
+    const std::exception_ptr failure = runCatching(job, cancel);
     lock.lock();
     shared.failure = failure;
     shared.job = nullptr;
-    shared.busy = false;
     shared.changed.notify_all();
   }
 }
@@ -97,22 +102,15 @@ bool StartWorker::runBothAtOnce(const StartJob& first, const StartJob& second,
     shared.job = &second;
     shared.cancel = &cancel;
     shared.failure = nullptr;
-    shared.busy = true;
   }
   shared.changed.notify_all();
-  std::exception_ptr firstFailure;
-  try {
-    first(cancel);
-  } catch (...) {
-    firstFailure = std::current_exception();
-    cancel = true;
-  }
+  std::exception_ptr firstFailure = runCatching(first, cancel);
   std::exception_ptr secondFailure;
   {
     std::unique_lock<std::mutex> lock(shared.mutex);
-    while (shared.busy) {
+    while (shared.job) {
       shared.changed.wait_for(lock, std::chrono::milliseconds(20));
-      if (!shared.busy || cancel.load()) continue;
+      if (!shared.job || cancel.load()) continue;
       lock.unlock();
       try {
         if (keepGoing && !keepGoing()) cancel = true;
