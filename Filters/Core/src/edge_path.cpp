@@ -85,8 +85,11 @@ SurfacePoint EdgePathSearch::acrossCrossing(int u, int w) const {
 }
 
 std::size_t EdgePathSearch::memoryBytes() const {
-  return state_.capacity() * sizeof(VertexState) + heap_.capacityBytes() +
-         (graph_ ? graph_->memoryBytes() : 0);
+  return scratchBytes() + (graph_ ? graph_->memoryBytes() : 0);
+}
+
+std::size_t EdgePathSearch::scratchBytes() const {
+  return state_.capacity() * sizeof(VertexState) + heap_.capacityBytes();
 }
 
 Status EdgePathSearch::prepare(const SurfacePoint& source, const SurfacePoint& target,

@@ -50,6 +50,8 @@ class EdgePathSearch {
   // Heap memory held by the search: its scratch state and the graph (which
   // may be shared with other searches).
   std::size_t memoryBytes() const;
+  // The part of it that is this search's own (not the shared graph).
+  std::size_t scratchBytes() const;
 
   // Number of vertices settled by the last call (for benchmarks).
   int settledVertices() const { return settled_; }

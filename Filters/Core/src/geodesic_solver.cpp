@@ -66,9 +66,7 @@ GeodesicSolver::~GeodesicSolver() = default;
 
 std::size_t GeodesicSolver::memoryBytes() const {
   // The second search shares the graph: only its scratch memory counts.
-  const std::size_t otherSearch =
-      work_->otherSearch ? work_->otherSearch->memoryBytes() - work_->search.graph()->memoryBytes()
-                         : 0;
+  const std::size_t otherSearch = work_->otherSearch ? work_->otherSearch->scratchBytes() : 0;
   return work_->search.memoryBytes() + otherSearch + work_->exact.memoryBytes() +
          (work_->leg.capacity() + work_->otherLeg.capacity()) * sizeof(SurfacePoint);
 }
@@ -195,43 +193,41 @@ PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int l
   }
   Status edgeStatus, acrossStatus;
   RelaxationReport report, otherReport;
-  // The edge start on the calling thread: it alone reports progress.
-  auto edgeJob = [&](std::atomic<bool>& cancel) {
-    edgeStatus = work_->search.shortestPath(from, to, leg, result.initialLength);
-    if (!edgeStatus.ok()) cancel = true;
-    if (!edgeStatus.ok() || !options.relax || !edgeStart) return;
-    // Cancelled (or the other start failed) before relaxing: never a result.
-    if (cancel) {
-      report.cancelled = true;
-      return;
-    }
-    report = work_->relaxer.relax(leg, options.maxIterations, options.lengthTolerance, options.fan,
-                                  [&](int pass) {
-                                    if (cancel.load()) return false;
-                                    if (onPass && !onPass(pass)) cancel = true;
-                                    return !cancel.load();
-                                  });
-    if (report.cancelled) cancel = true;
-  };
-  auto acrossJob = [&](EdgePathSearch& search, PathRelaxer& relaxer, bool reportsProgress,
-                       std::atomic<bool>& cancel) {
-    double unused = 0;
-    acrossStatus = search.shortestPath(from, to, other, unused, true);
-    if (!acrossStatus.ok()) {
+  // One start: its search, then (when `relaxIt`) its relaxation, which polls
+  // `cancel` at each pass. Only the calling thread's start reports progress.
+  auto runStart = [&](EdgePathSearch& search, PathRelaxer& relaxer, bool acrossFaces,
+                      bool relaxIt, bool reportsProgress, std::vector<SurfacePoint>& path,
+                      double& initialLength, Status& status, RelaxationReport& relaxation,
+                      std::atomic<bool>& cancel) {
+    status = search.shortestPath(from, to, path, initialLength, acrossFaces);
+    if (!status.ok()) {
       cancel = true;
       return;
     }
+    if (!relaxIt) return;
+    // Cancelled (or the other start failed) before relaxing: never a result.
     if (cancel) {
-      otherReport.cancelled = true;
+      relaxation.cancelled = true;
       return;
     }
-    otherReport = relaxer.relax(other, options.maxIterations, options.lengthTolerance, options.fan,
-                                [&](int pass) {
-                                  if (cancel.load()) return false;
-                                  if (reportsProgress && onPass && !onPass(pass)) cancel = true;
-                                  return !cancel.load();
-                                });
-    if (otherReport.cancelled) cancel = true;
+    relaxation = relaxer.relax(path, options.maxIterations, options.lengthTolerance, options.fan,
+                               [&](int pass) {
+                                 if (cancel.load()) return false;
+                                 if (reportsProgress && onPass && !onPass(pass)) cancel = true;
+                                 return !cancel.load();
+                               });
+    if (relaxation.cancelled) cancel = true;
+  };
+  // The edge start runs on the calling thread.
+  auto edgeJob = [&](std::atomic<bool>& cancel) {
+    runStart(work_->search, work_->relaxer, false, options.relax && edgeStart, true, leg,
+             result.initialLength, edgeStatus, report, cancel);
+  };
+  double unusedLength = 0;
+  auto acrossJob = [&](EdgePathSearch& search, PathRelaxer& relaxer, bool reportsProgress,
+                       std::atomic<bool>& cancel) {
+    runStart(search, relaxer, true, true, reportsProgress, other, unusedLength, acrossStatus,
+             otherReport, cancel);
   };
   bool atOnce = false;
   if (bothStarts && options.legThreads >= 2 &&
