@@ -176,16 +176,13 @@ double ExactGeodesicSearch::lowerBoundTo(const Window& w) const {
   // |I p| + |p T| is the straight line from I to the rotated T, or its
   // nearer end of the interval.
   const auto& ev = mesh_.edgeVertices(w.edge);
-  const Vec3& p0 = mesh_.position(ev[0]);
-  const Vec3 axis = mesh_.position(ev[1]) - p0;
-  const Vec3 toTarget = targetPosition_ - p0;
-  const double L = edgeLength_[w.edge];
-  // The target's height over the edge's line from the cross product, as in
-  // unfolding::placeAbove: for a target on or near that line (on the next
-  // edge of a straight run, say) sqrt(|T p0|^2 - tx^2) is all rounding, up to
-  // 1e-8 of |T p0|, and the bound would be too high by as much.
-  const double tx = dot(toTarget, axis) / L;
-  const double ty = norm(cross(axis, toTarget)) / L;
+  // The target's height over the edge's line from the cross product
+  // (placeAbove): for a target on or near that line (on the next edge of a
+  // straight run, say) sqrt(|T p0|^2 - tx^2) is all rounding, up to 1e-8 of
+  // |T p0|, and the bound would be too high by as much.
+  const Vec2 t = placeAbove(targetPosition_, mesh_.position(ev[0]), mesh_.position(ev[1]),
+                            edgeLength_[w.edge]);
+  const double tx = t.x, ty = t.y;
   const double xc = w.sx + (tx - w.sx) * (-w.sy) / (ty - w.sy);
   const double x = std::min(w.b1, std::max(w.b0, xc));
   return w.sigma + length2(x - w.sx, w.sy) + length2(tx - x, ty);
