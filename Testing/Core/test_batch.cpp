@@ -173,38 +173,62 @@ TEST(Batch, ProgressOnTheCallingThreadOnlyAndNeverDecreasing) {
 TEST(Batch, CancellingStopsEveryThread) {
   const BuiltMesh sphere(testing::icosphere(4));
   const std::vector<PathQuery> queries = manyPairs(sphere.mesh, 40, true);
+  const double total = static_cast<double>(queries.size());
+  GeodesicSolver solver(sphere.mesh);
   for (int threads : {1, 2}) {
     SCOPED_TRACE(std::to_string(threads) + " threads");
-    // Cancelled at the first report: no query finishes.
+    // What finished after a cancel: at most what the callback was told was
+    // done, plus a leg per thread in flight and one each thread may have
+    // taken before it saw the cancel. (How far the other thread got before
+    // the calling thread's first report depends on the scheduler: on a loaded
+    // machine it may finish everything first, and then nothing is left to
+    // cancel.)
+    auto check = [&](const std::vector<GeodesicResult>& results, double cancelledAt) -> int {
+      if (cancelledAt < 0) {
+        // Every leg finished before the callback cancelled (it is not
+        // called after the last one): then there was nothing to cancel.
+        for (const GeodesicResult& r : results) EXPECT_TRUE(r.status.ok());
+        std::printf("%d threads: all finished before the callback cancelled\n", threads);
+        return static_cast<int>(results.size());
+      }
+      int finished = 0, cancelled = 0;
+      for (std::size_t q = 0; q < queries.size(); ++q) {
+        if (results[q].status.ok()) {
+          ++finished;
+          expectIdentical(solver.computePath(queries[q].waypoints, queries[q].options),
+                          results[q], "query " + std::to_string(q));
+        } else {
+          ++cancelled;
+          EXPECT_EQ(results[q].status.code, StatusCode::NotConverged);
+          EXPECT_EQ(results[q].status.message, "cancelled by the caller");
+          EXPECT_TRUE(results[q].points.empty());
+        }
+      }
+      EXPECT_LE(finished, cancelledAt * total + 2 * threads);
+      if (cancelledAt * total + 2 * threads < total) EXPECT_GT(cancelled, 0);
+      std::printf("%d threads, cancelled at %.3f: %d finished, %d cancelled\n", threads,
+                  cancelledAt, finished, cancelled);
+      return finished;
+    };
     BatchOptions options;
     options.threads = threads;
-    options.progress = [](double) { return false; };
+    // Cancelled at the first report.
+    double cancelledAt = -1;
+    options.progress = [&](double fraction) {
+      if (cancelledAt < 0) cancelledAt = fraction;
+      return false;
+    };
     std::vector<GeodesicResult> results = computePaths(sphere.mesh, queries, options);
-    int cancelled = 0;
-    for (const GeodesicResult& r : results) {
-      cancelled += r.status.code == StatusCode::NotConverged &&
-                   r.status.message == "cancelled by the caller" && r.points.empty();
-    }
-    EXPECT_GE(cancelled, static_cast<int>(queries.size()) / 2);
+    check(results, cancelledAt);
     // Cancelled halfway: what finished is what computePath gives, the rest is cancelled.
-    options.progress = [](double fraction) { return fraction < 0.5; };
+    cancelledAt = -1;
+    options.progress = [&](double fraction) {
+      if (fraction < 0.5) return true;
+      if (cancelledAt < 0) cancelledAt = fraction;
+      return false;
+    };
     results = computePaths(sphere.mesh, queries, options);
-    int finished = 0;
-    cancelled = 0;
-    GeodesicSolver solver(sphere.mesh);
-    for (std::size_t q = 0; q < queries.size(); ++q) {
-      if (results[q].status.ok()) {
-        ++finished;
-        expectIdentical(solver.computePath(queries[q].waypoints, queries[q].options), results[q],
-                        "query " + std::to_string(q));
-      } else {
-        ++cancelled;
-        EXPECT_EQ(results[q].status.message, "cancelled by the caller");
-      }
-    }
-    EXPECT_GT(finished, 0);
-    EXPECT_GT(cancelled, 0);
-    std::printf("%d threads: %d finished, %d cancelled halfway\n", threads, finished, cancelled);
+    EXPECT_GT(check(results, cancelledAt), 0);
   }
 }
 
