@@ -147,11 +147,7 @@ int EdgePathSearch::search(const std::vector<Link>& starts, const std::vector<Li
     st.parentArc = parentArc;
     st.closed = 0;  // (re)opened: expanded when next popped
     heap_.push(d + st.heuristic, v);
-    // Its arcs (two cache lines across faces) are read when it is popped,
-    // usually long after: fetched now, they are in cache by then (15%).
-    const char* arcs = reinterpret_cast<const char*>(&graph.arc(graph.arcBegin(v)));
-    __builtin_prefetch(arcs);
-    __builtin_prefetch(arcs + 64);
+    graph.prefetchArcs(v);
   };
   for (const Link& l : starts) {
     VertexState& st = touch(l.vertex);

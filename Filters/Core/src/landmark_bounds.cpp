@@ -29,12 +29,7 @@ void distancesFrom(const SearchGraph& graph, int source, bool acrossFaces,
       if (d < dist[arc.to]) {
         dist[arc.to] = d;
         heap.push(d, arc.to);
-        // Its arcs (about 12 of 8 bytes across faces, 6 along edges) are
-        // read when it is popped, usually long after: fetched now, they are
-        // in cache by then (25-30% faster than without).
-        const char* arcs = reinterpret_cast<const char*>(&graph.arc(graph.arcBegin(arc.to)));
-        __builtin_prefetch(arcs);
-        __builtin_prefetch(arcs + 64);
+        graph.prefetchArcs(arc.to);
       }
     }
   }
