@@ -18,6 +18,7 @@ add_library(geodesic_core STATIC
   src/point_welding.cpp
   src/search_graph.cpp
   src/sleeve_straightener.cpp
+  src/spatial_order.cpp
   src/surface_point.cpp
   src/triangle_mesh.cpp
 )

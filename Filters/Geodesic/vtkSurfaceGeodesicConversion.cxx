@@ -247,7 +247,7 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopolo
     if (type != 0)
     {
       const geodesic::SurfacePoint& where = result.points[i].where;
-      const int face = type == 1 ? mesh.edgeFaces(where.id)[0] : where.id;
+      const int face = geodesic::describedFace(mesh, where);
       for (int k = 0; k < 3; ++k)
       {
         const std::int64_t v = elements.vertices[i][k];

@@ -50,10 +50,15 @@ bool AddPoints(SurfaceTopology& topology, vtkPoints* points, const std::string& 
 
 bool DefaultEndpointVertices(const SurfaceTopology& topology, vtkIdType& start, vtkIdType& end)
 {
-  const geodesic::DefaultEndpoints ends = geodesic::findDefaultEndpoints(topology.Mesh());
-  start = ends.start;
-  end = ends.end;
-  return ends.start != geodesic::TriangleMesh::kNone;
+  const geodesic::TriangleMesh& mesh = topology.Mesh();
+  const geodesic::DefaultEndpoints ends = geodesic::findDefaultEndpoints(mesh);
+  if (ends.start == geodesic::TriangleMesh::kNone)
+  {
+    return false;
+  }
+  start = mesh.inputVertex(ends.start);
+  end = mesh.inputVertex(ends.end);
+  return true;
 }
 
 bool ResolveEndpoints(

@@ -251,8 +251,8 @@ void vtkSurfaceGeodesicPath::UpdateDefaultEndpoints()
     return;
   }
   const geodesic::TriangleMesh& mesh = topology.Mesh();
-  const geodesic::Vec3& a = mesh.position(static_cast<int>(start));
-  const geodesic::Vec3& b = mesh.position(static_cast<int>(end));
+  const geodesic::Vec3& a = mesh.position(mesh.meshVertex(start));
+  const geodesic::Vec3& b = mesh.position(mesh.meshVertex(end));
   this->DefaultStartPoint[0] = a.x;
   this->DefaultStartPoint[1] = a.y;
   this->DefaultStartPoint[2] = a.z;

@@ -86,7 +86,8 @@ class Mesh {
     if (ends.start == geodesic::TriangleMesh::kNone) {
       return {-1, -1};
     }
-    return {ends.start, ends.end};
+    // As input point ids, as the vertex-id waypoints are given.
+    return {static_cast<int>(mesh_.inputVertex(ends.start)), static_cast<int>(mesh_.inputVertex(ends.end))};
   }
 
   // With coincident points welded (weld_coincident_points), vertex-id

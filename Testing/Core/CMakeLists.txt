@@ -15,6 +15,7 @@ add_executable(geodesic_core_tests
   test_seed_examples.cpp
   test_solver.cpp
   test_triangle_mesh.cpp
+  test_vertex_order.cpp
   test_mesh_generators.cpp
   test_meshes.cpp
   test_point_welding.cpp

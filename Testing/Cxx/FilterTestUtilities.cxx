@@ -222,11 +222,20 @@ geodesic::GeodesicResult CorePath(vtkPolyData* surface,
     EXPECT_EQ(npts, 3);
     triangles.insert(triangles.end(), ids, ids + 3);
   }
+  // The mesh as the filter builds it (its vertices in spatial order), the
+  // waypoints' vertex ids (input point ids) translated.
   geodesic::TriangleMesh mesh;
-  geodesic::Status status = geodesic::TriangleMesh::build(points, triangles, mesh);
+  geodesic::Status status = geodesic::TriangleMesh::build(
+    points, triangles, mesh, geodesic::TriangleMesh::VertexOrder::Spatial);
   EXPECT_TRUE(status.ok()) << status.message;
+  std::vector<geodesic::SurfacePoint> meshWaypoints;
+  for (const geodesic::SurfacePoint& p : waypoints)
+  {
+    EXPECT_EQ(p.kind, geodesic::SurfacePoint::Kind::Vertex) << "CorePath takes vertex ids";
+    meshWaypoints.push_back(geodesic::SurfacePoint::atVertex(mesh.meshVertex(p.id)));
+  }
   geodesic::GeodesicSolver solver(mesh);
-  return solver.computePath(waypoints, options);
+  return solver.computePath(meshWaypoints, options);
 }
 
 double GreatCircle(const double a[3], const double b[3], double r)

@@ -72,8 +72,9 @@ double FieldValue(vtkPolyData* data, const char* name);
 // weighted sum of its ElementVertices on `surface`.
 void CheckPathInvariants(vtkPolyData* path, vtkPolyData* surface, int expectedCells = 1);
 
-// Path length computed by the core directly on the triangles of `surface`
-// (which must hold only triangles), for comparison with the filter.
+// Path computed by the core directly on the triangles of `surface` (which
+// must hold only triangles; the waypoints are vertices, by input point id),
+// on a mesh built as the filter builds it, for comparison with the filter.
 geodesic::GeodesicResult CorePath(vtkPolyData* surface,
   const std::vector<geodesic::SurfacePoint>& waypoints, const geodesic::GeodesicOptions& options);
 

@@ -128,13 +128,45 @@ bool parseArgs(int argc, char** argv, Args& a) {
   return !a.mesh.empty() && (a.start == "best" || a.start == "edges" || a.start == "faces");
 }
 
+// The mesh in the vertex order the front ends build (TriangleMesh::
+// VertexOrder::Spatial) where the measured core has it (older commits do
+// not): the filter's speed, and pairs name input points either way.
+template <class Mesh>
+auto buildMesh(const std::vector<double>& points, const std::vector<std::int64_t>& triangles,
+               Mesh& mesh, int) -> decltype(Mesh::build(points, triangles, mesh, Mesh::VertexOrder::Spatial)) {
+  return Mesh::build(points, triangles, mesh, Mesh::VertexOrder::Spatial);
+}
+template <class Mesh>
+geodesic::Status buildMesh(const std::vector<double>& points,
+                           const std::vector<std::int64_t>& triangles, Mesh& mesh, long) {
+  return Mesh::build(points, triangles, mesh);
+}
+template <class Mesh>
+auto meshVertexOf(const Mesh& mesh, long long point, int) -> decltype(mesh.meshVertex(point)) {
+  return mesh.meshVertex(point);
+}
+template <class Mesh>
+int meshVertexOf(const Mesh&, long long point, long) {
+  return static_cast<int>(point);
+}
+// A pair of input point ids as mesh vertices (an id out of range is kept:
+// the solver reports it).
+VertexPair meshPair(const geodesic::TriangleMesh& mesh, const VertexPair& pair) {
+  auto vertex = [&](int point) {
+    return point >= 0 && point < mesh.numVertices() ? meshVertexOf(mesh, point, 0) : point;
+  };
+  return {vertex(pair.source), vertex(pair.target)};
+}
+
 std::vector<VertexPair> randomPairs(const geodesic::TriangleMesh& mesh, int count, unsigned seed,
                                     long long limit) {
   std::vector<int> surface;
   const int n = limit > 0 ? static_cast<int>(std::min<long long>(limit, mesh.numVertices()))
                           : mesh.numVertices();
-  for (int v = 0; v < n; ++v) {
-    if (mesh.vertexFace(v) != geodesic::TriangleMesh::kNone) surface.push_back(v);
+  for (int point = 0; point < n; ++point) {  // input point ids
+    if (mesh.vertexFace(meshVertexOf(mesh, point, 0)) != geodesic::TriangleMesh::kNone) {
+      surface.push_back(point);
+    }
   }
   std::vector<VertexPair> pairs;
   if (surface.size() < 2) return pairs;
@@ -146,8 +178,9 @@ std::vector<VertexPair> randomPairs(const geodesic::TriangleMesh& mesh, int coun
     double bestDistance = -1;
     for (int c = 0; c < 64; ++c) {
       const int b = surface[pick(rng)];
-      if (b == a || mesh.component(b) != mesh.component(a)) continue;
-      const double d = geodesic::norm2(mesh.position(b) - mesh.position(a));
+      const int va = meshVertexOf(mesh, a, 0), vb = meshVertexOf(mesh, b, 0);
+      if (b == a || mesh.component(vb) != mesh.component(va)) continue;
+      const double d = geodesic::norm2(mesh.position(vb) - mesh.position(va));
       if (d > bestDistance) bestDistance = d, best = b;
     }
     if (best >= 0) pairs.push_back({a, best});
@@ -199,7 +232,7 @@ int main(int argc, char** argv) {
 
   geodesic::TriangleMesh mesh;
   t0 = Clock::now();
-  const geodesic::Status built = geodesic::TriangleMesh::build(points, triangles, mesh);
+  const geodesic::Status built = buildMesh(points, triangles, mesh, 0);
   const double buildSeconds = secondsSince(t0);
   if (!built.ok()) {
     std::fprintf(stderr, "bench_geodesic: %s: %s\n", args.mesh.c_str(), built.message.c_str());
@@ -229,6 +262,9 @@ int main(int argc, char** argv) {
     return 1;
   }
 
+  std::vector<VertexPair> meshPairs;
+  for (const VertexPair& pair : pairs) meshPairs.push_back(meshPair(mesh, pair));
+
   geodesic::GeodesicOptions options;
   options.start = args.start == "edges"   ? geodesic::StartPath::Edges
                   : args.start == "faces" ? geodesic::StartPath::AcrossFaces
@@ -236,7 +272,7 @@ int main(int argc, char** argv) {
   options.global = args.global;
   options.legThreads = args.legThreads;
   if (args.threads > 0) {
-    return geodesic::bench::runBatchBenchmark(mesh, pairs, options, args.threads, args.rounds);
+    return geodesic::bench::runBatchBenchmark(mesh, meshPairs, options, args.threads, args.rounds);
   }
   t0 = Clock::now();
   geodesic::GeodesicSolver solver(mesh);
@@ -255,8 +291,8 @@ int main(int argc, char** argv) {
     // Warm-up, untimed in the table but reported: the solver's scratch memory
     // is touched and lazily built search data (links across faces) is made.
     t0 = Clock::now();
-    solver.computePath({geodesic::SurfacePoint::atVertex(pairs[0].source),
-                        geodesic::SurfacePoint::atVertex(pairs[0].target)},
+    solver.computePath({geodesic::SurfacePoint::atVertex(meshPairs[0].source),
+                        geodesic::SurfacePoint::atVertex(meshPairs[0].target)},
                        options);
     firstPathMs = secondsSince(t0) * 1e3;
   }
@@ -274,8 +310,8 @@ int main(int argc, char** argv) {
     }
     t0 = Clock::now();
     const geodesic::GeodesicResult r =
-        solver.computePath({geodesic::SurfacePoint::atVertex(pairs[i].source),
-                            geodesic::SurfacePoint::atVertex(pairs[i].target)},
+        solver.computePath({geodesic::SurfacePoint::atVertex(meshPairs[i].source),
+                            geodesic::SurfacePoint::atVertex(meshPairs[i].target)},
                            options);
     geodesic::bench::PathRecord rec;
     rec.pair = pairs[i];

@@ -103,7 +103,8 @@ class Pairs(unittest.TestCase):
         self.assertEqual(code, 0, stderr)
         for row, (s, t) in zip(rows(stdout), pairs):
             self.check_row(row, filter_alone(plane, s, t, coordinates=True))
-        self.assertEqual(float(rows(stdout)[0]["length"]), 2.0)
+        # The diagonal of the plane, 2 to rounding.
+        self.assertAlmostEqual(float(rows(stdout)[0]["length"]), 2.0, delta=1e-12)
 
     def test_one_and_two_threads_write_the_same_bytes(self):
         pairs = "".join("%d,%d\n" % (i * 97 % 10201, (i * 4513 + 50) % 10201) for i in range(24))

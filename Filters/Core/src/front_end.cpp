@@ -1,5 +1,7 @@
 #include "geodesic/front_end.h"
 
+#include "edge_faces.h"
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -21,7 +23,9 @@ Status buildFrontEndMesh(const std::vector<double>& points, const std::vector<st
                          "The input is too large for the geodesic core (more than 2^31 points "
                          "or triangles): decimate or clip it first.");
   }
-  Status status = TriangleMesh::build(points, triangles, mesh);
+  // Vertices in spatial order: users' ids are translated by
+  // addVertexWaypoint and describePath.
+  Status status = TriangleMesh::build(points, triangles, mesh, TriangleMesh::VertexOrder::Spatial);
   if (!status.ok()) {
     return Status::error(status.code,
                          "The input surface is not a valid triangle mesh: " + status.message);
@@ -60,7 +64,7 @@ Status addVertexWaypoint(const TriangleMesh& mesh, long long id, const std::stri
                              (id == -1 ? " (-1 means unset)" : "") +
                              " or give coordinates instead.");
   }
-  const int vertex = static_cast<int>(standsFor >= 0 ? standsFor : id);
+  const int vertex = mesh.meshVertex(standsFor >= 0 ? standsFor : id);
   if (mesh.vertexFace(vertex) == TriangleMesh::kNone) {
     return Status::error(StatusCode::InvalidEndpoint,
                          what + " = " + std::to_string(id) +
@@ -105,6 +109,17 @@ std::string notGloballyShortestWarning(const GeodesicResult& result) {
   return "The path is not certified globally shortest: " + result.notGloballyShortestReason + ".";
 }
 
+int describedFace(const TriangleMesh& mesh, const SurfacePoint& where) {
+  if (where.kind == SurfacePoint::Kind::Face) return where.id;
+  if (where.kind != SurfacePoint::Kind::Edge) return TriangleMesh::kNone;
+  int face = TriangleMesh::kNone;
+  anyFaceOfEdge(mesh, where.id, [&](int f) {
+    if (face == TriangleMesh::kNone || mesh.inputTriangle(f) < mesh.inputTriangle(face)) face = f;
+    return false;
+  });
+  return face;
+}
+
 PathElements describePath(const GeodesicResult& result, const TriangleMesh& mesh) {
   PathElements out;
   const std::size_t n = result.points.size();
@@ -123,20 +138,28 @@ PathElements describePath(const GeodesicResult& result, const TriangleMesh& mesh
     const SurfacePoint& where = p.where;
     if (where.kind == SurfacePoint::Kind::Vertex) {
       out.type[i] = 0;
-      out.element[i] = where.id;
-      out.vertices[i][0] = where.id;
+      out.element[i] = mesh.inputVertex(where.id);
+      out.vertices[i][0] = mesh.inputVertex(where.id);
       out.weights[i][0] = 1.0;
     } else if (where.kind == SurfacePoint::Kind::Edge) {
       out.type[i] = 1;
+      // The smaller input id first, whatever the mesh's own numbering.
       const auto& ev = mesh.edgeVertices(where.id);
-      out.vertices[i] = {{ev[0], ev[1], -1}};
-      out.weights[i] = {{1.0 - where.edgeT(), where.edgeT(), 0.0}};
-      out.element[i] = mesh.inputTriangle(mesh.edgeFaces(where.id)[0]);
+      const std::int64_t a = mesh.inputVertex(ev[0]), b = mesh.inputVertex(ev[1]);
+      const double t = where.edgeT();  // from ev[0] to ev[1]
+      if (a < b) {
+        out.vertices[i] = {{a, b, -1}};
+        out.weights[i] = {{1.0 - t, t, 0.0}};
+      } else {
+        out.vertices[i] = {{b, a, -1}};
+        out.weights[i] = {{t, 1.0 - t, 0.0}};
+      }
+      out.element[i] = mesh.inputTriangle(describedFace(mesh, where));
     } else {
       out.type[i] = 2;
       const auto& fv = mesh.faceVertices(where.id);
       for (int k = 0; k < 3; ++k) {
-        out.vertices[i][k] = fv[k];
+        out.vertices[i][k] = mesh.inputVertex(fv[k]);
         out.weights[i][k] = where.coords[k];
       }
       out.element[i] = mesh.inputTriangle(where.id);

@@ -1,7 +1,9 @@
-// Construction of the search graph: Morton renumbering, then the arcs of
+// Construction of the search graph: Morton renumbering (spatial_order.h), then the arcs of
 // each vertex (mesh edges, then links across faces) in one array, then the
 // landmark distances.
 #include "search_graph.h"
+
+#include "spatial_order.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,53 +22,6 @@ namespace {
 // when the other core is busy, and setup is to stay under 1 s per million.
 constexpr int kAcrossLandmarks = 2;
 constexpr int kEdgeLandmarks = 2;
-
-// Spreads the low 10 bits of x so that two zero bits follow each one.
-std::uint64_t spreadBits(std::uint64_t x) {
-  x &= 0x3ff;
-  x = (x | x << 16) & 0x30000ff;
-  x = (x | x << 8) & 0x300f00f;
-  x = (x | x << 4) & 0x30c30c3;
-  x = (x | x << 2) & 0x9249249;
-  return x;
-}
-
-// Mesh vertices in Morton order of their positions in the bounding box of the
-// finite ones (unreferenced points may be non-finite: they go last). 1024
-// cells per axis are plenty for locality (a few vertices per occupied cell at
-// millions of vertices, ordered by id within it), and a 30-bit code packs
-// with the vertex id into one 64-bit key: a faster sort than of pairs.
-std::vector<int> mortonOrder(const TriangleMesh& mesh) {
-  const int n = mesh.numVertices();
-  const double inf = std::numeric_limits<double>::infinity();
-  Vec3 lo(inf, inf, inf), hi(-inf, -inf, -inf);
-  for (int v = 0; v < n; ++v) {
-    const Vec3& p = mesh.position(v);
-    if (!isFinite(p)) continue;
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-  }
-  // One scale for the three axes keeps cells cubic.
-  const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
-  const double cells = 1023;
-  const double scale = extent > 0 && std::isfinite(extent) ? cells / extent : 0;
-  auto cell = [&](double x, double origin) {
-    return static_cast<std::uint64_t>(std::clamp((x - origin) * scale, 0.0, cells));
-  };
-  std::vector<std::uint64_t> keys(n);
-  for (int v = 0; v < n; ++v) {
-    const Vec3& p = mesh.position(v);
-    const std::uint64_t code =
-        isFinite(p) ? spreadBits(cell(p.x, lo.x)) | spreadBits(cell(p.y, lo.y)) << 1 |
-                          spreadBits(cell(p.z, lo.z)) << 2
-                    : std::uint64_t{1} << 30;
-    keys[v] = code << 32 | static_cast<std::uint32_t>(v);
-  }
-  std::sort(keys.begin(), keys.end());
-  std::vector<int> order(n);
-  for (int s = 0; s < n; ++s) order[s] = static_cast<int>(keys[s] & 0xffffffffu);
-  return order;
-}
 
 }  // namespace
 
@@ -104,7 +59,7 @@ double acrossLink(const TriangleMesh& mesh, int f, int corner, int& edge, int& v
 
 SearchGraph::SearchGraph(const TriangleMesh& mesh) {
   const int n = mesh.numVertices();
-  meshId_ = mortonOrder(mesh);
+  meshId_ = n > 0 ? mortonOrder(&mesh.position(0), n) : std::vector<int>();
   searchId_.resize(n);
   positions_.resize(n);
   for (int s = 0; s < n; ++s) {

@@ -7,6 +7,8 @@
 #include <numeric>
 #include <sstream>
 
+#include "spatial_order.h"
+
 namespace geodesic {
 namespace {
 
@@ -33,7 +35,8 @@ bool isDegenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
 }  // namespace
 
 Status TriangleMesh::build(const std::vector<double>& points,
-                           const std::vector<std::int64_t>& triangles, TriangleMesh& mesh) {
+                           const std::vector<std::int64_t>& triangles, TriangleMesh& mesh,
+                           VertexOrder order) {
   mesh = TriangleMesh();
   // A failed build leaves the mesh empty, never half built: queries on it
   // are then refused instead of reading arrays that were not filled.
@@ -93,6 +96,7 @@ Status TriangleMesh::build(const std::vector<double>& points,
   if (numFaces == 0) {
     return fail("every triangle of the mesh is degenerate (zero area)");
   }
+  if (order == VertexOrder::Spatial) mesh.renumberSpatially();
 
   // Half-edges bucketed by their smaller vertex (counting sort), then matched
   // by the larger vertex inside each small bucket.
@@ -194,6 +198,39 @@ Status TriangleMesh::build(const std::vector<double>& points,
   return Status::success();
 }
 
+void TriangleMesh::renumberSpatially() {
+  const int nv = numVertices();
+  std::vector<int> order = mortonOrder(positions_.data(), nv);
+  bool identity = true;
+  for (int v = 0; v < nv && identity; ++v) identity = order[v] == v;
+  if (identity) return;  // already in this order: nothing to translate
+  meshVertex_.resize(nv);
+  for (int v = 0; v < nv; ++v) meshVertex_[order[v]] = v;
+  std::vector<Vec3> positions(nv);
+  for (int v = 0; v < nv; ++v) positions[v] = positions_[order[v]];
+  positions_.swap(positions);
+  inputVertex_ = std::move(order);
+  // Faces by their smallest vertex (a stable counting sort: faces of one
+  // vertex keep their input order), their corners renamed.
+  const int nf = numFaces();
+  std::vector<int> start(nv + 1, 0);
+  for (auto& f : faces_) {
+    for (int& v : f) v = meshVertex_[v];
+    ++start[std::min({f[0], f[1], f[2]}) + 1];
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<std::array<int, 3>> faces(nf);
+  std::vector<std::int64_t> inputTriangle(nf);
+  for (int f = 0; f < nf; ++f) {
+    const auto& fv = faces_[f];
+    const int slot = start[std::min({fv[0], fv[1], fv[2]})]++;
+    faces[slot] = fv;
+    inputTriangle[slot] = inputTriangle_[f];
+  }
+  faces_.swap(faces);
+  inputTriangle_.swap(inputTriangle);
+}
+
 int TriangleMesh::findEdge(int u, int v) const {
   for (int i = neighborBegin(u); i < neighborEnd(u); ++i) {
     if (adjacency_[i] == v) return adjacencyEdges_[i];
@@ -204,6 +241,7 @@ int TriangleMesh::findEdge(int u, int v) const {
 std::size_t TriangleMesh::memoryBytes() const {
   return positions_.capacity() * sizeof(Vec3) + faces_.capacity() * sizeof(faces_[0]) +
          inputTriangle_.capacity() * sizeof(std::int64_t) +
+         (inputVertex_.capacity() + meshVertex_.capacity()) * sizeof(int) +
          (faceEdges_.capacity() + faceAcross_.capacity()) * sizeof(int) +
          (edgeVertices_.capacity() + edgeFaces_.capacity()) * sizeof(edgeFaces_[0]) +
          edgeCut_.capacity() +

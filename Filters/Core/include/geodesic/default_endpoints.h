@@ -9,7 +9,7 @@
 namespace geodesic {
 
 struct DefaultEndpoints {
-  int start = TriangleMesh::kNone;
+  int start = TriangleMesh::kNone;  // mesh vertices (TriangleMesh::inputVertex names their points)
   int end = TriangleMesh::kNone;
   int component = TriangleMesh::kNone;  // the piece they lie on
   double componentArea = 0.0;
@@ -19,7 +19,8 @@ struct DefaultEndpoints {
 // ends of a double sweep (the vertex farthest from the piece's first vertex,
 // then the vertex farthest from that one), in straight-line distance: an
 // approximate diameter, at two passes over the vertices. A mesh without faces
-// gives kNone for both.
+// gives kNone for both. The same input points whatever the mesh's vertex
+// order.
 DefaultEndpoints findDefaultEndpoints(const TriangleMesh& mesh);
 
 }  // namespace geodesic

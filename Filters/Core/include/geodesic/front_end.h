@@ -21,8 +21,9 @@ namespace geodesic {
 // The error for a surface without polygons or strips (counts of the input).
 std::string noSurfaceMessage(long long numPoints, long long numPolygons, long long numStrips);
 
-// Builds `mesh` from flat arrays (3 doubles per point, 3 ids per triangle)
-// and appends the warnings a front end reports (degenerate triangles
+// Builds `mesh` from flat arrays (3 doubles per point, 3 ids per triangle),
+// its vertices in spatial order (TriangleMesh::VertexOrder::Spatial: the ids
+// below are the input's, translated here), and appends the warnings a front end reports (degenerate triangles
 // dropped, non-manifold edges). On failure (too large, invalid, every
 // triangle degenerate) the status says why, in one sentence for the user.
 Status buildFrontEndMesh(const std::vector<double>& points, const std::vector<std::int64_t>& triangles,
@@ -32,8 +33,9 @@ Status buildFrontEndMesh(const std::vector<double>& points, const std::vector<st
 std::string formatPoint(const double x[3]);
 
 // Checks a vertex-id endpoint named `what` (e.g. "StartVertex",
-// "WaypointIds[2]") and appends it to `out`. With coincident points welded,
-// `standsFor` is the mesh vertex the id was welded into (-1: the id itself).
+// "WaypointIds[2]"), an input point id, and appends its vertex to `out`.
+// With coincident points welded, `standsFor` is the input point the id was
+// welded into (-1: the id itself).
 Status addVertexWaypoint(const TriangleMesh& mesh, long long id, const std::string& what,
                          std::vector<SurfacePoint>& out, long long standsFor = -1);
 
@@ -55,9 +57,9 @@ std::string notConvergedWarning(const GeodesicResult& result);
 std::string notGloballyShortestWarning(const GeodesicResult& result);
 
 // Where each point of a path lies, as the filter outputs it: `type` 0 vertex,
-// 1 edge, 2 face; `element` the vertex id, or for an edge or face point the
+// 1 edge, 2 face; `element` the vertex's input point id, or for an edge or face point the
 // input triangle index (TriangleMesh::inputTriangle) of the face or of a face
-// containing the edge; `vertices` the 3 ids of the vertex, edge or triangle
+// containing the edge; `vertices` the 3 input point ids of the vertex, edge or triangle
 // (-1 unused) and `weights` their weights; `arcLength` the distance along
 // the path from its start.
 struct PathElements {
@@ -68,5 +70,9 @@ struct PathElements {
   std::vector<double> arcLength;
 };
 PathElements describePath(const GeodesicResult& result, const TriangleMesh& mesh);
+// The face describePath names for an edge or face point: the face itself, or
+// of the faces holding the edge the first in the input (whatever the mesh's
+// own order); kNone for a vertex.
+int describedFace(const TriangleMesh& mesh, const SurfacePoint& where);
 
 }  // namespace geodesic

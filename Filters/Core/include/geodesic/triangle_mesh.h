@@ -29,14 +29,31 @@ class TriangleMesh {
   // dropped and counted in droppedFaces(); the call fails with a message
   // naming the element on out-of-range indices or non-finite coordinates of a
   // referenced point.
+  //
+  // `order` says how the mesh numbers its vertices. AsGiven: vertex i is
+  // input point i. Spatial: in Morton order of their positions (vertices close
+  // in space close in memory; the relaxation and the searches read the
+  // neighbours of the vertices they visit, and on a large mesh numbered as
+  // it was made, scanned or subdivided, those reads miss the cache), and the
+  // faces in the order of their smallest vertex; inputVertex() and
+  // meshVertex() translate. Messages always name input points. The front
+  // ends (front_end.h) build Spatial meshes and translate the ids their users
+  // give and get.
+  enum class VertexOrder { AsGiven, Spatial };
   static Status build(const std::vector<double>& points, const std::vector<std::int64_t>& triangles,
-                      TriangleMesh& mesh);
+                      TriangleMesh& mesh, VertexOrder order = VertexOrder::AsGiven);
 
   int numVertices() const { return static_cast<int>(positions_.size()); }
   int numFaces() const { return static_cast<int>(faces_.size()); }
   int numEdges() const { return static_cast<int>(edgeVertices_.size()); }
   // Input triangle index of face f (faces can be dropped, so ids may differ).
   std::int64_t inputTriangle(int f) const { return inputTriangle_[f]; }
+  // Input point of vertex v, and the vertex of input point i (0 <= i <
+  // numVertices()): the same id unless built in VertexOrder::Spatial.
+  std::int64_t inputVertex(int v) const { return inputVertex_.empty() ? v : inputVertex_[v]; }
+  int meshVertex(std::int64_t i) const {
+    return meshVertex_.empty() ? static_cast<int>(i) : meshVertex_[static_cast<std::size_t>(i)];
+  }
   int droppedFaces() const { return droppedFaces_; }
   int nonManifoldEdges() const { return nonManifoldEdges_; }
   int boundaryEdges() const { return boundaryEdges_; }
@@ -84,9 +101,14 @@ class TriangleMesh {
   std::size_t memoryBytes() const;
 
  private:
+  // VertexOrder::Spatial, after the faces are read: vertices and faces
+  // renumbered (edges are made after it, in the new order).
+  void renumberSpatially();
+
   std::vector<Vec3> positions_;
   std::vector<std::array<int, 3>> faces_;
   std::vector<std::int64_t> inputTriangle_;
+  std::vector<int> inputVertex_, meshVertex_;  // empty: vertex i is input point i
   std::vector<int> faceEdges_;
   std::vector<int> faceAcross_;
   std::vector<std::array<int, 2>> edgeVertices_;
