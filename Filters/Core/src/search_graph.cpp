@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <system_error>
 #include <thread>
 #include <utility>
@@ -59,7 +60,14 @@ double acrossLink(const TriangleMesh& mesh, int f, int corner, int& edge, int& v
 
 SearchGraph::SearchGraph(const TriangleMesh& mesh) {
   const int n = mesh.numVertices();
-  meshId_ = n > 0 ? mortonOrder(&mesh.position(0), n) : std::vector<int>();
+  // A mesh built in spatial order is in this order already (the same
+  // function of the same positions): not sorted again.
+  if (mesh.vertexOrder() == TriangleMesh::VertexOrder::Spatial) {
+    meshId_.resize(n);
+    std::iota(meshId_.begin(), meshId_.end(), 0);
+  } else if (n > 0) {
+    meshId_ = mortonOrder(&mesh.position(0), n);
+  }
   searchId_.resize(n);
   positions_.resize(n);
   for (int s = 0; s < n; ++s) {

@@ -97,6 +97,7 @@ Status TriangleMesh::build(const std::vector<double>& points,
     return fail("every triangle of the mesh is degenerate (zero area)");
   }
   if (order == VertexOrder::Spatial) mesh.renumberSpatially();
+  mesh.vertexOrder_ = order;
 
   // Half-edges bucketed by their smaller vertex (counting sort), then matched
   // by the larger vertex inside each small bucket.

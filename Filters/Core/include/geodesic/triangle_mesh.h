@@ -54,6 +54,9 @@ class TriangleMesh {
   int meshVertex(std::int64_t i) const {
     return meshVertex_.empty() ? static_cast<int>(i) : meshVertex_[static_cast<std::size_t>(i)];
   }
+  // The order it was built in: Spatial also when the input was in that order
+  // already (inputVertex() is then the identity).
+  VertexOrder vertexOrder() const { return vertexOrder_; }
   int droppedFaces() const { return droppedFaces_; }
   int nonManifoldEdges() const { return nonManifoldEdges_; }
   int boundaryEdges() const { return boundaryEdges_; }
@@ -121,6 +124,7 @@ class TriangleMesh {
   std::vector<int> incidentFaces_;
   std::vector<int> component_;
   int numComponents_ = 0;
+  VertexOrder vertexOrder_ = VertexOrder::AsGiven;
   int droppedFaces_ = 0;
   int nonManifoldEdges_ = 0;
   int boundaryEdges_ = 0;
