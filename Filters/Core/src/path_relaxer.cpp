@@ -149,7 +149,7 @@ bool PathRelaxer::bypassVertex(const SurfacePoint& prev, int apex, const Surface
     if (!sweep(apex, start[0], start[1], to, spokes_[side])) continue;
     double length;
     if (sleeve_.straighten(prev, spokes_[side], next, fanPaths_[side])) {
-      length = runLength(prev, fanPaths_[side].data(), fanPaths_[side].size(), next);
+      length = sleeve_.straightLength();
     } else if (!fanByMinimizer(apex, prev, next, spokes_[side], fanPaths_[side], length)) {
       continue;
     }
@@ -195,18 +195,6 @@ bool PathRelaxer::fanByMinimizer(int apex, const SurfacePoint& prev, const Surfa
   return true;
 }
 
-double PathRelaxer::runLength(const SurfacePoint& from, const SurfacePoint* interior,
-                              std::size_t count, const SurfacePoint& to) const {
-  double total = 0;
-  Vec3 last = positionOf(mesh_, from);
-  for (std::size_t r = 0; r < count; ++r) {
-    const Vec3 x = positionOf(mesh_, interior[r]);
-    total += distance(last, x);
-    last = x;
-  }
-  return total + distance(last, positionOf(mesh_, to));
-}
-
 void PathRelaxer::straightenRuns(std::vector<Node>& path, int since, int stamp) {
   scratch_.clear();
   scratch_.push_back(path[0]);
@@ -232,11 +220,8 @@ void PathRelaxer::straightenRuns(std::vector<Node>& path, int since, int stamp) 
           // Unchanged: keep the old stamps (and skip the lengths).
           !(runOut_.size() == runPoints_.size() &&
             std::equal(runOut_.begin(), runOut_.end(), runPoints_.begin(), samePoint))) {
-        const double before =
-            runLength(path[i].point, runPoints_.data(), runPoints_.size(), path[j].point);
-        const double after =
-            runLength(path[i].point, runOut_.data(), runOut_.size(), path[j].point);
-        accepted = after <= before;  // never lengthen, even by rounding
+        // Both in the unfolded strip: never lengthen, even by rounding.
+        accepted = sleeve_.straightLength() <= sleeve_.unfoldedLength(runPoints_.data());
       }
       if (accepted) {
         for (const SurfacePoint& q : runOut_) scratch_.push_back({q, stamp});

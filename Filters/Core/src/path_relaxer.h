@@ -75,8 +75,6 @@ class PathRelaxer {
   // Straightens the runs holding a point stamped `since` or later; the new
   // points get `stamp`.
   void straightenRuns(std::vector<Node>& path, int since, int stamp);
-  double runLength(const SurfacePoint& from, const SurfacePoint* interior, std::size_t count,
-                   const SurfacePoint& to) const;
 
   const TriangleMesh& mesh_;
   SleeveStraightener sleeve_;

@@ -10,6 +10,9 @@ constexpr int kEnd = -3;
 // Portal crossings this close to an end (relative to the portal) are at that vertex.
 constexpr double kSnap = 1e-12;
 
+// Not std::hypot, whose care for overflow costs more than the rest of a portal.
+double planarDistance(double dx, double dy) { return std::sqrt(dx * dx + dy * dy); }
+
 // Face of edge e (other than `exclude`) whose closure holds p, or kNone.
 int faceOfEdgeHolding(const TriangleMesh& mesh, int e, const SurfacePoint& p, int exclude) {
   int found = TriangleMesh::kNone;
@@ -81,27 +84,33 @@ bool SleeveStraightener::unfold(const SurfacePoint& s, const std::vector<int>& e
       if (v != ev[0] && v != ev[1]) ahead = v;
     }
     if (ahead < 0) return false;
-    // Place the corner ahead on the far side of the portal, from 3D lengths.
+    // Place the corner ahead on the far side of the portal, from 3D lengths:
+    // W = U + a (V - U) + b n with n the unit normal to the portal, so in the
+    // plane pw = pu + a w + side b' perp(w), w = pv - pu, where a and b' are
+    // the 3D dot and cross products over |V - U|^2. One square root (the
+    // cross product's norm) and one division per portal: the placements form
+    // a chain, and its latency is the unfolding's cost.
     const Point2 pu = pos[ju], pv = pos[jv];
     const Vec3 U = mesh_.position(ev[0]), V = mesh_.position(ev[1]), W = mesh_.position(ahead);
-    const double d = distance(U, V);
-    const double ux = (pv.x - pu.x) / d, uy = (pv.y - pu.y) / d;
-    const double along = dot(W - U, V - U) / d;
+    const Vec3 uv = V - U, uw = W - U;
+    const double inv = 1.0 / dot(uv, uv);
+    const double along = dot(uw, uv) * inv;
     // From the cross product: sqrt(|W - U|^2 - along^2) cancels on needle triangles and
     // loses half the digits of the height.
-    const double across = norm(cross(W - U, V - U)) / d;
-    // Side of the corner behind, relative to the directed line u -> v.
-    const double behind = ux * (pos[jw].y - pu.y) - uy * (pos[jw].x - pu.x);
-    // (uy, -ux) is the right-hand normal: go to the side opposite the corner behind.
-    const double side = behind >= 0 ? 1.0 : -1.0;
-    const Point2 pw = {pu.x + along * ux + side * across * uy, pu.y + along * uy - side * across * ux};
-    const double turn = (pv.x - pu.x) * (pw.y - pu.y) - (pv.y - pu.y) * (pw.x - pu.x);
+    const double across = norm(cross(uw, uv)) * inv;
+    const double wx = pv.x - pu.x, wy = pv.y - pu.y;
+    // Side of the corner behind, relative to the directed line u -> v; (wy, -wx)
+    // points to the right. Go to the side opposite the corner behind.
+    const double behind = wx * (pos[jw].y - pu.y) - wy * (pos[jw].x - pu.x);
+    const double side = behind >= 0 ? across : -across;
+    const Point2 pw = {pu.x + along * wx + side * wy, pu.y + along * wy - side * wx};
+    // Crossing u -> v from its right (the corner behind) to its left (the corner
+    // ahead), u is on the traveller's left. Chosen by index, not by a branch on
+    // the coordinates: the strip turns left or right as the mesh has it.
+    const bool uLeft = behind < 0 && across > 0;
+    const int jl = uLeft ? ju : jv, jr = uLeft ? jv : ju;
     Portal& portal = portals_[i];
-    if (turn > 0) {
-      portal = {pu, pv, ev[0], ev[1], inst[ju], inst[jv]};
-    } else {
-      portal = {pv, pu, ev[1], ev[0], inst[jv], inst[ju]};
-    }
+    portal = {pos[jl], pos[jr], vid[jl], vid[jr], inst[jl], inst[jr], uLeft};
     vid[jw] = ahead;
     inst[jw] = nextInstance++;
     pos[jw] = pw;
@@ -124,13 +133,16 @@ bool SleeveStraightener::straighten(const SurfacePoint& s, const std::vector<int
                                     const SurfacePoint& t, std::vector<SurfacePoint>& out) {
   out.clear();
   const int k = static_cast<int>(edges.size());
-  if (k == 0) return true;
+  if (k == 0) {
+    straightLength_ = distance(positionOf(mesh_, s), positionOf(mesh_, t));
+    return true;
+  }
   if (!unfold(s, edges, t)) return false;
 
   // Funnel over portals 0 = (S,S), 1..k = edges, k+1 = (T,T).
   auto portalAt = [&](int i) -> Portal {
-    if (i == 0) return {start_, start_, TriangleMesh::kNone, TriangleMesh::kNone, kStart, kStart};
-    if (i == k + 1) return {end_, end_, TriangleMesh::kNone, TriangleMesh::kNone, kEnd, kEnd};
+    if (i == 0) return {start_, start_, TriangleMesh::kNone, TriangleMesh::kNone, kStart, kStart, true};
+    if (i == k + 1) return {end_, end_, TriangleMesh::kNone, TriangleMesh::kNone, kEnd, kEnd, true};
     return portals_[i - 1];
   };
   auto cross = [](Point2 o, Point2 a, Point2 b) {
@@ -171,6 +183,11 @@ bool SleeveStraightener::straighten(const SurfacePoint& s, const std::vector<int
     }
   }
   corners_.push_back({end_, kEnd, k + 1});
+  straightLength_ = 0;
+  for (std::size_t c = 1; c < corners_.size(); ++c) {
+    straightLength_ += planarDistance(corners_[c].p.x - corners_[c - 1].p.x,
+                                  corners_[c].p.y - corners_[c - 1].p.y);
+  }
 
   // Where the straight pieces between corners cross each portal.
   std::size_t j = 0;
@@ -206,12 +223,24 @@ bool SleeveStraightener::straighten(const SurfacePoint& s, const std::vector<int
       if (sameAsPrevious) continue;
       if (i == k && t.kind == SurfacePoint::Kind::Vertex && t.id == vertex) continue;
     } else {
-      const bool forward = mesh_.edgeVertices(edges[i - 1])[0] == p.leftVertex;
-      q = SurfacePoint::onEdge(edges[i - 1], forward ? sParam : 1 - sParam);
+      q = SurfacePoint::onEdge(edges[i - 1], p.leftIsFirst ? sParam : 1 - sParam);
     }
     out.push_back(q);
   }
   return true;
+}
+
+double SleeveStraightener::unfoldedLength(const SurfacePoint* interior) const {
+  double total = 0;
+  Point2 last = start_;
+  for (std::size_t i = 0; i < portals_.size(); ++i) {
+    const Portal& p = portals_[i];
+    const double t = p.leftIsFirst ? interior[i].edgeT() : 1 - interior[i].edgeT();
+    const Point2 x{p.left.x + t * (p.right.x - p.left.x), p.left.y + t * (p.right.y - p.left.y)};
+    total += planarDistance(x.x - last.x, x.y - last.y);
+    last = x;
+  }
+  return total + planarDistance(end_.x - last.x, end_.y - last.y);
 }
 
 }  // namespace geodesic

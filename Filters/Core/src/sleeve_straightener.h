@@ -33,6 +33,15 @@ class SleeveStraightener {
   bool straighten(const SurfacePoint& s, const std::vector<int>& edges, const SurfacePoint& t,
                   std::vector<SurfacePoint>& out);
 
+  // After a successful straighten(): the length of its result, measured in the
+  // unfolded strip (the polyline through the funnel's corners).
+  double straightLength() const { return straightLength_; }
+  // After a successful straighten() with k > 0 edges: the length in the same
+  // unfolded strip of the run it was given, `interior` holding one point on
+  // each of the k edges in order. Comparing the two in one plane compares like
+  // with like, and reads no mesh data.
+  double unfoldedLength(const SurfacePoint* interior) const;
+
  private:
   struct Point2 {
     double x, y;
@@ -43,6 +52,7 @@ class SleeveStraightener {
     // Unfolded copies of a vertex: the same vertex met again after the strip
     // turned around it lies elsewhere in the plane and gets a new instance.
     int leftInstance, rightInstance;
+    bool leftIsFirst;  // leftVertex is edgeVertices(edge)[0]: edge parameters run left to right
   };
   bool unfold(const SurfacePoint& s, const std::vector<int>& edges, const SurfacePoint& t);
 
@@ -56,6 +66,7 @@ class SleeveStraightener {
     int portal;  // index into the funnel's portal list
   };
   std::vector<Corner> corners_;
+  double straightLength_ = 0;
 };
 
 }  // namespace geodesic
