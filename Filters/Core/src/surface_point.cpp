@@ -56,6 +56,23 @@ bool shareFace(const TriangleMesh& mesh, const SurfacePoint& a, const SurfacePoi
     if (face) *face = mesh.edgeFaces(e)[0];
     return true;
   }
+  if (a.kind == SurfacePoint::Kind::Edge && b.kind == SurfacePoint::Kind::Edge) {
+    // The common case of the relaxation's clean-up, by the two face lists
+    // alone: a face of a's list that is in b's holds both.
+    const auto& fa = mesh.edgeFaces(a.id);
+    const auto& fb = mesh.edgeFaces(b.id);
+    for (int f : fa) {
+      if (f != TriangleMesh::kNone && (f == fb[0] || f == fb[1])) {
+        if (face) *face = f;
+        return true;
+      }
+    }
+    // Two faces at most per edge, unless one is non-manifold: then its other
+    // sheets are searched below.
+    const bool aNonManifold = fa[1] != TriangleMesh::kNone && mesh.isCutEdge(a.id);
+    const bool bNonManifold = fb[1] != TriangleMesh::kNone && mesh.isCutEdge(b.id);
+    if (!aNonManifold && !bNonManifold) return false;
+  }
   const SurfacePoint& p = (a.kind == SurfacePoint::Kind::Vertex) ? b : a;
   const SurfacePoint& q = (a.kind == SurfacePoint::Kind::Vertex) ? a : b;
   auto holdsQ = [&](int f) {
