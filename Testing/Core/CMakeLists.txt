@@ -13,6 +13,7 @@ add_executable(geodesic_core_tests
   test_real_meshes.cpp
   test_global.cpp
   test_seed_examples.cpp
+  test_sleeve_straightener.cpp
   test_solver.cpp
   test_triangle_mesh.cpp
   test_vertex_order.cpp
@@ -21,6 +22,8 @@ add_executable(geodesic_core_tests
   test_point_welding.cpp
 )
 target_link_libraries(geodesic_core_tests PRIVATE SurfaceGeodesics::Core GTest::gtest GTest::gtest_main)
+# test_sleeve_straightener.cpp tests an internal class of the core.
+target_include_directories(geodesic_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../Filters/Core/src)
 target_compile_definitions(geodesic_core_tests PRIVATE
   GEODESIC_SHARED_DATA_DIR="${SURFACEGEODESICS_SHARED_DATA_DIR}")
 gtest_discover_tests(geodesic_core_tests DISCOVERY_TIMEOUT 60)

@@ -211,12 +211,15 @@ void PathRelaxer::straightenRuns(std::vector<Node>& path, int since, int stamp) 
     if (j > i + 1 && moved) {
       runEdges_.clear();
       runPoints_.clear();
+      runRecords_.clear();
       for (std::size_t r = i + 1; r < j; ++r) {
         runEdges_.push_back(path[r].point.id);
         runPoints_.push_back(path[r].point);
+        runRecords_.push_back(path[r].record);
       }
       bool accepted = false;
-      if (sleeve_.straighten(path[i].point, runEdges_, path[j].point, runOut_) &&
+      if (sleeve_.straighten(path[i].point, runEdges_, path[j].point, runOut_, runRecords_.data(),
+                             &outRecords_) &&
           // Unchanged: keep the old stamps (and skip the lengths).
           !(runOut_.size() == runPoints_.size() &&
             std::equal(runOut_.begin(), runOut_.end(), runPoints_.begin(), samePoint))) {
@@ -224,7 +227,9 @@ void PathRelaxer::straightenRuns(std::vector<Node>& path, int since, int stamp) 
         accepted = sleeve_.straightLength() <= sleeve_.unfoldedLength(runPoints_.data());
       }
       if (accepted) {
-        for (const SurfacePoint& q : runOut_) scratch_.push_back({q, stamp});
+        for (std::size_t r = 0; r < runOut_.size(); ++r) {
+          scratch_.push_back({runOut_[r], stamp, outRecords_[r]});
+        }
       } else {
         scratch_.insert(scratch_.end(), path.begin() + i + 1, path.begin() + j);
       }
@@ -249,6 +254,7 @@ RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& points, int maxPa
   // that no bypass touched since it was straightened is still straight, so
   // each step only revisits what changed since it last ran.
   nodes_.clear();
+  sleeve_.clearRecords();
   for (const SurfacePoint& p : points) nodes_.push_back({p, 1});
   removeDegenerate(mesh_, nodes_, 0);
   double previous = length(mesh_, points);
@@ -256,6 +262,16 @@ RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& points, int maxPa
   for (int pass = 1; pass <= maxPasses; ++pass) {
     report.passes = pass;
     const int straightened = 2 * pass, bypassedStamp = 2 * pass + 1;
+    // Drop the unfolded portals no path point refers to any more.
+    if (sleeve_.recordCount() > 4 * nodes_.size() + 4096) {
+      keptRecords_.clear();
+      for (Node& node : nodes_) {
+        if (node.record == TriangleMesh::kNone) continue;
+        keptRecords_.push_back(node.record);
+        node.record = static_cast<int>(keptRecords_.size()) - 1;
+      }
+      sleeve_.keepRecords(keptRecords_);
+    }
     // Straighten the runs the previous bypassing step changed (all in pass 1).
     straightenRuns(nodes_, straightened - 1, straightened);
     removeDegenerate(mesh_, nodes_, straightened);

@@ -69,6 +69,9 @@ class PathRelaxer {
   struct Node {
     SurfacePoint point;
     int stamp;
+    // The unfolded portal this edge point was made at (SleeveStraightener's
+    // records), or kNone.
+    int record = TriangleMesh::kNone;
   };
 
  private:
@@ -81,7 +84,7 @@ class PathRelaxer {
   FanOptions fanOptions_;
   std::vector<Node> nodes_, next_, scratch_;
   std::vector<SurfacePoint> runPoints_, runOut_;
-  std::vector<int> runEdges_, spokes_[2];
+  std::vector<int> runEdges_, runRecords_, outRecords_, keptRecords_, spokes_[2];
   std::vector<SurfacePoint> fanPaths_[2];  // each side's replacement points
   std::vector<std::array<int, 2>> starts_;  // (face, exit spoke) of each side of a vertex
   FanProblem fan_;

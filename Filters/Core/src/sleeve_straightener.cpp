@@ -1,5 +1,6 @@
 #include "sleeve_straightener.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace geodesic {
@@ -31,11 +32,33 @@ int otherFace(const TriangleMesh& mesh, int e, int f) {
 
 }  // namespace
 
+bool SleeveStraightener::continues(const std::vector<int>& edges, const int* records,
+                                   int i) const {
+  const int r0 = records[i - 1], r1 = records[i];
+  if (r0 < 0 || r1 < 0) return false;
+  const Portal& p0 = records_[r0];
+  const Portal& p1 = records_[r1];
+  return p0.frame == p1.frame && p1.index == p0.index + 1 && p0.edge == edges[i - 1] &&
+         p1.edge == edges[i];
+}
+
 bool SleeveStraightener::unfold(const SurfacePoint& s, const std::vector<int>& edges,
-                                const SurfacePoint& t) {
+                                const SurfacePoint& t, const int* records) {
   const int k = static_cast<int>(edges.size());
+  // continues_[i]: portal i is placed from its record, by the rigid motion that
+  // takes the record of the last portal placed from the mesh (the stretch's
+  // first) to that portal. Such a portal's strip triangles are the ones its
+  // record was made from: the face between two consecutive edges is the one
+  // face they share.
+  continues_.assign(k, 0);
+  if (records) {
+    for (int i = 1; i < k; ++i) continues_[i] = continues(edges, records, i);
+  }
+  // The faces between crossed edges, where a portal placed from the mesh needs
+  // the face ahead, and at both ends.
   faces_.assign(k + 1, TriangleMesh::kNone);
   for (int i = 1; i < k; ++i) {
+    if (continues_[i] && continues_[i - 1] && i != 1 && i != k - 1) continue;
     faces_[i] = faceOfEdgeHolding(mesh_, edges[i - 1], SurfacePoint::onEdge(edges[i], 0.5),
                                   TriangleMesh::kNone);
     if (faces_[i] == TriangleMesh::kNone) return false;
@@ -45,6 +68,7 @@ bool SleeveStraightener::unfold(const SurfacePoint& s, const std::vector<int>& e
   faces_[0] = otherFace(mesh_, edges[0], faces_[1]);
   if (faces_[0] == TriangleMesh::kNone || !faceContains(mesh_, faces_[0], s)) return false;
   for (int i = 1; i <= k; ++i) {
+    if (i < k && continues_[i]) continue;  // checked when its record was made
     if (faces_[i] == faces_[i - 1] || mesh_.isCutEdge(edges[i - 1])) return false;
   }
 
@@ -58,18 +82,88 @@ bool SleeveStraightener::unfold(const SurfacePoint& s, const std::vector<int>& e
   pos[0] = {0, 0};
   pos[1] = {ab, 0};
   pos[2] = {cx, norm(cross(c - a, b - a)) / ab};  // no cancellation on needles
-  int nextInstance = 0;
   for (int j = 0; j < 3; ++j) {
     vid[j] = f0[j];
-    inst[j] = nextInstance++;
+    inst[j] = j;
   }
   {
     const auto bs = barycentricIn(mesh_, s, faces_[0]);
     start_ = {bs[0] * pos[0].x + bs[1] * pos[1].x + bs[2] * pos[2].x,
               bs[0] * pos[0].y + bs[1] * pos[1].y + bs[2] * pos[2].y};
   }
-  portals_.resize(k);
+  ++frames_;
+  // The rigid motion of the current stretch: x -> q0 + M (x - p0).
+  Point2 p0{0, 0}, q0{0, 0};
+  double m00 = 1, m01 = 0, m10 = 0, m11 = 1;
+  bool mirrored = false;
+  int first = 0;  // the stretch's first portal
+  auto move = [&](Point2 x) {
+    const double dx = x.x - p0.x, dy = x.y - p0.y;
+    return Point2{q0.x + m00 * dx + m01 * dy, q0.y + m10 * dx + m11 * dy};
+  };
   for (int i = 0; i < k; ++i) {
+    Portal& portal = portals_[i];
+    if (continues_[i]) {
+      const Portal& old = records_[records[i]];
+      const Portal& start = records_[records[first]];
+      if (i == first + 1) {
+        // Which way the stretch's first portal lies in its record's plane and in
+        // this one: the same vertex on the traveller's left, or mirrored (an
+        // unfolding that began on a face of the other orientation).
+        const Portal& now = portals_[first];
+        Point2 o0, o1;
+        if (start.leftVertex == now.leftVertex && start.rightVertex == now.rightVertex) {
+          mirrored = false;
+          o0 = start.left;
+          o1 = start.right;
+        } else if (start.leftVertex == now.rightVertex && start.rightVertex == now.leftVertex) {
+          mirrored = true;
+          o0 = start.right;
+          o1 = start.left;
+        } else {
+          return unfold(s, edges, t, nullptr);
+        }
+        const double ox = o1.x - o0.x, oy = o1.y - o0.y;
+        const double nx = now.right.x - now.left.x, ny = now.right.y - now.left.y;
+        const double oo = ox * ox + oy * oy;
+        if (!(oo > 0)) return unfold(s, edges, t, nullptr);
+        if (!mirrored) {  // the rotation taking o to n
+          const double cs = (ox * nx + oy * ny) / oo, sn = (ox * ny - oy * nx) / oo;
+          m00 = cs, m01 = -sn, m10 = sn, m11 = cs;
+        } else {  // the reflection taking o to n
+          const double ra = (ox * nx - oy * ny) / oo, rb = (oy * nx + ox * ny) / oo;
+          m00 = ra, m01 = rb, m10 = rb, m11 = -ra;
+        }
+        p0 = o0;
+        q0 = now.left;
+      }
+      // Instances: one made in the stretch is renumbered by its portal; one from
+      // before is an end of the stretch's first portal.
+      auto instance = [&](int vertex, int old) {
+        if (old >= 3 + start.index) return old - start.index + first;
+        const Portal& now = portals_[first];
+        return vertex == now.leftVertex ? now.leftInstance
+                                        : (vertex == now.rightVertex ? now.rightInstance : -1);
+      };
+      const Point2 l = move(old.left), r = move(old.right);
+      if (!mirrored) {
+        portal = {l, r, old.leftVertex, old.rightVertex, instance(old.leftVertex, old.leftInstance),
+                  instance(old.rightVertex, old.rightInstance), old.leftIsFirst, move(old.ahead),
+                  old.aheadVertex, edges[i], frames_, i};
+      } else {
+        portal = {r, l, old.rightVertex, old.leftVertex, instance(old.rightVertex, old.rightInstance),
+                  instance(old.leftVertex, old.leftInstance), !old.leftIsFirst, move(old.ahead),
+                  old.aheadVertex, edges[i], frames_, i};
+      }
+      if (portal.leftInstance < 0 || portal.rightInstance < 0) return unfold(s, edges, t, nullptr);
+      if (i + 1 == k || !continues_[i + 1]) {  // the triangle ahead, for what follows
+        vid[0] = portal.leftVertex, vid[1] = portal.rightVertex, vid[2] = portal.aheadVertex;
+        inst[0] = portal.leftInstance, inst[1] = portal.rightInstance, inst[2] = 3 + i;
+        pos[0] = portal.left, pos[1] = portal.right, pos[2] = portal.ahead;
+      }
+      continue;
+    }
+    first = i;
     const auto& ev = mesh_.edgeVertices(edges[i]);
     int ju = -1, jv = -1;
     for (int j = 0; j < 3; ++j) {
@@ -78,10 +172,13 @@ bool SleeveStraightener::unfold(const SurfacePoint& s, const std::vector<int>& e
     }
     if (ju < 0 || jv < 0) return false;
     const int jw = 3 - ju - jv;  // corner behind the portal
-    const auto& fn = mesh_.faceVertices(faces_[i + 1]);
     int ahead = -1;
-    for (int v : fn) {
-      if (v != ev[0] && v != ev[1]) ahead = v;
+    if (i + 1 < k && continues_[i + 1]) {
+      ahead = records_[records[i]].aheadVertex;  // faces_[i + 1] was not looked up
+    } else {
+      for (int v : mesh_.faceVertices(faces_[i + 1])) {
+        if (v != ev[0] && v != ev[1]) ahead = v;
+      }
     }
     if (ahead < 0) return false;
     // Place the corner ahead on the far side of the portal, from 3D lengths:
@@ -109,10 +206,10 @@ bool SleeveStraightener::unfold(const SurfacePoint& s, const std::vector<int>& e
     // the coordinates: the strip turns left or right as the mesh has it.
     const bool uLeft = behind < 0 && across > 0;
     const int jl = uLeft ? ju : jv, jr = uLeft ? jv : ju;
-    Portal& portal = portals_[i];
-    portal = {pos[jl], pos[jr], vid[jl], vid[jr], inst[jl], inst[jr], uLeft};
+    portal = {pos[jl], pos[jr], vid[jl], vid[jr], inst[jl], inst[jr], uLeft, pw, ahead,
+              edges[i], frames_, i};
     vid[jw] = ahead;
-    inst[jw] = nextInstance++;
+    inst[jw] = 3 + i;
     pos[jw] = pw;
   }
   const auto bt = barycentricIn(mesh_, t, faces_[k]);
@@ -129,20 +226,46 @@ bool SleeveStraightener::unfold(const SurfacePoint& s, const std::vector<int>& e
   return true;
 }
 
+void SleeveStraightener::keepRecords(const std::vector<int>& keep) {
+  if (spareRecords_.size() < records_.size()) spareRecords_.resize(records_.size());
+  for (std::size_t i = 0; i < keep.size(); ++i) spareRecords_[i] = records_[keep[i]];
+  records_.swap(spareRecords_);
+  recordCount_ = keep.size();
+}
+
 bool SleeveStraightener::straighten(const SurfacePoint& s, const std::vector<int>& edges,
-                                    const SurfacePoint& t, std::vector<SurfacePoint>& out) {
+                                    const SurfacePoint& t, std::vector<SurfacePoint>& out,
+                                    const int* records, std::vector<int>* outRecords) {
   out.clear();
+  if (outRecords) outRecords->clear();
   const int k = static_cast<int>(edges.size());
   if (k == 0) {
     straightLength_ = distance(positionOf(mesh_, s), positionOf(mesh_, t));
     return true;
   }
-  if (!unfold(s, edges, t)) return false;
+  const std::size_t base = recordCount_;
+  if (outRecords) {
+    if (records_.size() < base + k) {  // before unfold() reads older records
+      records_.resize(std::max(2 * records_.size(), base + k));
+    }
+    portals_ = records_.data() + base;
+  } else {
+    if (scratch_.size() < static_cast<std::size_t>(k)) scratch_.resize(k);
+    portals_ = scratch_.data();
+  }
+  portalCount_ = k;
+  if (!unfold(s, edges, t, records)) return false;
+  if (outRecords) recordCount_ += k;
 
   // Funnel over portals 0 = (S,S), 1..k = edges, k+1 = (T,T).
-  auto portalAt = [&](int i) -> Portal {
-    if (i == 0) return {start_, start_, TriangleMesh::kNone, TriangleMesh::kNone, kStart, kStart, true};
-    if (i == k + 1) return {end_, end_, TriangleMesh::kNone, TriangleMesh::kNone, kEnd, kEnd, true};
+  Portal ends[2];
+  ends[0].left = ends[0].right = start_;
+  ends[0].leftInstance = ends[0].rightInstance = kStart;
+  ends[1].left = ends[1].right = end_;
+  ends[1].leftInstance = ends[1].rightInstance = kEnd;
+  auto portalAt = [&](int i) -> const Portal& {
+    if (i == 0) return ends[0];
+    if (i == k + 1) return ends[1];
     return portals_[i - 1];
   };
   auto cross = [](Point2 o, Point2 a, Point2 b) {
@@ -154,7 +277,7 @@ bool SleeveStraightener::straighten(const SurfacePoint& s, const std::vector<int
   long guard = 4L * (k + 2) * (k + 2) + 16;
   for (int i = 1; i <= k + 1; ++i) {
     if (--guard < 0) return false;
-    const Portal p = portalAt(i);
+    const Portal& p = portalAt(i);
     // Tighten the right side.
     if (cross(apex.p, right.p, p.right) >= 0) {
       if (right.instance == apex.instance || left.instance == apex.instance ||
@@ -226,6 +349,11 @@ bool SleeveStraightener::straighten(const SurfacePoint& s, const std::vector<int
       q = SurfacePoint::onEdge(edges[i - 1], p.leftIsFirst ? sParam : 1 - sParam);
     }
     out.push_back(q);
+    if (outRecords) {
+      outRecords->push_back(vertex != TriangleMesh::kNone
+                                ? TriangleMesh::kNone
+                                : static_cast<int>(base) + i - 1);
+    }
   }
   return true;
 }
@@ -233,7 +361,7 @@ bool SleeveStraightener::straighten(const SurfacePoint& s, const std::vector<int
 double SleeveStraightener::unfoldedLength(const SurfacePoint* interior) const {
   double total = 0;
   Point2 last = start_;
-  for (std::size_t i = 0; i < portals_.size(); ++i) {
+  for (int i = 0; i < portalCount_; ++i) {
     const Portal& p = portals_[i];
     const double t = p.leftIsFirst ? interior[i].edgeT() : 1 - interior[i].edgeT();
     const Point2 x{p.left.x + t * (p.right.x - p.left.x), p.left.y + t * (p.right.y - p.left.y)};

@@ -30,8 +30,23 @@ class SleeveStraightener {
   // `edges` are the crossed edges in order. On success `out` holds the new
   // interior points (edge points and vertices, without S and T) and true is
   // returned; false means the strip is inconsistent (nothing is changed).
+  //
+  // Records (optional): with `outRecords`, the unfolded portals are kept, and
+  // outRecords[i] names the record of out[i] (kNone for a vertex). Passing a
+  // later run its points' records (`records[i]` for edges[i], or kNone) lets
+  // the unfolding place a stretch of portals that were consecutive in one
+  // earlier unfolding by one rigid motion of that unfolding, instead of
+  // triangle by triangle: the relaxation re-straightens a long run after a
+  // few vertices along it were bypassed, and the rest of its strip is the
+  // same. The placements agree to rounding.
   bool straighten(const SurfacePoint& s, const std::vector<int>& edges, const SurfacePoint& t,
-                  std::vector<SurfacePoint>& out);
+                  std::vector<SurfacePoint>& out, const int* records = nullptr,
+                  std::vector<int>* outRecords = nullptr);
+  std::size_t recordCount() const { return recordCount_; }
+  // Keeps the records `keep` (in that order; the i-th kept is then record i)
+  // and drops the rest.
+  void keepRecords(const std::vector<int>& keep);
+  void clearRecords() { recordCount_ = 0; }
 
   // After a successful straighten(): the length of its result, measured in the
   // unfolded strip (the polyline through the funnel's corners).
@@ -53,12 +68,24 @@ class SleeveStraightener {
     // turned around it lies elsewhere in the plane and gets a new instance.
     int leftInstance, rightInstance;
     bool leftIsFirst;  // leftVertex is edgeVertices(edge)[0]: edge parameters run left to right
+    // For reuse as a record: the corner ahead, and which unfolding (frame) and
+    // portal of it this is. An instance made at portal i is numbered 3 + i.
+    Point2 ahead;
+    int aheadVertex;
+    int edge, frame, index;
   };
-  bool unfold(const SurfacePoint& s, const std::vector<int>& edges, const SurfacePoint& t);
+  bool unfold(const SurfacePoint& s, const std::vector<int>& edges, const SurfacePoint& t,
+              const int* records);
+  // Whether portal i continues the record of portal i - 1 (i >= 1).
+  bool continues(const std::vector<int>& edges, const int* records, int i) const;
 
   const TriangleMesh& mesh_;
   std::vector<int> faces_;
-  std::vector<Portal> portals_;
+  // The current unfolding's portals: in scratch_, or, when they are to be kept,
+  // at the end of records_ (written there, not copied).
+  std::vector<Portal> scratch_;
+  Portal* portals_ = nullptr;
+  int portalCount_ = 0;
   Point2 start_{0, 0}, end_{0, 0};
   struct Corner {
     Point2 p;
@@ -67,6 +94,12 @@ class SleeveStraightener {
   };
   std::vector<Corner> corners_;
   double straightLength_ = 0;
+  std::vector<char> continues_;
+  // records_[0, recordCount_) are the records; the vector only grows, so that
+  // its portals are not zeroed or moved again at each straightening.
+  std::vector<Portal> records_, spareRecords_;
+  std::size_t recordCount_ = 0;
+  int frames_ = 0;
 };
 
 }  // namespace geodesic
