@@ -68,6 +68,7 @@ std::size_t GeodesicSolver::memoryBytes() const {
   // The second search shares the graph: only its scratch memory counts.
   const std::size_t otherSearch = work_->otherSearch ? work_->otherSearch->scratchBytes() : 0;
   return work_->search.memoryBytes() + otherSearch + work_->exact.memoryBytes() +
+         work_->relaxer.memoryBytes() + work_->otherRelaxer.memoryBytes() +
          (work_->leg.capacity() + work_->otherLeg.capacity()) * sizeof(SurfacePoint);
 }
 

@@ -73,6 +73,17 @@ double PathRelaxer::length(const TriangleMesh& mesh, const std::vector<SurfacePo
   return total;
 }
 
+std::size_t PathRelaxer::memoryBytes() const {
+  std::size_t ints = runEdges_.capacity() + runRecords_.capacity() + outRecords_.capacity() +
+                     keptRecords_.capacity() + spokes_[0].capacity() + spokes_[1].capacity();
+  std::size_t points = runPoints_.capacity() + runOut_.capacity() + fanPaths_[0].capacity() +
+                       fanPaths_[1].capacity();
+  return sleeve_.memoryBytes() +
+         (nodes_.capacity() + next_.capacity() + scratch_.capacity()) * sizeof(Node) +
+         ints * sizeof(int) + points * sizeof(SurfacePoint) +
+         starts_.capacity() * sizeof(starts_[0]);
+}
+
 bool PathRelaxer::locate(int apex, const SurfacePoint& p, Location& where) const {
   where = Location();
   switch (p.kind) {
@@ -263,7 +274,7 @@ RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& points, int maxPa
     report.passes = pass;
     const int straightened = 2 * pass, bypassedStamp = 2 * pass + 1;
     // Drop the unfolded portals no path point refers to any more.
-    if (sleeve_.recordCount() > 4 * nodes_.size() + 4096) {
+    if (sleeve_.recordCount() > 4 * nodes_.size() + 256) {
       keptRecords_.clear();
       for (Node& node : nodes_) {
         if (node.record == TriangleMesh::kNone) continue;

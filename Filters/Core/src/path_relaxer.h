@@ -42,6 +42,9 @@ class PathRelaxer {
 
   static double length(const TriangleMesh& mesh, const std::vector<SurfacePoint>& path);
 
+  // Scratch memory, as allocated (it grows with the longest path relaxed).
+  std::size_t memoryBytes() const;
+
  private:
   // Where a path neighbour lies as seen from vertex `apex`: inside one of its
   // faces, or on one of its edges (a spoke).

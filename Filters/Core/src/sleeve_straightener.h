@@ -47,6 +47,12 @@ class SleeveStraightener {
   // and drops the rest.
   void keepRecords(const std::vector<int>& keep);
   void clearRecords() { recordCount_ = 0; }
+  // Scratch and records, as allocated.
+  std::size_t memoryBytes() const {
+    return (records_.capacity() + spareRecords_.capacity() + scratch_.capacity()) * sizeof(Portal) +
+           faces_.capacity() * sizeof(int) + corners_.capacity() * sizeof(Corner) +
+           continues_.capacity();
+  }
 
   // After a successful straighten(): the length of its result, measured in the
   // unfolded strip (the polyline through the funnel's corners).
