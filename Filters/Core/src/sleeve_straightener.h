@@ -46,7 +46,10 @@ class SleeveStraightener {
   // Keeps the records `keep` (in that order; the i-th kept is then record i)
   // and drops the rest.
   void keepRecords(const std::vector<int>& keep);
-  void clearRecords() { recordCount_ = 0; }
+  void clearRecords() {
+    recordCount_ = 0;
+    frames_ = 0;  // no record names an earlier frame any more
+  }
   // Scratch and records, as allocated.
   std::size_t memoryBytes() const {
     return (records_.capacity() + spareRecords_.capacity() + scratch_.capacity()) * sizeof(Portal) +
