@@ -7,6 +7,12 @@
 namespace geodesic {
 namespace {
 
+// Runs of at least this many points keep their unfolded portals for the next
+// straightening (SleeveStraightener's records); a shorter one is unfolded
+// again, which costs about what keeping it would, and keeps the scratch
+// memory of short paths small.
+constexpr std::size_t kRecordedRun = 128;
+
 bool samePoint(const SurfacePoint& a, const SurfacePoint& b) {
   if (a.kind != b.kind || a.id != b.id) return false;
   return a.kind == SurfacePoint::Kind::Vertex || a.coords == b.coords;
@@ -228,9 +234,11 @@ void PathRelaxer::straightenRuns(std::vector<Node>& path, int since, int stamp) 
         runPoints_.push_back(path[r].point);
         runRecords_.push_back(path[r].record);
       }
+      // A short run is unfolded again at little cost: its portals are not kept.
+      const bool recorded = j - i - 1 >= kRecordedRun;
       bool accepted = false;
       if (sleeve_.straighten(path[i].point, runEdges_, path[j].point, runOut_, runRecords_.data(),
-                             &outRecords_) &&
+                             recorded ? &outRecords_ : nullptr) &&
           // Unchanged: keep the old stamps (and skip the lengths).
           !(runOut_.size() == runPoints_.size() &&
             std::equal(runOut_.begin(), runOut_.end(), runPoints_.begin(), samePoint))) {
@@ -239,7 +247,7 @@ void PathRelaxer::straightenRuns(std::vector<Node>& path, int since, int stamp) 
       }
       if (accepted) {
         for (std::size_t r = 0; r < runOut_.size(); ++r) {
-          scratch_.push_back({runOut_[r], stamp, outRecords_[r]});
+          scratch_.push_back({runOut_[r], stamp, recorded ? outRecords_[r] : TriangleMesh::kNone});
         }
       } else {
         scratch_.insert(scratch_.end(), path.begin() + i + 1, path.begin() + j);
@@ -274,7 +282,7 @@ RelaxationReport PathRelaxer::relax(std::vector<SurfacePoint>& points, int maxPa
     report.passes = pass;
     const int straightened = 2 * pass, bypassedStamp = 2 * pass + 1;
     // Drop the unfolded portals no path point refers to any more.
-    if (sleeve_.recordCount() > 4 * nodes_.size() + 256) {
+    if (sleeve_.recordCount() > 4 * nodes_.size() + 64) {
       keptRecords_.clear();
       for (Node& node : nodes_) {
         if (node.record == TriangleMesh::kNone) continue;

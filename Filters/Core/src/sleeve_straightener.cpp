@@ -227,9 +227,17 @@ bool SleeveStraightener::unfold(const SurfacePoint& s, const std::vector<int>& e
 }
 
 void SleeveStraightener::keepRecords(const std::vector<int>& keep) {
-  if (spareRecords_.size() < records_.size()) spareRecords_.resize(records_.size());
-  for (std::size_t i = 0; i < keep.size(); ++i) spareRecords_[i] = records_[keep[i]];
-  records_.swap(spareRecords_);
+  // In place when the kept records are in order (each moves down, over one
+  // that is dropped or already moved); otherwise through a copy that is freed
+  // again. Either way the store keeps its size, so that it is not grown again
+  // after each collection, and no second one is kept.
+  if (std::is_sorted(keep.begin(), keep.end())) {
+    for (std::size_t i = 0; i < keep.size(); ++i) records_[i] = records_[keep[i]];
+  } else {
+    std::vector<Portal> kept(keep.size());
+    for (std::size_t i = 0; i < keep.size(); ++i) kept[i] = records_[keep[i]];
+    std::copy(kept.begin(), kept.end(), records_.begin());
+  }
   recordCount_ = keep.size();
 }
 
@@ -246,7 +254,7 @@ bool SleeveStraightener::straighten(const SurfacePoint& s, const std::vector<int
   const std::size_t base = recordCount_;
   if (outRecords) {
     if (records_.size() < base + k) {  // before unfold() reads older records
-      records_.resize(std::max(2 * records_.size(), base + k));
+      records_.resize(base + k + base / 4);  // a quarter ahead: the collection keeps the size
     }
     portals_ = records_.data() + base;
   } else {

@@ -52,7 +52,7 @@ class SleeveStraightener {
   }
   // Scratch and records, as allocated.
   std::size_t memoryBytes() const {
-    return (records_.capacity() + spareRecords_.capacity() + scratch_.capacity()) * sizeof(Portal) +
+    return (records_.capacity() + scratch_.capacity()) * sizeof(Portal) +
            faces_.capacity() * sizeof(int) + corners_.capacity() * sizeof(Corner) +
            continues_.capacity();
   }
@@ -106,7 +106,7 @@ class SleeveStraightener {
   std::vector<char> continues_;
   // records_[0, recordCount_) are the records; the vector only grows, so that
   // its portals are not zeroed or moved again at each straightening.
-  std::vector<Portal> records_, spareRecords_;
+  std::vector<Portal> records_;
   std::size_t recordCount_ = 0;
   int frames_ = 0;
 };
