@@ -7,12 +7,18 @@
 
 namespace geodesic {
 
+// Whether edge e has faces beyond the two the mesh stores for it (a
+// non-manifold edge; a boundary edge is cut too, but has just one).
+inline bool hasFurtherSheets(const TriangleMesh& mesh, int e) {
+  return mesh.edgeFaces(e)[1] != TriangleMesh::kNone && mesh.isCutEdge(e);
+}
+
 // Calls pred(f) for the faces holding edge e until it returns true; returns
 // whether it did. A point inside a non-manifold edge lies on all its sheets.
 template <class Pred>
 bool anyFaceOfEdge(const TriangleMesh& mesh, int e, Pred&& pred) {
   const auto& ef = mesh.edgeFaces(e);
-  if (ef[1] == TriangleMesh::kNone || !mesh.isCutEdge(e)) {
+  if (!hasFurtherSheets(mesh, e)) {
     for (int f : ef) {
       if (f != TriangleMesh::kNone && pred(f)) return true;
     }

@@ -35,7 +35,7 @@ SurfacePoint simplify(const TriangleMesh& mesh, const SurfacePoint& p, double ep
     const int e = mesh.faceEdge(p.id, k);
     // A point on a cut (non-manifold) edge keeps its face: the edge alone
     // does not say on which sheet it lies.
-    if (mesh.edgeFaces(e)[1] != TriangleMesh::kNone && mesh.isCutEdge(e)) {
+    if (hasFurtherSheets(mesh, e)) {
       return SurfacePoint::inFace(p.id, b[0], b[1], b[2]);
     }
     const double towardNext = b[(k + 1) % 3] / (b[k] + b[(k + 1) % 3]);
@@ -69,9 +69,7 @@ bool shareFace(const TriangleMesh& mesh, const SurfacePoint& a, const SurfacePoi
     }
     // Two faces at most per edge, unless one is non-manifold: then its other
     // sheets are searched below.
-    const bool aNonManifold = fa[1] != TriangleMesh::kNone && mesh.isCutEdge(a.id);
-    const bool bNonManifold = fb[1] != TriangleMesh::kNone && mesh.isCutEdge(b.id);
-    if (!aNonManifold && !bNonManifold) return false;
+    if (!hasFurtherSheets(mesh, a.id) && !hasFurtherSheets(mesh, b.id)) return false;
   }
   const SurfacePoint& p = (a.kind == SurfacePoint::Kind::Vertex) ? b : a;
   const SurfacePoint& q = (a.kind == SurfacePoint::Kind::Vertex) ? a : b;
