@@ -172,13 +172,11 @@ bool SleeveStraightener::unfold(const SurfacePoint& s, const std::vector<int>& e
     }
     if (ju < 0 || jv < 0) return false;
     const int jw = 3 - ju - jv;  // corner behind the portal
+    // (faces_[i + 1] is known: only a face between two portals placed from
+    // records is skipped above.)
     int ahead = -1;
-    if (i + 1 < k && continues_[i + 1]) {
-      ahead = records_[records[i]].aheadVertex;  // faces_[i + 1] was not looked up
-    } else {
-      for (int v : mesh_.faceVertices(faces_[i + 1])) {
-        if (v != ev[0] && v != ev[1]) ahead = v;
-      }
+    for (int v : mesh_.faceVertices(faces_[i + 1])) {
+      if (v != ev[0] && v != ev[1]) ahead = v;
     }
     if (ahead < 0) return false;
     // Place the corner ahead on the far side of the portal, from 3D lengths:
