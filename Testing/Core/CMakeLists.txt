@@ -20,9 +20,10 @@ add_executable(geodesic_core_tests
   test_mesh_generators.cpp
   test_meshes.cpp
   test_point_welding.cpp
+  test_radix_heap.cpp
 )
 target_link_libraries(geodesic_core_tests PRIVATE SurfaceGeodesics::Core GTest::gtest GTest::gtest_main)
-# test_sleeve_straightener.cpp tests an internal class of the core.
+# test_sleeve_straightener.cpp and test_radix_heap.cpp test internal classes of the core.
 target_include_directories(geodesic_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../Filters/Core/src)
 target_compile_definitions(geodesic_core_tests PRIVATE
   GEODESIC_SHARED_DATA_DIR="${SURFACEGEODESICS_SHARED_DATA_DIR}")
