@@ -5,6 +5,7 @@
 #include <exception>
 #include <mutex>
 #include <system_error>
+#include <thread>
 
 #if defined(__unix__) || defined(__APPLE__)
 #include <unistd.h>
@@ -18,6 +19,27 @@ long currentProcess() {
 #else
   return 0;  // no fork()
 #endif
+}
+
+// How long each side spins (yielding) on the other before it sleeps on the
+// condition variable. Waking a sleeping thread costs tens of microseconds on
+// a virtual machine, about what one start of a short path on a small mesh
+// takes: the caller would pay it twice per leg (the worker waking for the
+// second start, then the caller waking when it ends). The caller spins while
+// the worker finishes, the worker while the next leg is on its way (legs in a
+// loop come back to back); both sleep after that.
+constexpr auto kCallerSpin = std::chrono::microseconds(1000);
+constexpr auto kWorkerSpin = std::chrono::microseconds(250);
+
+// Yields until `done()` or until `limit` has passed; returns done().
+template <class Done>
+bool spinFor(std::chrono::microseconds limit, const Done& done) {
+  const auto until = std::chrono::steady_clock::now() + limit;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() >= until) return false;
+    std::this_thread::yield();
+  }
+  return true;
 }
 
 // Runs one start's job; an exception cancels the other start and is returned
@@ -38,6 +60,9 @@ struct StartWorker::Shared {
   std::condition_variable changed;
   // Set: a job to run, or running; the worker clears it when done.
   const StartJob* job = nullptr;
+  // job != nullptr, readable without the mutex (for spinning only: each side
+  // takes the mutex before it reads or writes what the job shares).
+  std::atomic<bool> posted{false};
   std::atomic<bool>* cancel = nullptr;
   std::exception_ptr failure;
   bool quit = false;
@@ -65,6 +90,11 @@ StartWorker::~StartWorker() {
 void StartWorker::loop(Shared& shared) {
   std::unique_lock<std::mutex> lock(shared.mutex);
   for (;;) {
+    if (!shared.quit && shared.job == nullptr) {
+      lock.unlock();
+      spinFor(kWorkerSpin, [&] { return shared.posted.load(std::memory_order_acquire); });
+      lock.lock();
+    }
     shared.changed.wait(lock, [&] { return shared.quit || shared.job != nullptr; });
     if (shared.quit) return;
     const StartJob& job = *shared.job;
@@ -74,6 +104,7 @@ void StartWorker::loop(Shared& shared) {
     lock.lock();
     shared.failure = failure;
     shared.job = nullptr;
+    shared.posted.store(false, std::memory_order_release);
     shared.changed.notify_all();
   }
 }
@@ -102,10 +133,12 @@ bool StartWorker::runBothAtOnce(const StartJob& first, const StartJob& second,
     shared.job = &second;
     shared.cancel = &cancel;
     shared.failure = nullptr;
+    shared.posted.store(true, std::memory_order_release);
   }
   shared.changed.notify_all();
   std::exception_ptr firstFailure = runCatching(first, cancel);
   std::exception_ptr secondFailure;
+  spinFor(kCallerSpin, [&] { return !shared.posted.load(std::memory_order_acquire); });
   {
     std::unique_lock<std::mutex> lock(shared.mutex);
     while (shared.job) {
