@@ -1,10 +1,17 @@
 // GeodesicOptions::legThreads (parallel_starts.h): a leg that searches and
 // relaxes its two starts at once, on two threads, gives the bits it gives on one thread; the
 // batch uses it when it has threads to spare; progress stays on the calling
-// thread; cancelling and exceptions end it cleanly. Run under ThreadSanitizer
-// by Tools/run-sanitizers.sh.
+// thread; cancelling and exceptions end it cleanly; a second start the worker
+// has not begun is taken back by the calling thread, with the same bits. Run
+// under ThreadSanitizer by Tools/run-sanitizers.sh.
+//
+// The tests that assert a leg ran on two threads keep the calling thread
+// from taking the second start back (StartWorker::setTakeBackForTesting):
+// whether the worker begins it first depends on the scheduler.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cstdio>
 #include <stdexcept>
 #include <thread>
 
@@ -14,6 +21,7 @@
 #endif
 
 #include "geodesic/batch_paths.h"
+#include "parallel_starts.h"
 #include "result_compare.h"
 #include "test_meshes.h"
 
@@ -22,6 +30,18 @@ namespace {
 
 using testing::BuiltMesh;
 using testing::expectIdentical;
+
+// Sets the take-back mode for one test and restores the default after it.
+class TakeBackMode {
+ public:
+  explicit TakeBackMode(StartWorker::TakeBack mode) { StartWorker::setTakeBackForTesting(mode); }
+  ~TakeBackMode() { StartWorker::setTakeBackForTesting(StartWorker::TakeBack::WhenUnbegun); }
+};
+
+// The tests below that count legs run on two threads.
+class BothStartsAtOnce : public ::testing::Test {
+  TakeBackMode mode_{StartWorker::TakeBack::Never};
+};
 
 const testing::MeshArrays kBumpySphere = testing::perturbed(testing::icosphere(5), 0.01, 4);
 
@@ -33,7 +53,7 @@ GeodesicOptions withLegThreads(int threads, bool global = false) {
 }
 
 // Face points at least `apart` apart: long enough initial paths for the
-// second thread (16 typical edge lengths apart).
+// second thread (6 typical edge lengths apart).
 std::vector<std::vector<SurfacePoint>> farPairs(const TriangleMesh& mesh, int count, unsigned seed,
                                                 double apart) {
   testing::Random random(seed);
@@ -62,7 +82,7 @@ int expectSameBitsOnTwoThreads(const TriangleMesh& mesh, double apart, unsigned 
   return atOnce;
 }
 
-TEST(BothStartsAtOnce, SameBitsAsOneThread) {
+TEST_F(BothStartsAtOnce, SameBitsAsOneThread) {
   const BuiltMesh plane(testing::planeWithRandomInteriorVertices(48, 3));
   EXPECT_GE(expectSameBitsOnTwoThreads(plane.mesh, 1.1, 1, false), 6);
   const BuiltMesh saddle(testing::saddle(64));
@@ -75,7 +95,7 @@ TEST(BothStartsAtOnce, SameBitsAsOneThread) {
 
 // The searches run on the two threads too: a leg they refuse gives the
 // refusal of one thread, and the solver stays usable.
-TEST(BothStartsAtOnce, ARefusalIsTheOneOfOneThread) {
+TEST_F(BothStartsAtOnce, ARefusalIsTheOneOfOneThread) {
   testing::MeshArrays m = testing::planeWithRandomInteriorVertices(48, 9);
   const testing::MeshArrays lower = m;
   const std::int64_t offset = m.numVertices();
@@ -100,7 +120,7 @@ TEST(BothStartsAtOnce, ARefusalIsTheOneOfOneThread) {
   expectIdentical(one.computePath({below, farBelow}, withLegThreads(1)), next, "after a refusal");
 }
 
-TEST(BothStartsAtOnce, BatchWithThreadsToSpare) {
+TEST_F(BothStartsAtOnce, BatchWithThreadsToSpare) {
   const BuiltMesh plane(testing::planeWithRandomInteriorVertices(48, 5));
   const auto pairs = farPairs(plane.mesh, 2, 6, 1.1);
   GeodesicSolver solver(plane.mesh);
@@ -120,7 +140,7 @@ TEST(BothStartsAtOnce, BatchWithThreadsToSpare) {
   }
 }
 
-TEST(BothStartsAtOnce, ProgressOnTheCallingThreadAndCancelling) {
+TEST_F(BothStartsAtOnce, ProgressOnTheCallingThreadAndCancelling) {
   const BuiltMesh sphere(kBumpySphere);
   const auto pairs = farPairs(sphere.mesh, 4, 7, 1.7);
   const std::thread::id caller = std::this_thread::get_id();
@@ -148,7 +168,7 @@ TEST(BothStartsAtOnce, ProgressOnTheCallingThreadAndCancelling) {
   }
 }
 
-TEST(BothStartsAtOnce, AnExceptionOfTheProgressCallbackReachesTheCaller) {
+TEST_F(BothStartsAtOnce, AnExceptionOfTheProgressCallbackReachesTheCaller) {
   const BuiltMesh sphere(kBumpySphere);
   const auto pairs = farPairs(sphere.mesh, 2, 8, 1.7);
   GeodesicSolver solver(sphere.mesh);
@@ -159,12 +179,119 @@ TEST(BothStartsAtOnce, AnExceptionOfTheProgressCallbackReachesTheCaller) {
                   solver.computePath(pairs[0], withLegThreads(2)), "after the exception");
 }
 
+// Taken back, the second start runs on the calling thread after the first,
+// with the bits of one thread, progress reported there and cancelling
+// working; the worker then takes the next leg again.
+TEST(TakeBack, ASecondStartTakenBackGivesTheBitsOfOneThread) {
+  const BuiltMesh sphere(kBumpySphere);
+  const auto pairs = farPairs(sphere.mesh, 4, 10, 1.7);
+  GeodesicSolver one(sphere.mesh), two(sphere.mesh);
+  {
+    const TakeBackMode always(StartWorker::TakeBack::Always);
+    for (const auto& pair : pairs) {
+      const GeodesicResult taken = two.computePath(pair, withLegThreads(2));
+      EXPECT_EQ(taken.relaxationThreads, 1);
+      expectIdentical(one.computePath(pair, withLegThreads(1)), taken, "taken back");
+    }
+    // Progress: the reports of one thread (both starts report, in turn), all
+    // on the calling thread; cancelling at the last one (in the second start's
+    // relaxation) cancels the leg.
+    const std::thread::id caller = std::this_thread::get_id();
+    auto reports = [&](GeodesicSolver& solver, int legThreads, int cancelAt, bool& elsewhere,
+                       GeodesicResult& result) {
+      int calls = 0;
+      GeodesicOptions options = withLegThreads(legThreads);
+      options.progress = [&](double) {
+        elsewhere = elsewhere || std::this_thread::get_id() != caller;
+        return ++calls != cancelAt;
+      };
+      result = solver.computePath(pairs[0], options);
+      return calls;
+    };
+    bool elsewhere = false;
+    GeodesicResult result;
+    const int inTurn = reports(one, 1, -1, elsewhere, result);
+    EXPECT_EQ(reports(two, 2, -1, elsewhere, result), inTurn);
+    EXPECT_TRUE(result.status.ok());
+    EXPECT_EQ(reports(two, 2, inTurn, elsewhere, result), inTurn);
+    EXPECT_FALSE(elsewhere);
+    EXPECT_EQ(result.status.code, StatusCode::NotConverged);
+    EXPECT_EQ(result.status.message, "cancelled by the caller");
+    EXPECT_TRUE(result.points.empty());
+  }
+  const TakeBackMode never(StartWorker::TakeBack::Never);
+  const GeodesicResult atOnce = two.computePath(pairs[1], withLegThreads(2));
+  EXPECT_EQ(atOnce.relaxationThreads, 2);
+  expectIdentical(one.computePath(pairs[1], withLegThreads(1)), atOnce, "at once again");
+}
+
+// With the default mode, whichever thread runs the second start, the bits
+// are those of one thread.
+TEST(TakeBack, EitherWayTheBitsOfOneThread) {
+  const BuiltMesh plane(testing::planeWithRandomInteriorVertices(48, 11));
+  GeodesicSolver one(plane.mesh), two(plane.mesh);
+  int atOnce = 0;
+  // Short legs too (6 typical edge lengths and more use two threads).
+  for (const auto& pair : farPairs(plane.mesh, 24, 12, 0.2)) {
+    const GeodesicResult actual = two.computePath(pair, withLegThreads(2));
+    expectIdentical(one.computePath(pair, withLegThreads(1)), actual, "default");
+    atOnce += actual.relaxationThreads == 2;
+  }
+  std::printf("[TakeBack] %d of 24 legs ran on two threads\n", atOnce);
+}
+
+// StartWorker itself: a first start that waits for the second to begin makes
+// the worker run it (never taken back); a job's exception reaches the caller
+// either way.
+TEST(TakeBack, TheWorkerRunsWhatItHasBegun) {
+  StartWorker worker;
+  std::atomic<bool> begun{false};
+  std::thread::id ranOn;
+  const StartJob first = [&](std::atomic<bool>&, bool onCaller) {
+    EXPECT_TRUE(onCaller);
+    while (!begun.load()) std::this_thread::yield();
+  };
+  const StartJob second = [&](std::atomic<bool>&, bool onCaller) {
+    EXPECT_FALSE(onCaller);
+    ranOn = std::this_thread::get_id();
+    begun = true;
+  };
+  EXPECT_EQ(worker.runBothAtOnce(first, second, {}), StartsRun::AtOnce);
+  EXPECT_NE(ranOn, std::this_thread::get_id());
+  {
+    const TakeBackMode always(StartWorker::TakeBack::Always);
+    bool secondOnCaller = false;
+    EXPECT_EQ(worker.runBothAtOnce([](std::atomic<bool>&, bool) {},
+                                   [&](std::atomic<bool>&, bool onCaller) {
+                                     secondOnCaller = onCaller;
+                                   },
+                                   {}),
+              StartsRun::TakenBack);
+    EXPECT_TRUE(secondOnCaller);
+    EXPECT_THROW(worker.runBothAtOnce([](std::atomic<bool>&, bool) {},
+                                      [](std::atomic<bool>&, bool) {
+                                        throw std::runtime_error("second");
+                                      },
+                                      {}),
+                 std::runtime_error);
+    // A failed first start (it sets cancel) leaves the taken-back second undone.
+    bool secondRan = false;
+    EXPECT_EQ(worker.runBothAtOnce([](std::atomic<bool>& cancel, bool) { cancel = true; },
+                                   [&](std::atomic<bool>&, bool) { secondRan = true; }, {}),
+              StartsRun::TakenBack);
+    EXPECT_FALSE(secondRan);
+  }
+  begun = false;
+  EXPECT_EQ(worker.runBothAtOnce(first, second, {}), StartsRun::AtOnce);
+}
+
 #if defined(__unix__) || defined(__APPLE__)
 // The second thread is kept by the solver; the child of a fork() (a Python
 // multiprocessing worker that inherited a mesh) has no such thread and must
 // start its own rather than wait forever. Not in the ThreadSanitizer run
 // (threads across a fork are outside what it models).
 TEST(StartWorkerFork, AForkedChildStartsItsOwnThread) {
+  const TakeBackMode never(StartWorker::TakeBack::Never);
   const BuiltMesh sphere(kBumpySphere);
   const auto pairs = farPairs(sphere.mesh, 2, 9, 1.7);
   GeodesicSolver solver(sphere.mesh);

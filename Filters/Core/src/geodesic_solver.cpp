@@ -15,9 +15,12 @@
 namespace geodesic {
 namespace {
 // Typical edge lengths between a leg's ends from which its two starts run on
-// two threads when it may use them (GeodesicOptions::legThreads): below,
-// starting a thread (tens of microseconds) costs about what it saves.
-constexpr double kEdgesForThread = 16;
+// two threads when it may use them (GeodesicOptions::legThreads): below, the
+// hand-over costs about what it saves. The worker is kept and spins between
+// legs, and a start it has not begun is taken back (parallel_starts.h), so
+// that is short: on spot (30 reference pairs, 7-35 typical edges apart) 6
+// gave the lowest median, 0.12-0.15 ms against 0.16-0.23 on one thread.
+constexpr double kEdgesForThread = 6;
 
 // The median length of up to 1,025 edges spread over the mesh.
 double typicalEdgeLength(const TriangleMesh& mesh) {
@@ -230,23 +233,24 @@ PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int l
     runStart(search, relaxer, true, true, reportsProgress, other, unusedLength, acrossStatus,
              otherReport, cancel);
   };
-  bool atOnce = false;
+  StartsRun run = StartsRun::NoThread;
   if (bothStarts && options.legThreads >= 2 &&
       distance(positionOf(mesh_, from), positionOf(mesh_, to)) >=
           kEdgesForThread * work_->typicalEdge) {
     if (!work_->otherSearch) {
       work_->otherSearch = std::make_unique<EdgePathSearch>(mesh_, work_->search.graph());
     }
-    atOnce = work_->worker.runBothAtOnce(
-        edgeJob,
-        [&](std::atomic<bool>& cancel) {
-          acrossJob(*work_->otherSearch, work_->otherRelaxer, false, cancel);
+    run = work_->worker.runBothAtOnce(
+        [&](std::atomic<bool>& cancel, bool) { edgeJob(cancel); },
+        // Taken back by the calling thread, it reports progress as in turn.
+        [&](std::atomic<bool>& cancel, bool onCallingThread) {
+          acrossJob(*work_->otherSearch, work_->otherRelaxer, onCallingThread, cancel);
         },
         [&] { return !progress || progress(relaxShare * 0.5); });
   }
-  if (atOnce) {
+  if (run == StartsRun::AtOnce) {
     result.relaxationThreads = 2;
-  } else {
+  } else if (run == StartsRun::NoThread) {
     std::atomic<bool> cancel{false};
     edgeJob(cancel);
     if (acrossStart && !cancel) acrossJob(work_->search, work_->relaxer, true, cancel);

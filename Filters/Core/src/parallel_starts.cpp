@@ -44,22 +44,34 @@ bool spinFor(std::chrono::microseconds limit, const Done& done) {
 
 // Runs one start's job; an exception cancels the other start and is returned
 // to be rethrown once both have stopped.
-std::exception_ptr runCatching(const StartJob& job, std::atomic<bool>& cancel) {
+std::exception_ptr runCatching(const StartJob& job, std::atomic<bool>& cancel,
+                               bool onCallingThread) {
   try {
-    job(cancel);
+    job(cancel, onCallingThread);
   } catch (...) {
     cancel = true;
     return std::current_exception();
   }
   return nullptr;
 }
+std::atomic<int> takeBackMode{0};  // a StartWorker::TakeBack
+
+StartWorker::TakeBack takeBack() {
+  return static_cast<StartWorker::TakeBack>(takeBackMode.load(std::memory_order_relaxed));
+}
 }  // namespace
+
+void StartWorker::setTakeBackForTesting(TakeBack mode) {
+  takeBackMode.store(static_cast<int>(mode), std::memory_order_relaxed);
+}
 
 struct StartWorker::Shared {
   std::mutex mutex;
   std::condition_variable changed;
   // Set: a job to run, or running; the worker clears it when done.
   const StartJob* job = nullptr;
+  // The worker has begun the job (it can no longer be taken back).
+  bool begun = false;
   // job != nullptr, readable without the mutex (for spinning only: each side
   // takes the mutex before it reads or writes what the job shares).
   std::atomic<bool> posted{false};
@@ -95,12 +107,15 @@ void StartWorker::loop(Shared& shared) {
       spinFor(kWorkerSpin, [&] { return shared.posted.load(std::memory_order_acquire); });
       lock.lock();
     }
-    shared.changed.wait(lock, [&] { return shared.quit || shared.job != nullptr; });
+    shared.changed.wait(lock, [&] {
+      return shared.quit || (shared.job != nullptr && takeBack() != TakeBack::Always);
+    });
     if (shared.quit) return;
     const StartJob& job = *shared.job;
     std::atomic<bool>& cancel = *shared.cancel;
+    shared.begun = true;
     lock.unlock();
-    const std::exception_ptr failure = runCatching(job, cancel);
+    const std::exception_ptr failure = runCatching(job, cancel, false);
     lock.lock();
     shared.failure = failure;
     shared.job = nullptr;
@@ -109,8 +124,8 @@ void StartWorker::loop(Shared& shared) {
   }
 }
 
-bool StartWorker::runBothAtOnce(const StartJob& first, const StartJob& second,
-                                const std::function<bool()>& keepGoing) {
+StartsRun StartWorker::runBothAtOnce(const StartJob& first, const StartJob& second,
+                                     const std::function<bool()>& keepGoing) {
   if (thread_ && !ownsThread()) {  // a fork's child: start afresh
     (void)thread_.release();
     (void)shared_.release();
@@ -121,7 +136,7 @@ bool StartWorker::runBothAtOnce(const StartJob& first, const StartJob& second,
       Shared* s = shared.get();
       thread_ = std::make_unique<std::thread>([s] { loop(*s); });
     } catch (const std::system_error&) {
-      return false;  // no thread to be had
+      return StartsRun::NoThread;  // no thread to be had
     }
     shared_ = std::move(shared);
     owner_ = currentProcess();
@@ -133,10 +148,32 @@ bool StartWorker::runBothAtOnce(const StartJob& first, const StartJob& second,
     shared.job = &second;
     shared.cancel = &cancel;
     shared.failure = nullptr;
+    shared.begun = false;
     shared.posted.store(true, std::memory_order_release);
   }
   shared.changed.notify_all();
-  std::exception_ptr firstFailure = runCatching(first, cancel);
+  std::exception_ptr firstFailure = runCatching(first, cancel, true);
+  if (takeBack() != TakeBack::Never) {
+    bool taken = false;
+    {
+      std::lock_guard<std::mutex> lock(shared.mutex);
+      if (shared.job && !shared.begun) {
+        shared.job = nullptr;
+        shared.cancel = nullptr;
+        shared.posted.store(false, std::memory_order_release);
+        taken = true;
+      }
+    }
+    if (taken) {
+      if (firstFailure) std::rethrow_exception(firstFailure);
+      if (!cancel) {
+        if (std::exception_ptr failure = runCatching(second, cancel, true)) {
+          std::rethrow_exception(failure);
+        }
+      }
+      return StartsRun::TakenBack;
+    }
+  }
   std::exception_ptr secondFailure;
   spinFor(kCallerSpin, [&] { return !shared.posted.load(std::memory_order_acquire); });
   {
@@ -158,7 +195,7 @@ bool StartWorker::runBothAtOnce(const StartJob& first, const StartJob& second,
   }
   if (firstFailure) std::rethrow_exception(firstFailure);
   if (secondFailure) std::rethrow_exception(secondFailure);
-  return true;
+  return StartsRun::AtOnce;
 }
 
 }  // namespace geodesic

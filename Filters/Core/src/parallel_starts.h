@@ -12,6 +12,11 @@
 // second it keeps asking `keepGoing`, so that cancelling still works; a
 // cancel stops both starts at their next relaxation pass.
 //
+// When the first start ends before the worker has begun the second (the
+// worker was asleep on a core slow to wake, or the scheduler put both threads
+// on one core), the calling thread takes the second back and runs it itself:
+// a leg never takes much longer than on one thread.
+//
 // The second thread is kept from one leg to the next (a solver's
 // StartWorker): starting a thread costs tens of microseconds, about what a
 // short path on a small mesh takes to relax.
@@ -26,7 +31,16 @@ namespace geodesic {
 
 // One start's work. It polls `cancel` (at each relaxation pass) and stops when
 // it is set; it may set it itself (its caller cancelled, or it failed).
-using StartJob = std::function<void(std::atomic<bool>& cancel)>;
+// `onCallingThread`: it runs on the thread that called runBothAtOnce (which
+// may report progress), not on the worker.
+using StartJob = std::function<void(std::atomic<bool>& cancel, bool onCallingThread)>;
+
+// What runBothAtOnce did.
+enum class StartsRun {
+  NoThread,  // no thread could be started: nothing done, the caller runs both in turn
+  AtOnce,    // the second start ran on the worker while the first ran
+  TakenBack  // the worker had not begun the second when the first ended: both ran on the caller
+};
 
 // A thread that runs one job at a time for its owner, started on first use
 // and stopped with the owner.
@@ -37,13 +51,19 @@ class StartWorker {
   StartWorker& operator=(const StartWorker&) = delete;
   ~StartWorker();
 
-  // Runs `first` on the calling thread and `second` on the worker, and
-  // returns when both have finished. Returns false (nothing done) when no
-  // thread could be started: the caller then runs the two in turn. An
-  // exception of either job (std::bad_alloc) is rethrown here once both have
-  // stopped.
-  bool runBothAtOnce(const StartJob& first, const StartJob& second,
-                     const std::function<bool()>& keepGoing);
+  // Runs `first` on the calling thread and `second` on the worker (or, taken
+  // back, after `first` on the calling thread), and returns when both have
+  // finished. An exception of either job (std::bad_alloc) is rethrown here
+  // once both have stopped.
+  StartsRun runBothAtOnce(const StartJob& first, const StartJob& second,
+                          const std::function<bool()>& keepGoing);
+
+  // For the thread tests only, process-wide: whether the calling thread takes
+  // an unbegun second start back. `Never` makes a long leg always run on two
+  // threads (what those tests assert), `Always` has the worker leave every
+  // job to the caller.
+  enum class TakeBack { WhenUnbegun, Never, Always };
+  static void setTakeBackForTesting(TakeBack mode);
 
  private:
   // What the worker and its owner share. Kept apart so that the child of a

@@ -62,10 +62,13 @@ struct GeodesicOptions {
   StartPath start = StartPath::BestOfBoth;
   // Threads one leg may use. With 2 or more and the best of both starts, the
   // two starts are searched and relaxed at the same time, on the calling
-  // thread and one more (for ends at least 16 typical edge lengths apart):
+  // thread and one more (for ends at least 6 typical edge lengths apart):
   // the same result, to the last bit, as on one thread, in about the time of
   // the slower start (the progress callback still runs on the calling thread
-  // only). computePaths (batch_paths.h) sets it from its own thread
+  // only). When the other thread has not begun its start by the time the
+  // calling thread is done with its own (a core slow to wake, or both threads
+  // on one core), the calling thread runs it too: never much slower than one
+  // thread. computePaths (batch_paths.h) sets it from its own thread
   // count when it has more threads than legs.
   int legThreads = 1;
   // Eberly's fan minimizer, for the rare fan at a path vertex that cannot be
@@ -106,7 +109,8 @@ struct GeodesicResult {
   bool globallyShortest = false;
   std::string notGloballyShortestReason;  // why globallyShortest is false
   std::int64_t globalWindows = 0;         // windows the exact search created
-  // 2 when a leg computed its two starts at once (GeodesicOptions::legThreads).
+  // 2 when a leg computed its two starts at once (GeodesicOptions::legThreads);
+  // 1 when it ran them in turn, also when its second start was taken back.
   int relaxationThreads = 1;
 };
 
