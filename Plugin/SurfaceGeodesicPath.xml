@@ -263,7 +263,8 @@
           (or a closed loop) in parallel, one leg per thread at a time; with
           two threads or more per leg, each leg also searches and relaxes its
           two start paths at the same time. 0 (the default) uses all cores; 1 computes
-          the legs one after the other, each on one thread. The path is the
+          the legs one after the other on one thread and starts no other (the
+          first query's search structure is built on it too). The path is the
           same whatever the number.
         </Documentation>
       </IntVectorProperty>

@@ -248,9 +248,11 @@ public:
    * Threads that compute the legs of a path with several legs (waypoints or
    * a closed loop), each leg on one thread: 0 (the default) uses all cores
    * (std::thread::hardware_concurrency()), 1 computes every leg on the
-   * calling thread. The output does not depend on it. Each thread keeps its
-   * own scratch memory until the input changes (in the global mode up to a
-   * few hundred bytes per triangle: about 0.4 GB on a 1M-triangle mesh), so
+   * calling thread and starts no thread (the search graph built on the first
+   * query, whose landmarks otherwise take a second core, is built there
+   * too). The output does not depend on it. Each thread keeps its own
+   * scratch memory until the input changes (in the global mode up to a few
+   * hundred bytes per triangle: about 0.4 GB on a 1M-triangle mesh), so
    * limit it on large meshes when memory is short.
    */
   vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);

@@ -148,7 +148,8 @@ class GeodesicMesh:
         thread only. threads: the legs of a path with several legs run in
         parallel on this many threads, and with two threads or more per leg
         each leg computes its two start paths at once (0, the default: all
-        cores; the path is the same whatever the number). Returns a GeodesicPath,
+        cores; 1: no thread started; the path is the same whatever the
+        number). Returns a GeodesicPath,
         whose `warnings` the filter would report (warn: also warnings.warn
         them)."""
         max_iterations = min(max(int(max_iterations), 0), MAX_ITERATIONS)

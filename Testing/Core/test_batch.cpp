@@ -2,7 +2,8 @@
 // to the last bit, to GeodesicSolver::computePath on the query alone, on
 // generated meshes and on the shared real meshes (when present); a bad query
 // gets its own error while the others succeed; progress comes from the
-// calling thread only, and cancelling stops the batch.
+// calling thread only, and cancelling stops the batch; one thread allowed
+// starts no thread, not even to build the search graph's landmarks.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core_threads.h"
 #include "geodesic/batch_paths.h"
 #include "result_compare.h"
 #include "shared_data.h"
@@ -259,6 +261,34 @@ TEST(Batch, ReusedBatchAndMoreThreadsThanLegs) {
     expectIdentical(first[q], second[q], "second batch, query " + std::to_string(q));
   }
   EXPECT_TRUE(batch.computePaths({}, options).empty());
+}
+
+// BatchOptions::threads = 1 (the filters' NumberOfThreads = 1): every leg on
+// the calling thread and the search graph built there too (its landmarks,
+// on a mesh of 1,000 vertices or more, otherwise take a second thread).
+TEST(Batch, OneThreadStartsNoThread) {
+  const BuiltMesh sphere(testing::icosphere(4));  // 2,562 vertices
+  ASSERT_GE(sphere.mesh.numVertices(), 1000);
+  const std::vector<PathQuery> single = manyPairs(sphere.mesh, 1, false);
+  const std::vector<PathQuery> several = manyPairs(sphere.mesh, 4, false);
+  BatchOptions options;
+  options.threads = 1;
+  const long before = threadsStarted();
+  PathBatch batch(sphere.mesh);
+  const std::vector<GeodesicResult> one = batch.computePaths(single, options);
+  const std::vector<GeodesicResult> four = batch.computePaths(several, options);
+  EXPECT_EQ(threadsStarted(), before);
+  ASSERT_TRUE(one[0].status.ok()) << one[0].status.message;
+  EXPECT_EQ(one[0].relaxationThreads, 1);
+  // Two allowed, on a fresh batch: the landmarks' second builder, the second
+  // start's worker, or the batch's second thread (when the machine has two cores).
+  options.threads = 2;
+  PathBatch two(sphere.mesh);
+  const std::vector<GeodesicResult> again = two.computePaths(several, options);
+  if (std::thread::hardware_concurrency() > 1) EXPECT_GT(threadsStarted(), before);
+  for (std::size_t q = 0; q < several.size(); ++q) {
+    expectIdentical(four[q], again[q], "query " + std::to_string(q));
+  }
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 // others finish; the legs are joined per query once all threads are done.
 #include "geodesic/batch_paths.h"
 
+#include "core_threads.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -169,13 +171,15 @@ std::vector<GeodesicResult> PathBatch::computePaths(const std::vector<PathQuery>
   std::stable_sort(units.begin(), units.end(),
                    [](const LegUnit& a, const LegUnit& b) { return a.span > b.span; });
   if (!units.empty()) {
+    const int allowed = threadCount(options.threads);
     const int threads = static_cast<int>(
-        std::min<std::size_t>(static_cast<std::size_t>(threadCount(options.threads)), units.size()));
+        std::min<std::size_t>(static_cast<std::size_t>(allowed), units.size()));
+    // The workers share the calling thread's read-only search graph (built
+    // here, before any thread starts: building is not thread-safe, reading
+    // is), so a thread adds its scratch memory only. Its build keeps to the
+    // threads allowed (one: no second thread for the landmarks).
+    const std::shared_ptr<const SearchGraph> graph = solvers_.front()->searchGraph(allowed);
     if (static_cast<int>(solvers_.size()) < threads) {
-      // The workers share the calling thread's read-only search graph (built
-      // here, before any thread starts: building is not thread-safe, reading
-      // is), so a thread adds its scratch memory only.
-      const std::shared_ptr<const SearchGraph> graph = solvers_.front()->searchGraph();
       while (static_cast<int>(solvers_.size()) < threads) {
         solvers_.push_back(std::make_unique<GeodesicSolver>(mesh_, graph));
       }
@@ -188,7 +192,7 @@ std::vector<GeodesicResult> PathBatch::computePaths(const std::vector<PathQuery>
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t) {
       try {
-        pool.emplace_back(&BatchRun::work, &run, t, std::ref(*solvers_[t]));
+        pool.push_back(startThread(&BatchRun::work, &run, t, std::ref(*solvers_[t])));
       } catch (const std::system_error&) {
         break;  // no more threads to be had: the started ones do the work
       }

@@ -29,8 +29,8 @@ EdgePathSearch::EdgePathSearch(const TriangleMesh& mesh, std::shared_ptr<const S
   if (graph_ && graph_->numVertices() != mesh.numVertices()) graph_.reset();
 }
 
-std::shared_ptr<const SearchGraph> EdgePathSearch::graph() {
-  if (!graph_) graph_ = std::make_shared<const SearchGraph>(mesh_);
+std::shared_ptr<const SearchGraph> EdgePathSearch::graph(int threads) {
+  if (!graph_) graph_ = std::make_shared<const SearchGraph>(mesh_, threads);
   return graph_;
 }
 

@@ -43,9 +43,10 @@ class EdgePathSearch {
   Status shortestPath(const SurfacePoint& source, const SurfacePoint& target,
                       std::vector<SurfacePoint>& path, double& length, bool acrossFaces = false);
 
-  // The read-only search graph, built now if it was not yet: hand it to
-  // other searches of the same mesh.
-  std::shared_ptr<const SearchGraph> graph();
+  // The read-only search graph, built now if it was not yet (with up to
+  // `threads` threads, SearchGraph's constructor): hand it to other searches
+  // of the same mesh.
+  std::shared_ptr<const SearchGraph> graph(int threads = 0);
 
   // Heap memory held by the search: its scratch state and the graph (which
   // may be shared with other searches).

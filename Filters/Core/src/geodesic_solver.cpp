@@ -63,7 +63,9 @@ GeodesicSolver::GeodesicSolver(const TriangleMesh& mesh,
                                std::shared_ptr<const SearchGraph> searchGraph)
     : mesh_(mesh), work_(std::make_unique<Workspace>(mesh, std::move(searchGraph))) {}
 
-std::shared_ptr<const SearchGraph> GeodesicSolver::searchGraph() { return work_->search.graph(); }
+std::shared_ptr<const SearchGraph> GeodesicSolver::searchGraph(int threads) {
+  return work_->search.graph(threads);
+}
 
 GeodesicSolver::~GeodesicSolver() = default;
 

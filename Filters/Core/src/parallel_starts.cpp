@@ -1,5 +1,7 @@
 #include "parallel_starts.h"
 
+#include "core_threads.h"
+
 #include <chrono>
 #include <condition_variable>
 #include <exception>
@@ -134,7 +136,7 @@ StartsRun StartWorker::runBothAtOnce(const StartJob& first, const StartJob& seco
     auto shared = std::make_unique<Shared>();
     try {
       Shared* s = shared.get();
-      thread_ = std::make_unique<std::thread>([s] { loop(*s); });
+      thread_ = std::make_unique<std::thread>(startThread([s] { loop(*s); }));
     } catch (const std::system_error&) {
       return StartsRun::NoThread;  // no thread to be had
     }

@@ -3,6 +3,7 @@
 // landmark distances.
 #include "search_graph.h"
 
+#include "core_threads.h"
 #include "spatial_order.h"
 
 #include <algorithm>
@@ -58,7 +59,7 @@ double acrossLink(const TriangleMesh& mesh, int f, int corner, int& edge, int& v
   return mesh.edgeVertices(edge)[0] == a ? t : 1 - t;
 }
 
-SearchGraph::SearchGraph(const TriangleMesh& mesh) {
+SearchGraph::SearchGraph(const TriangleMesh& mesh, int threads) {
   const int n = mesh.numVertices();
   // A mesh built in spatial order is in this order already (the same
   // function of the same positions): not sorted again.
@@ -134,9 +135,10 @@ SearchGraph::SearchGraph(const TriangleMesh& mesh) {
   // shortest edge paths of the tests' regular grids depend).
   if (n < kLandmarksFrom) return;
   // The landmarks' full Dijkstra searches are most of the graph's build
-  // time: the two graphs' on two threads when there are two cores.
-  // Without a thread (one core, or none to be had) they run one after the
-  // other; the thread is joined however this function is left.
+  // time: the two graphs' on two threads when there are two cores and the
+  // caller allows it. Without a thread (one allowed, one core, or none to be
+  // had) they run one after the other; the thread is joined however this
+  // function is left.
   auto buildAcross = [&] { acrossLandmarks_ = LandmarkBounds(*this, mesh, true, kAcrossLandmarks); };
   struct JoinedThread {
     std::thread thread;
@@ -144,9 +146,9 @@ SearchGraph::SearchGraph(const TriangleMesh& mesh) {
       if (thread.joinable()) thread.join();
     }
   } across;
-  if (std::thread::hardware_concurrency() > 1) {
+  if (threads != 1 && std::thread::hardware_concurrency() > 1) {
     try {
-      across.thread = std::thread(buildAcross);
+      across.thread = startThread(buildAcross);
     } catch (const std::system_error&) {
     }
   }

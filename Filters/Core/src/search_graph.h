@@ -55,7 +55,9 @@ class SearchGraph {
   // (a 289-vertex grid) depends on.
   static constexpr int kLandmarksFrom = 1000;
 
-  explicit SearchGraph(const TriangleMesh& mesh);
+  // `threads`: 1 builds on the calling thread alone; otherwise the two
+  // graphs' landmarks are built on two threads when there are two cores.
+  explicit SearchGraph(const TriangleMesh& mesh, int threads = 0);
 
   int numVertices() const { return static_cast<int>(meshId_.size()); }
   // Vertex numbering: search id <-> mesh id.

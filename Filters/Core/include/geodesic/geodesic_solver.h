@@ -176,8 +176,11 @@ class GeodesicSolver {
 
   // The solver's search graph, built now if no query built it yet (so that
   // solvers made from it do not build their own). Safe to share across
-  // threads; building it is not: call this before starting them.
-  std::shared_ptr<const SearchGraph> searchGraph();
+  // threads; building it is not: call this before starting them. `threads`:
+  // 1 builds it on the calling thread alone; otherwise (and when a query
+  // builds it) a second thread builds half of its landmarks when there are
+  // two cores.
+  std::shared_ptr<const SearchGraph> searchGraph(int threads = 0);
 
   // Heap memory of the solver's own workspace (not counting the mesh; a
   // shared search graph counts in each solver that shares it).
