@@ -2,7 +2,7 @@
 # Builds the VTK-free core (Filters/Core) and its GoogleTest suite
 # (Testing/Core) with AddressSanitizer + UndefinedBehaviorSanitizer through
 # the standalone project Testing/Sanitizers, and runs every test; then the
-# tests of the threads (Batch.*, but the real meshes, and BothStartsAtOnce.*) with
+# tests of the threads (Batch.*, but the real meshes, BothStartsAtOnce.* and TakeBack.*) with
 # ThreadSanitizer, in <build dir>-thread. Any
 # sanitizer report aborts its test, so the script fails on it. Needs only
 # cmake, g++ and libgtest-dev (no VTK, no ParaView).
@@ -39,7 +39,7 @@ cmake -S "$root/Testing/Sanitizers" -B "$build-thread" -DCMAKE_CXX_COMPILER=g++ 
   -DSURFACEGEODESICS_SANITIZE=thread
 cmake --build "$build-thread" -j "$jobs" --target geodesic_core_tests
 TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1}" "$build-thread/core-tests/geodesic_core_tests" \
-  --gtest_filter='Batch.*:BothStartsAtOnce.*:-Batch.RealMeshes*' || status=1
+  --gtest_filter='Batch.*:BothStartsAtOnce.*:TakeBack.*:-Batch.RealMeshes*' || status=1
 if [ "$status" -ne 0 ]; then
   echo "run-sanitizers: some tests FAILED (or a sanitizer reported an error)" >&2
 else

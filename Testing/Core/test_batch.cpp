@@ -280,14 +280,19 @@ TEST(Batch, OneThreadStartsNoThread) {
   EXPECT_EQ(threadsStarted(), before);
   ASSERT_TRUE(one[0].status.ok()) << one[0].status.message;
   EXPECT_EQ(one[0].relaxationThreads, 1);
-  // Two allowed, on a fresh batch: the landmarks' second builder, the second
-  // start's worker, or the batch's second thread (when the machine has two cores).
+  // Two allowed, one leg, on a fresh batch: the landmarks' second builder
+  // starts (on a machine of two cores or more; the leg's second-start worker
+  // may start too).
   options.threads = 2;
   PathBatch two(sphere.mesh);
-  const std::vector<GeodesicResult> again = two.computePaths(several, options);
-  if (std::thread::hardware_concurrency() > 1) EXPECT_GT(threadsStarted(), before);
+  const long beforeTwo = threadsStarted();
+  const std::vector<GeodesicResult> again = two.computePaths(single, options);
+  if (std::thread::hardware_concurrency() > 1) EXPECT_GE(threadsStarted() - beforeTwo, 1);
+  expectIdentical(one[0], again[0], "one leg on two threads");
+  // And several legs: one per thread (each leg's starts in turn).
+  const std::vector<GeodesicResult> legs = two.computePaths(several, options);
   for (std::size_t q = 0; q < several.size(); ++q) {
-    expectIdentical(four[q], again[q], "query " + std::to_string(q));
+    expectIdentical(four[q], legs[q], "query " + std::to_string(q));
   }
 }
 

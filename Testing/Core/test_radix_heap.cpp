@@ -78,14 +78,21 @@ TEST(RadixHeap, AKeyBelowTheLastPoppedComesOutNext) {
   EXPECT_EQ(e.key, 5.0);
   EXPECT_EQ(heap.pop().vertex, 1);
   EXPECT_TRUE(heap.empty());
-  // Cleared, it starts again from key 0.
-  heap.push(3.0, 3);
+  // Cleared with entries queued in a bucket above the last key (as the search
+  // clears it), it starts again from key 0: nothing of before comes out, and
+  // keys below the old last one are not raised to it.
+  heap.push(9.0, 3);
   heap.clear();
   EXPECT_TRUE(heap.empty());
-  heap.push(1.0, 4);
   heap.push(0.5, 5);
-  EXPECT_EQ(heap.pop().vertex, 5);
-  EXPECT_EQ(heap.pop().vertex, 4);
+  heap.push(1.0, 4);
+  const RadixHeap::Entry a = heap.pop();
+  EXPECT_EQ(a.vertex, 5);
+  EXPECT_EQ(a.key, 0.5);
+  const RadixHeap::Entry b = heap.pop();
+  EXPECT_EQ(b.vertex, 4);
+  EXPECT_EQ(b.key, 1.0);
+  EXPECT_TRUE(heap.empty());
 }
 
 }  // namespace

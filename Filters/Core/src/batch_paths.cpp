@@ -190,6 +190,7 @@ std::vector<GeodesicResult> PathBatch::computePaths(const std::vector<PathQuery>
         static_cast<std::size_t>(threadCount(options.threads)) >= 2 * units.size() ? 2 : 1;
     BatchRun run(queries, options, stops, legs, units, threads, legThreads);
     std::vector<std::thread> pool;
+    pool.reserve(threads - 1);  // no allocation once a thread runs (a std::bad_alloc would end it)
     for (int t = 1; t < threads; ++t) {
       try {
         pool.push_back(startThread(&BatchRun::work, &run, t, std::ref(*solvers_[t])));

@@ -109,9 +109,13 @@ void StartWorker::loop(Shared& shared) {
       spinFor(kWorkerSpin, [&] { return shared.posted.load(std::memory_order_acquire); });
       lock.lock();
     }
-    shared.changed.wait(lock, [&] {
-      return shared.quit || (shared.job != nullptr && takeBack() != TakeBack::Always);
-    });
+    if (!shared.quit && (shared.job == nullptr || takeBack() == TakeBack::Always)) {
+      // Woken with nothing to do (also when the caller took the job back
+      // before this thread got to it): spin again above, so that a short leg
+      // that follows finds this thread awake rather than asleep again.
+      shared.changed.wait(lock);
+      continue;
+    }
     if (shared.quit) return;
     const StartJob& job = *shared.job;
     std::atomic<bool>& cancel = *shared.cancel;
@@ -136,7 +140,10 @@ StartsRun StartWorker::runBothAtOnce(const StartJob& first, const StartJob& seco
     auto shared = std::make_unique<Shared>();
     try {
       Shared* s = shared.get();
-      thread_ = std::make_unique<std::thread>(startThread([s] { loop(*s); }));
+      // Allocated first: a std::bad_alloc must not destroy a running thread.
+      auto thread = std::make_unique<std::thread>();
+      *thread = startThread([s] { loop(*s); });
+      thread_ = std::move(thread);
     } catch (const std::system_error&) {
       return StartsRun::NoThread;  // no thread to be had
     }

@@ -14,8 +14,8 @@
 //
 // When the first start ends before the worker has begun the second (the
 // worker was asleep on a core slow to wake, or the scheduler put both threads
-// on one core), the calling thread takes the second back and runs it itself:
-// a leg never takes much longer than on one thread.
+// on one core), the calling thread takes the second back and runs it itself,
+// as on one thread. (Once the worker has begun it, the caller waits for it.)
 //
 // The second thread is kept from one leg to the next (a solver's
 // StartWorker): starting a thread costs tens of microseconds, about what a
@@ -58,10 +58,11 @@ class StartWorker {
   StartsRun runBothAtOnce(const StartJob& first, const StartJob& second,
                           const std::function<bool()>& keepGoing);
 
-  // For the thread tests only, process-wide: whether the calling thread takes
-  // an unbegun second start back. `Never` makes a long leg always run on two
-  // threads (what those tests assert), `Always` has the worker leave every
-  // job to the caller.
+  // For the thread tests only, process-wide, and to be set only while no
+  // solver is computing: whether the calling thread takes an unbegun second
+  // start back. `Never` makes a long leg always run on two threads (what
+  // those tests assert), `Always` has the worker leave every job to the
+  // caller.
   enum class TakeBack { WhenUnbegun, Never, Always };
   static void setTakeBackForTesting(TakeBack mode);
 

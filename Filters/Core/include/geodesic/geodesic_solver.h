@@ -67,8 +67,8 @@ struct GeodesicOptions {
   // the slower start (the progress callback still runs on the calling thread
   // only). When the other thread has not begun its start by the time the
   // calling thread is done with its own (a core slow to wake, or both threads
-  // on one core), the calling thread runs it too: never much slower than one
-  // thread. computePaths (batch_paths.h) sets it from its own thread
+  // on one core), the calling thread runs it too, as on one thread.
+  // computePaths (batch_paths.h) sets it from its own thread
   // count when it has more threads than legs.
   int legThreads = 1;
   // Eberly's fan minimizer, for the rare fan at a path vertex that cannot be
