@@ -186,8 +186,7 @@ std::vector<GeodesicResult> PathBatch::computePaths(const std::vector<PathQuery>
     }
     // Threads to spare (at least two per leg, as for a single path): each leg
     // relaxes its two starts at once.
-    const int legThreads =
-        static_cast<std::size_t>(threadCount(options.threads)) >= 2 * units.size() ? 2 : 1;
+    const int legThreads = static_cast<std::size_t>(allowed) >= 2 * units.size() ? 2 : 1;
     BatchRun run(queries, options, stops, legs, units, threads, legThreads);
     std::vector<std::thread> pool;
     pool.reserve(threads - 1);  // no allocation once a thread runs (a std::bad_alloc would end it)

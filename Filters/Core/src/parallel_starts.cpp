@@ -33,15 +33,11 @@ long currentProcess() {
 constexpr auto kCallerSpin = std::chrono::microseconds(1000);
 constexpr auto kWorkerSpin = std::chrono::microseconds(250);
 
-// Yields until `done()` or until `limit` has passed; returns done().
+// Yields until `done()` or until `limit` has passed.
 template <class Done>
-bool spinFor(std::chrono::microseconds limit, const Done& done) {
+void spinFor(std::chrono::microseconds limit, const Done& done) {
   const auto until = std::chrono::steady_clock::now() + limit;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() >= until) return false;
-    std::this_thread::yield();
-  }
-  return true;
+  while (!done() && std::chrono::steady_clock::now() < until) std::this_thread::yield();
 }
 
 // Runs one start's job; an exception cancels the other start and is returned
@@ -56,6 +52,7 @@ std::exception_ptr runCatching(const StartJob& job, std::atomic<bool>& cancel,
   }
   return nullptr;
 }
+
 std::atomic<int> takeBackMode{0};  // a StartWorker::TakeBack
 
 StartWorker::TakeBack takeBack() {
@@ -173,13 +170,9 @@ StartsRun StartWorker::runBothAtOnce(const StartJob& first, const StartJob& seco
         taken = true;
       }
     }
-    if (taken) {
+    if (taken) {  // in turn, as on one thread
       if (firstFailure) std::rethrow_exception(firstFailure);
-      if (!cancel) {
-        if (std::exception_ptr failure = runCatching(second, cancel, true)) {
-          std::rethrow_exception(failure);
-        }
-      }
+      if (!cancel) second(cancel, true);
       return StartsRun::TakenBack;
     }
   }
