@@ -68,6 +68,28 @@ TEST(TriangleMesh, DegenerateFacesAreDroppedAndUnreferencedPointsKept) {
   EXPECT_NE(mesh.component(4), mesh.component(0));
 }
 
+// A triangle is dropped when twice its area over its squared longest edge is
+// below 1e-12, at any scale: the build decides most triangles by a quick test
+// (squared lengths, no square roots) and the rest, near the threshold or with
+// coordinates near overflow or underflow, by the exact one.
+TEST(TriangleMesh, TheDegeneracyThresholdIsTheSameAtEveryScale) {
+  const double heights[] = {0, 0.5e-12, 0.99e-12, 1.01e-12, 1.5e-12, 2.5e-12, 1e-6, 0.5};
+  for (double scale : {1.0, 1e-60, 1e-140, 1e60, 1e150}) {
+    std::vector<double> points;
+    std::vector<std::int64_t> triangles;
+    for (double h : heights) {  // a needle (0,0,0), (1,0,0), (0.5,h,0), scaled
+      const std::int64_t v = static_cast<std::int64_t>(points.size() / 3);
+      points.insert(points.end(), {0, 0, 0, scale, 0, 0, 0.5 * scale, h * scale, 0});
+      triangles.insert(triangles.end(), {v, v + 1, v + 2});
+    }
+    TriangleMesh mesh;
+    ASSERT_TRUE(TriangleMesh::build(points, triangles, mesh).ok()) << scale;
+    EXPECT_EQ(mesh.droppedFaces(), 3) << scale;
+    ASSERT_EQ(mesh.numFaces(), 5) << scale;
+    EXPECT_EQ(mesh.inputTriangle(0), 3) << scale;  // height 1.01e-12, the lowest kept
+  }
+}
+
 TEST(TriangleMesh, ErrorsNameTheElement) {
   TriangleMesh mesh;
   Status s = TriangleMesh::build({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 7}, mesh);

@@ -32,6 +32,19 @@ bool isDegenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
   return !(norm(cross(u, v)) > 1e-12);
 }
 
+// isDegenerate's answer for the triangles it is certain of without its four
+// square roots and six divisions (every triangle of a usual mesh): twice the
+// area over the squared longest edge, compared squared, far from the 1e-12
+// threshold (its rounding is some 1e-15 of it) and with coordinates far from
+// overflow and underflow. The rest go through isDegenerate, which decides.
+bool isClearlyNonDegenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a;
+  const double longest2 = std::max({norm2(ab), norm2(c - b), norm2(ac)});
+  if (!(longest2 > 1e-100 && longest2 < 1e100)) return false;
+  const double area2 = norm2(cross(ab, ac));  // (twice the area)^2
+  return area2 > 4e-24 * longest2 * longest2;
+}
+
 }  // namespace
 
 Status TriangleMesh::build(const std::vector<double>& points,
@@ -84,8 +97,9 @@ Status TriangleMesh::build(const std::vector<double>& points,
       }
       f[k] = static_cast<int>(v);
     }
+    const Vec3 &a = mesh.positions_[f[0]], &b = mesh.positions_[f[1]], &c = mesh.positions_[f[2]];
     if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0] ||
-        isDegenerate(mesh.positions_[f[0]], mesh.positions_[f[1]], mesh.positions_[f[2]])) {
+        (!isClearlyNonDegenerate(a, b, c) && isDegenerate(a, b, c))) {
       ++mesh.droppedFaces_;
       continue;
     }
@@ -107,33 +121,47 @@ Status TriangleMesh::build(const std::vector<double>& points,
     for (int k = 0; k < 3; ++k) ++bucketStart[std::min(f[k], f[(k + 1) % 3]) + 1];
   }
   std::partial_sum(bucketStart.begin(), bucketStart.end(), bucketStart.begin());
+  // Each bucket slot's half-edge and its larger vertex, side by side: the
+  // matching below reads only these (not the faces, all over memory).
   std::vector<int> halfEdges(3 * static_cast<std::size_t>(numFaces));
+  std::vector<int> larger(halfEdges.size());
   {
     std::vector<int> fill(bucketStart.begin(), bucketStart.end() - 1);
     for (int f = 0; f < numFaces; ++f) {
+      const auto& fv = mesh.faces_[f];
       for (int k = 0; k < 3; ++k) {
-        const auto& fv = mesh.faces_[f];
-        halfEdges[fill[std::min(fv[k], fv[(k + 1) % 3])]++] = 3 * f + k;
+        const int a = fv[k], b = fv[(k + 1) % 3];
+        const int slot = fill[std::min(a, b)]++;
+        halfEdges[slot] = 3 * f + k;
+        larger[slot] = std::max(a, b);
       }
     }
   }
-  mesh.faceEdges_.assign(3 * static_cast<std::size_t>(numFaces), kNone);
-  mesh.faceAcross_.assign(3 * static_cast<std::size_t>(numFaces), kNone);
-  auto otherEnd = [&](int he) {
-    const auto& fv = mesh.faces_[he / 3];
-    const int a = fv[he % 3], b = fv[(he % 3 + 1) % 3];
-    return std::max(a, b);
-  };
-  std::vector<int> group;
+  // The edges counted first (the distinct larger vertices of each bucket), so
+  // that their arrays are allocated once, at their size.
+  int ne = 0;
   for (int v = 0; v < nv; ++v) {
     for (int i = bucketStart[v]; i < bucketStart[v + 1]; ++i) {
-      const int he = halfEdges[i];
-      if (mesh.faceEdges_[he] != kNone) continue;
-      const int w = otherEnd(he);
+      ne += std::find(larger.begin() + bucketStart[v], larger.begin() + i, larger[i]) ==
+            larger.begin() + i;
+    }
+  }
+  mesh.edgeVertices_.reserve(ne);
+  mesh.edgeFaces_.reserve(ne);
+  mesh.edgeCut_.reserve(ne);
+  mesh.faceEdges_.assign(3 * static_cast<std::size_t>(numFaces), kNone);
+  mesh.faceAcross_.assign(3 * static_cast<std::size_t>(numFaces), kNone);
+  std::vector<int> group;
+  for (int v = 0; v < nv; ++v) {
+    const int end = bucketStart[v + 1];
+    for (int i = bucketStart[v]; i < end; ++i) {
+      const int w = larger[i];
+      if (w < 0) continue;  // matched with an earlier slot
       group.clear();
-      for (int j = i; j < bucketStart[v + 1]; ++j) {
-        if (mesh.faceEdges_[halfEdges[j]] == kNone && otherEnd(halfEdges[j]) == w) {
+      for (int j = i; j < end; ++j) {
+        if (larger[j] == w) {
           group.push_back(halfEdges[j]);
+          larger[j] = -1;
         }
       }
       const int e = static_cast<int>(mesh.edgeVertices_.size());
@@ -153,7 +181,6 @@ Status TriangleMesh::build(const std::vector<double>& points,
   }
 
   // Edge graph adjacency (CSR), edge lengths, components.
-  const int ne = mesh.numEdges();
   mesh.adjacencyOffsets_.assign(nv + 1, 0);
   for (const auto& ev : mesh.edgeVertices_) {
     ++mesh.adjacencyOffsets_[ev[0] + 1];
@@ -165,6 +192,9 @@ Status TriangleMesh::build(const std::vector<double>& points,
   mesh.adjacencyEdges_.resize(2 * static_cast<std::size_t>(ne));
   std::vector<int> parent(nv);
   std::iota(parent.begin(), parent.end(), 0);
+  // The longest edge from the longest squared length: one square root, the
+  // same value (the square root is correctly rounded, so monotone).
+  double longest2 = 0;
   {
     std::vector<int> fill(mesh.adjacencyOffsets_.begin(), mesh.adjacencyOffsets_.end() - 1);
     for (int e = 0; e < ne; ++e) {
@@ -173,11 +203,12 @@ Status TriangleMesh::build(const std::vector<double>& points,
       mesh.adjacencyEdges_[fill[a]++] = e;
       mesh.adjacency_[fill[b]] = a;
       mesh.adjacencyEdges_[fill[b]++] = e;
-      mesh.longestEdge_ = std::max(mesh.longestEdge_, distance(mesh.positions_[a], mesh.positions_[b]));
+      longest2 = std::max(longest2, norm2(mesh.positions_[a] - mesh.positions_[b]));
       const int ra = findRoot(parent, a), rb = findRoot(parent, b);
       if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
     }
   }
+  mesh.longestEdge_ = std::sqrt(longest2);
   mesh.component_.resize(nv);
   for (int v = 0; v < nv; ++v) {
     const int r = findRoot(parent, v);
