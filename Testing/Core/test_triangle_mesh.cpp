@@ -90,6 +90,37 @@ TEST(TriangleMesh, TheDegeneracyThresholdIsTheSameAtEveryScale) {
   }
 }
 
+// The centre of a fan has one bucket of twice its valence in half-edges:
+// matched in time linear in them (a quadratic matching took minutes here).
+TEST(TriangleMesh, AVertexOfHighValenceIsMatched) {
+  constexpr int kSpokes = 100000;
+  std::vector<double> points = {0, 0, 0};
+  std::vector<std::int64_t> triangles;
+  for (int i = 0; i < kSpokes; ++i) {
+    const double angle = 2 * 3.14159265358979323846 * i / kSpokes;
+    points.insert(points.end(), {std::cos(angle), std::sin(angle), 0});
+    triangles.insert(triangles.end(), {0, 1 + i, 1 + (i + 1) % kSpokes});
+  }
+  for (auto order : {TriangleMesh::VertexOrder::AsGiven, TriangleMesh::VertexOrder::Spatial}) {
+    TriangleMesh mesh;
+    ASSERT_TRUE(TriangleMesh::build(points, triangles, mesh, order).ok());
+    ASSERT_EQ(mesh.numFaces(), kSpokes);
+    EXPECT_EQ(mesh.numEdges(), 2 * kSpokes);  // the spokes and the rim
+    EXPECT_EQ(mesh.boundaryEdges(), kSpokes);
+    EXPECT_EQ(mesh.nonManifoldEdges(), 0);
+    const int centre = mesh.meshVertex(0);
+    EXPECT_EQ(mesh.neighborEnd(centre) - mesh.neighborBegin(centre), kSpokes);
+    for (int f = 0; f < mesh.numFaces(); ++f) {
+      const int c = mesh.cornerOf(f, centre);
+      ASSERT_GE(c, 0);
+      // The two spokes of each face have a face across; the rim edge has none.
+      EXPECT_NE(mesh.faceAcross(f, c), TriangleMesh::kNone);
+      EXPECT_NE(mesh.faceAcross(f, (c + 2) % 3), TriangleMesh::kNone);
+      EXPECT_EQ(mesh.faceAcross(f, (c + 1) % 3), TriangleMesh::kNone);
+    }
+  }
+}
+
 TEST(TriangleMesh, ErrorsNameTheElement) {
   TriangleMesh mesh;
   Status s = TriangleMesh::build({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 7}, mesh);

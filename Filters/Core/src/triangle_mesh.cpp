@@ -137,46 +137,59 @@ Status TriangleMesh::build(const std::vector<double>& points,
       }
     }
   }
-  // The edges counted first (the distinct larger vertices of each bucket), so
-  // that their arrays are allocated once, at their size.
+  // A bucket's edges are made in the order of their first slots; while bucket
+  // v is matched, edgeOfLarger[w] is the edge (v, w) if it was made in this
+  // bucket (ids from the bucket's first on), so that every vertex is matched
+  // in time linear in its half-edges, whatever its valence (the centre of a
+  // fan of 100,000 triangles has one bucket of up to 200,000 slots).
+  std::vector<int> edgeOfLarger(nv, kNone);
+  // The edges counted first, so that their arrays are allocated once, at
+  // their size.
   int ne = 0;
   for (int v = 0; v < nv; ++v) {
+    const int first = ne;
     for (int i = bucketStart[v]; i < bucketStart[v + 1]; ++i) {
-      ne += std::find(larger.begin() + bucketStart[v], larger.begin() + i, larger[i]) ==
-            larger.begin() + i;
+      if (edgeOfLarger[larger[i]] < first) edgeOfLarger[larger[i]] = ne++;
     }
   }
+  std::fill(edgeOfLarger.begin(), edgeOfLarger.end(), kNone);
   mesh.edgeVertices_.reserve(ne);
   mesh.edgeFaces_.reserve(ne);
   mesh.edgeCut_.reserve(ne);
   mesh.faceEdges_.assign(3 * static_cast<std::size_t>(numFaces), kNone);
   mesh.faceAcross_.assign(3 * static_cast<std::size_t>(numFaces), kNone);
-  std::vector<int> group;
   for (int v = 0; v < nv; ++v) {
-    const int end = bucketStart[v + 1];
-    for (int i = bucketStart[v]; i < end; ++i) {
-      const int w = larger[i];
-      if (w < 0) continue;  // matched with an earlier slot
-      group.clear();
-      for (int j = i; j < end; ++j) {
-        if (larger[j] == w) {
-          group.push_back(halfEdges[j]);
-          larger[j] = -1;
-        }
+    // While the bucket is matched, an edge's faces hold its first two
+    // half-edges and its cut flag how many it has (1, 2, or 3 for more).
+    const int first = mesh.numEdges();
+    for (int i = bucketStart[v]; i < bucketStart[v + 1]; ++i) {
+      const int w = larger[i], he = halfEdges[i];
+      int e = edgeOfLarger[w];
+      if (e < first) {  // the first slot of (v, w): a new edge
+        e = mesh.numEdges();
+        edgeOfLarger[w] = e;
+        mesh.edgeVertices_.push_back({v, w});
+        mesh.edgeFaces_.push_back({he, kNone});
+        mesh.edgeCut_.push_back(1);
+      } else {
+        if (mesh.edgeCut_[e] == 1) mesh.edgeFaces_[e][1] = he;
+        if (mesh.edgeCut_[e] < 3) ++mesh.edgeCut_[e];
       }
-      const int e = static_cast<int>(mesh.edgeVertices_.size());
-      mesh.edgeVertices_.push_back({v, w});
-      mesh.edgeFaces_.push_back({group[0] / 3, group.size() > 1 ? group[1] / 3 : kNone});
-      mesh.edgeCut_.push_back(group.size() > 2 ? 1 : 0);
-      for (int h : group) mesh.faceEdges_[h] = e;
-      if (group.size() == 2) {
-        mesh.faceAcross_[group[0]] = group[1] / 3;
-        mesh.faceAcross_[group[1]] = group[0] / 3;
-      } else if (group.size() == 1) {
+      mesh.faceEdges_[he] = e;
+    }
+    for (int e = first; e < mesh.numEdges(); ++e) {
+      const int count = mesh.edgeCut_[e];
+      const std::array<int, 2> he = mesh.edgeFaces_[e];
+      if (count == 2) {
+        mesh.faceAcross_[he[0]] = he[1] / 3;
+        mesh.faceAcross_[he[1]] = he[0] / 3;
+      } else if (count == 1) {
         ++mesh.boundaryEdges_;
       } else {
         ++mesh.nonManifoldEdges_;
       }
+      mesh.edgeFaces_[e] = {he[0] / 3, count > 1 ? he[1] / 3 : kNone};
+      mesh.edgeCut_[e] = count > 2 ? 1 : 0;
     }
   }
 
