@@ -137,45 +137,44 @@ Status TriangleMesh::build(const std::vector<double>& points,
       }
     }
   }
-  // A bucket's edges are made in the order of their first slots; while bucket
-  // v is matched, edgeOfLarger[w] is the edge (v, w) if it was made in this
-  // bucket (ids from the bucket's first on), so that every vertex is matched
-  // in time linear in its half-edges, whatever its valence (the centre of a
-  // fan of 100,000 triangles has one bucket of up to 200,000 slots).
-  std::vector<int> edgeOfLarger(nv, kNone);
-  // The edges counted first, so that their arrays are allocated once, at
-  // their size.
+  // Edge ids first, in the order of each bucket's first slot of each (v, w):
+  // while bucket v is numbered, edgeOfLarger[w] is the edge (v, w) if it was
+  // numbered in this bucket (ids from the bucket's first on), so that every
+  // vertex is matched in time linear in its half-edges, whatever its valence
+  // (the centre of a fan of 100,000 triangles has one bucket of up to 200,000
+  // slots). Numbered before they are made, the edges' arrays are allocated
+  // once, at their size.
+  mesh.faceEdges_.assign(3 * static_cast<std::size_t>(numFaces), kNone);
+  mesh.faceAcross_.assign(3 * static_cast<std::size_t>(numFaces), kNone);
   int ne = 0;
-  for (int v = 0; v < nv; ++v) {
-    const int first = ne;
-    for (int i = bucketStart[v]; i < bucketStart[v + 1]; ++i) {
-      if (edgeOfLarger[larger[i]] < first) edgeOfLarger[larger[i]] = ne++;
+  {
+    std::vector<int> edgeOfLarger(nv, kNone);
+    for (int v = 0; v < nv; ++v) {
+      const int first = ne;
+      for (int i = bucketStart[v]; i < bucketStart[v + 1]; ++i) {
+        int& e = edgeOfLarger[larger[i]];
+        if (e < first) e = ne++;
+        mesh.faceEdges_[halfEdges[i]] = e;
+      }
     }
   }
-  std::fill(edgeOfLarger.begin(), edgeOfLarger.end(), kNone);
   mesh.edgeVertices_.reserve(ne);
   mesh.edgeFaces_.reserve(ne);
   mesh.edgeCut_.reserve(ne);
-  mesh.faceEdges_.assign(3 * static_cast<std::size_t>(numFaces), kNone);
-  mesh.faceAcross_.assign(3 * static_cast<std::size_t>(numFaces), kNone);
   for (int v = 0; v < nv; ++v) {
     // While the bucket is matched, an edge's faces hold its first two
     // half-edges and its cut flag how many it has (1, 2, or 3 for more).
     const int first = mesh.numEdges();
     for (int i = bucketStart[v]; i < bucketStart[v + 1]; ++i) {
-      const int w = larger[i], he = halfEdges[i];
-      int e = edgeOfLarger[w];
-      if (e < first) {  // the first slot of (v, w): a new edge
-        e = mesh.numEdges();
-        edgeOfLarger[w] = e;
-        mesh.edgeVertices_.push_back({v, w});
+      const int he = halfEdges[i], e = mesh.faceEdges_[he];
+      if (e == mesh.numEdges()) {  // the first slot of (v, larger[i]): a new edge
+        mesh.edgeVertices_.push_back({v, larger[i]});
         mesh.edgeFaces_.push_back({he, kNone});
         mesh.edgeCut_.push_back(1);
       } else {
         if (mesh.edgeCut_[e] == 1) mesh.edgeFaces_[e][1] = he;
         if (mesh.edgeCut_[e] < 3) ++mesh.edgeCut_[e];
       }
-      mesh.faceEdges_[he] = e;
     }
     for (int e = first; e < mesh.numEdges(); ++e) {
       const int count = mesh.edgeCut_[e];
