@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 
@@ -13,6 +14,7 @@
 #include "geodesic/front_end.h"
 #include "geodesic/geodesic_solver.h"
 #include "geodesic/triangle_mesh.h"
+#include "spatial_order.h"
 #include "test_meshes.h"
 
 namespace geodesic {
@@ -103,6 +105,65 @@ TEST(VertexOrder, SpatialIsTheInputRenumbered) {
   ASSERT_TRUE(
       TriangleMesh::build(points, triangles, again, TriangleMesh::VertexOrder::Spatial).ok());
   for (int v = 0; v < again.numVertices(); ++v) EXPECT_EQ(again.inputVertex(v), v);
+}
+
+// mortonOrder against a plain reading of its contract: cells of 1/1023 of
+// the largest extent of the finite points' box, their three coordinates'
+// bits interleaved (x lowest), ids in increasing order within a cell, the
+// non-finite points last. Clusters of points in one cell and repeated points
+// test the order within a cell, which the radix sort must keep.
+TEST(VertexOrder, MortonOrderIsByCellThenId) {
+  testing::Random random(17);
+  std::vector<Vec3> points;
+  for (int i = 0; i < 6000; ++i) {
+    points.push_back({random.uniform(-2, 3), random.uniform(0, 1), random.uniform(5, 5.5)});
+  }
+  for (int i = 0; i < 400; ++i) {  // a cluster well inside one cell
+    points.push_back({0.5 + 1e-6 * random.uniform(), 0.25, 5.25 + 1e-6 * random.uniform()});
+  }
+  for (int i = 0; i < 300; ++i) {  // repeats of earlier points, shuffled in
+    const std::size_t at = static_cast<std::size_t>(random.uniform() * points.size());
+    points.insert(points.begin() + static_cast<std::ptrdiff_t>(at),
+                  points[static_cast<std::size_t>(random.uniform() * points.size())]);
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 40; ++i) {
+    const std::size_t at = static_cast<std::size_t>(random.uniform() * points.size());
+    points.insert(points.begin() + static_cast<std::ptrdiff_t>(at),
+                  i % 2 ? Vec3(nan, 0, 0) : Vec3(1, -inf, 0));
+  }
+  const int n = static_cast<int>(points.size());
+
+  Vec3 lo(inf, inf, inf), hi(-inf, -inf, -inf);
+  for (const Vec3& p : points) {
+    if (!isFinite(p)) continue;
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  const double scale = 1023 / std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  auto code = [&](const Vec3& p) -> std::uint64_t {
+    if (!isFinite(p)) return std::uint64_t{1} << 30;
+    const double c[3] = {p.x - lo.x, p.y - lo.y, p.z - lo.z};
+    std::uint64_t out = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      const auto cell = static_cast<std::uint64_t>(std::clamp(c[axis] * scale, 0.0, 1023.0));
+      for (int bit = 0; bit < 10; ++bit) out |= ((cell >> bit) & 1) << (3 * bit + axis);
+    }
+    return out;
+  };
+  std::vector<int> expected(n);
+  std::iota(expected.begin(), expected.end(), 0);
+  std::stable_sort(expected.begin(), expected.end(),
+                   [&](int a, int b) { return code(points[a]) < code(points[b]); });
+
+  EXPECT_EQ(mortonOrder(points.data(), n), expected);
+  // Points already in that order come out in it.
+  std::vector<Vec3> ordered;
+  for (int v : expected) ordered.push_back(points[v]);
+  std::vector<int> identity(n);
+  std::iota(identity.begin(), identity.end(), 0);
+  EXPECT_EQ(mortonOrder(ordered.data(), n), identity);
 }
 
 TEST(VertexOrder, MessagesNameInputPoints) {

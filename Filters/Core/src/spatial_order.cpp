@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 namespace geodesic {
 namespace {
@@ -16,6 +17,29 @@ std::uint64_t spreadBits(std::uint64_t x) {
   x = (x | x << 2) & 0x9249249;
   return x;
 }
+
+// Sorts the keys by their code (bits 32-62), stably: the keys come in
+// increasing id, so this is their order as 64-bit numbers. A least
+// significant digit radix sort in three passes of 11, 10 and 10 bits, whose
+// counts fit in the first-level cache, instead of std::sort: bunny-4M's
+// 2.2 million keys took about 0.19 s to sort, most of the renumbering.
+void sortByCode(std::vector<std::uint64_t>& keys) {
+  constexpr int kShift[] = {32, 43, 53}, kBits[] = {11, 10, 10};
+  std::vector<std::uint64_t> other(keys.size());
+  std::vector<std::size_t> counts[3];
+  for (int p = 0; p < 3; ++p) counts[p].assign(std::size_t{1} << kBits[p], 0);
+  for (const std::uint64_t key : keys) {
+    for (int p = 0; p < 3; ++p) ++counts[p][(key >> kShift[p]) & ((1u << kBits[p]) - 1)];
+  }
+  for (int p = 0; p < 3; ++p) {
+    std::size_t start = 0;
+    for (std::size_t& c : counts[p]) start += std::exchange(c, start);
+    const std::uint64_t mask = (std::uint64_t{1} << kBits[p]) - 1;
+    for (const std::uint64_t key : keys) other[counts[p][(key >> kShift[p]) & mask]++] = key;
+    keys.swap(other);
+  }
+}
+
 }  // namespace
 
 std::vector<int> mortonOrder(const Vec3* positions, int n) {
@@ -45,7 +69,7 @@ std::vector<int> mortonOrder(const Vec3* positions, int n) {
                     : std::uint64_t{1} << 30;
     keys[v] = code << 32 | static_cast<std::uint32_t>(v);
   }
-  std::sort(keys.begin(), keys.end());
+  sortByCode(keys);
   std::vector<int> order(n);
   for (int s = 0; s < n; ++s) order[s] = static_cast<int>(keys[s] & 0xffffffffu);
   return order;
