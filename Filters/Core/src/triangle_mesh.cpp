@@ -75,10 +75,22 @@ Status TriangleMesh::build(const std::vector<double>& points,
   for (std::int64_t i = 0; i < numPoints; ++i) {
     mesh.positions_[i] = {points[3 * i], points[3 * i + 1], points[3 * i + 2]};
   }
+  // In spatial order the faces are placed once, renumbered and sorted,
+  // rather than gathered in input order and copied again: kept[t] remembers
+  // the validation's verdict in between.
+  const bool renumber = order == VertexOrder::Spatial && mesh.chooseSpatialOrder();
+  mesh.vertexOrder_ = order;
+  std::vector<std::uint8_t> kept;
+  std::vector<int> start;
+  if (renumber) {
+    kept.resize(numTriangles);
+    start.assign(mesh.positions_.size() + 1, 0);
+  } else {
+    mesh.faces_.reserve(numTriangles);
+    mesh.inputTriangle_.reserve(numTriangles);
+  }
 
   // Faces: validate indices and coordinates, drop degenerate ones.
-  mesh.faces_.reserve(numTriangles);
-  mesh.inputTriangle_.reserve(numTriangles);
   for (std::int64_t t = 0; t < numTriangles; ++t) {
     std::array<int, 3> f;
     for (int k = 0; k < 3; ++k) {
@@ -103,15 +115,20 @@ Status TriangleMesh::build(const std::vector<double>& points,
       ++mesh.droppedFaces_;
       continue;
     }
-    mesh.faces_.push_back(f);
-    mesh.inputTriangle_.push_back(t);
+    if (renumber) {
+      kept[t] = 1;
+      const auto& to = mesh.meshVertex_;
+      ++start[std::min({to[f[0]], to[f[1]], to[f[2]]}) + 1];
+    } else {
+      mesh.faces_.push_back(f);
+      mesh.inputTriangle_.push_back(t);
+    }
   }
-  const int numFaces = static_cast<int>(mesh.faces_.size());
-  if (numFaces == 0) {
+  if (mesh.droppedFaces_ == numTriangles) {
     return fail("every triangle of the mesh is degenerate (zero area)");
   }
-  if (order == VertexOrder::Spatial) mesh.renumberSpatially();
-  mesh.vertexOrder_ = order;
+  if (renumber) mesh.placeFacesSpatially(triangles, kept, start);
+  const int numFaces = static_cast<int>(mesh.faces_.size());
 
   // Half-edges bucketed by their smaller vertex (counting sort), then matched
   // by the larger vertex inside each small bucket.
@@ -242,37 +259,39 @@ Status TriangleMesh::build(const std::vector<double>& points,
   return Status::success();
 }
 
-void TriangleMesh::renumberSpatially() {
+bool TriangleMesh::chooseSpatialOrder() {
   const int nv = numVertices();
   std::vector<int> order = mortonOrder(positions_.data(), nv);
   bool identity = true;
   for (int v = 0; v < nv && identity; ++v) identity = order[v] == v;
-  if (identity) return;  // already in this order: nothing to translate
+  if (identity) return false;  // already in this order: nothing to translate
   meshVertex_.resize(nv);
   for (int v = 0; v < nv; ++v) meshVertex_[order[v]] = v;
-  std::vector<Vec3> positions(nv);
-  for (int v = 0; v < nv; ++v) positions[v] = positions_[order[v]];
-  positions_.swap(positions);
   inputVertex_ = std::move(order);
-  // Faces by their smallest vertex (a stable counting sort: faces of one
-  // vertex keep their input order), their corners renamed.
-  const int nf = numFaces();
-  std::vector<int> start(nv + 1, 0);
-  for (auto& f : faces_) {
-    for (int& v : f) v = meshVertex_[v];
-    ++start[std::min({f[0], f[1], f[2]}) + 1];
-  }
+  return true;
+}
+
+void TriangleMesh::placeFacesSpatially(const std::vector<std::int64_t>& triangles,
+                                       const std::vector<std::uint8_t>& kept,
+                                       std::vector<int>& start) {
+  // The kept faces by their smallest vertex (a stable counting sort: faces
+  // of one vertex keep their input order), their corners renamed.
   std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<std::array<int, 3>> faces(nf);
-  std::vector<std::int64_t> inputTriangle(nf);
-  for (int f = 0; f < nf; ++f) {
-    const auto& fv = faces_[f];
-    const int slot = start[std::min({fv[0], fv[1], fv[2]})]++;
-    faces[slot] = fv;
-    inputTriangle[slot] = inputTriangle_[f];
+  const int nf = start.back();
+  faces_.resize(nf);
+  inputTriangle_.resize(nf);
+  for (std::size_t t = 0; t < kept.size(); ++t) {
+    if (!kept[t]) continue;
+    const std::array<int, 3> f = {meshVertex_[triangles[3 * t]], meshVertex_[triangles[3 * t + 1]],
+                                  meshVertex_[triangles[3 * t + 2]]};
+    const int slot = start[std::min({f[0], f[1], f[2]})]++;
+    faces_[slot] = f;
+    inputTriangle_[slot] = static_cast<std::int64_t>(t);
   }
-  faces_.swap(faces);
-  inputTriangle_.swap(inputTriangle);
+  const int nv = numVertices();
+  std::vector<Vec3> positions(nv);
+  for (int v = 0; v < nv; ++v) positions[v] = positions_[inputVertex_[v]];
+  positions_.swap(positions);
 }
 
 int TriangleMesh::findEdge(int u, int v) const {

@@ -104,9 +104,14 @@ class TriangleMesh {
   std::size_t memoryBytes() const;
 
  private:
-  // VertexOrder::Spatial, after the faces are read: vertices and faces
-  // renumbered (edges are made after it, in the new order).
-  void renumberSpatially();
+  // VertexOrder::Spatial, in two steps around the faces' validation: the
+  // Morton order of the input points (false, and nothing changed, when they
+  // are in it already), then the kept faces renamed and sorted by their
+  // smallest vertex, and the positions renumbered (the edges are made after,
+  // in the new order).
+  bool chooseSpatialOrder();
+  void placeFacesSpatially(const std::vector<std::int64_t>& triangles,
+                           const std::vector<std::uint8_t>& kept, std::vector<int>& start);
 
   std::vector<Vec3> positions_;
   std::vector<std::array<int, 3>> faces_;
