@@ -107,6 +107,70 @@ TEST(VertexOrder, SpatialIsTheInputRenumbered) {
   for (int v = 0; v < again.numVertices(); ++v) EXPECT_EQ(again.inputVertex(v), v);
 }
 
+// Spatial order on an input with triangles to drop (repeated corners, three
+// points on a line) among the kept ones: every kept triangle is a face once,
+// its corners renamed in their input order, the faces sorted by their
+// smallest vertex and, for one smallest vertex, in input order; the dropped
+// ones are counted and gone; the rest of the topology is the input order's.
+TEST(VertexOrder, SpatialFacesAreTheKeptTrianglesSorted) {
+  MeshArrays input = shuffled(testing::icosphere(3), 9);
+  const std::int64_t line = input.numVertices();
+  input.points.insert(input.points.end(), {0, 0, 3, 0.5, 0, 3, 1, 0, 3});  // on a line
+  MeshArrays mixed;
+  mixed.points = input.points;
+  std::vector<bool> degenerate;
+  for (int t = 0; t < input.numFaces(); ++t) {
+    const std::int64_t* c = &input.triangles[3 * t];
+    if (t % 7 == 3) {
+      mixed.triangles.insert(mixed.triangles.end(), {c[0], c[1], c[0]});
+      degenerate.push_back(true);
+    }
+    if (t == 40) {
+      mixed.triangles.insert(mixed.triangles.end(), {line, line + 1, line + 2});
+      degenerate.push_back(true);
+    }
+    mixed.triangles.insert(mixed.triangles.end(), {c[0], c[1], c[2]});
+    degenerate.push_back(false);
+  }
+  const int dropped = static_cast<int>(std::count(degenerate.begin(), degenerate.end(), true));
+  TriangleMesh given, spatial;
+  ASSERT_TRUE(TriangleMesh::build(mixed.points, mixed.triangles, given).ok());
+  ASSERT_TRUE(TriangleMesh::build(mixed.points, mixed.triangles, spatial,
+                                  TriangleMesh::VertexOrder::Spatial)
+                  .ok());
+  EXPECT_EQ(spatial.droppedFaces(), dropped);
+  EXPECT_EQ(given.droppedFaces(), dropped);
+  ASSERT_EQ(spatial.numFaces(), input.numFaces());
+  EXPECT_EQ(spatial.numEdges(), given.numEdges());
+  EXPECT_EQ(spatial.boundaryEdges(), given.boundaryEdges());
+  EXPECT_EQ(spatial.numComponents(), given.numComponents());
+  for (int v = 0; v < spatial.numVertices(); ++v) {
+    EXPECT_TRUE(same(spatial.position(v), inputPoint(mixed, spatial.inputVertex(v))));
+  }
+  std::vector<int> seen(degenerate.size(), 0);
+  int previousSmallest = -1;
+  std::int64_t previousInput = -1;
+  for (int f = 0; f < spatial.numFaces(); ++f) {
+    const std::int64_t t = spatial.inputTriangle(f);
+    ASSERT_GE(t, 0);
+    ASSERT_LT(t, static_cast<std::int64_t>(degenerate.size()));
+    EXPECT_FALSE(degenerate[t]) << "face " << f << " is dropped triangle " << t;
+    ++seen[t];
+    const auto& fv = spatial.faceVertices(f);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(spatial.inputVertex(fv[k]), mixed.triangles[3 * t + k]);
+    }
+    const int smallest = std::min({fv[0], fv[1], fv[2]});
+    EXPECT_GE(smallest, previousSmallest) << "face " << f;
+    if (smallest == previousSmallest) EXPECT_GT(t, previousInput) << "face " << f;
+    previousSmallest = smallest;
+    previousInput = t;
+  }
+  for (std::size_t t = 0; t < degenerate.size(); ++t) {
+    EXPECT_EQ(seen[t], degenerate[t] ? 0 : 1) << "triangle " << t;
+  }
+}
+
 // mortonOrder against a plain reading of its contract: cells of 1/1023 of
 // the largest extent of the finite points' box, their three coordinates'
 // bits interleaved (x lowest), ids in increasing order within a cell, the
