@@ -25,17 +25,19 @@ std::uint64_t spreadBits(std::uint64_t x) {
 // 2.2 million keys took about 0.19 s to sort, most of the renumbering.
 void sortByCode(std::vector<std::uint64_t>& keys) {
   constexpr int kShift[] = {32, 43, 53}, kBits[] = {11, 10, 10};
+  auto digit = [&](std::uint64_t key, int p) {
+    return (key >> kShift[p]) & ((std::uint64_t{1} << kBits[p]) - 1);
+  };
   std::vector<std::uint64_t> other(keys.size());
   std::vector<std::size_t> counts[3];
   for (int p = 0; p < 3; ++p) counts[p].assign(std::size_t{1} << kBits[p], 0);
   for (const std::uint64_t key : keys) {
-    for (int p = 0; p < 3; ++p) ++counts[p][(key >> kShift[p]) & ((1u << kBits[p]) - 1)];
+    for (int p = 0; p < 3; ++p) ++counts[p][digit(key, p)];
   }
   for (int p = 0; p < 3; ++p) {
     std::size_t start = 0;
     for (std::size_t& c : counts[p]) start += std::exchange(c, start);
-    const std::uint64_t mask = (std::uint64_t{1} << kBits[p]) - 1;
-    for (const std::uint64_t key : keys) other[counts[p][(key >> kShift[p]) & mask]++] = key;
+    for (const std::uint64_t key : keys) other[counts[p][digit(key, p)]++] = key;
     keys.swap(other);
   }
 }
