@@ -11,8 +11,10 @@ add_library(geodesic_core STATIC
   src/window_overlap.cpp
   src/fan_minimizer.cpp
   src/fan_search.cpp
+  src/flip_out.cpp
   src/front_end.cpp
   src/geodesic_solver.cpp
+  src/intrinsic_triangulation.cpp
   src/parallel_starts.cpp
   src/path_relaxer.cpp
   src/point_welding.cpp

@@ -5,9 +5,13 @@
 #include <cmath>
 #include <sstream>
 #include <utility>
+#include <cstdio>
+#include <chrono>
+#include <cstdlib>
 
 #include "edge_path.h"
 #include "exact_geodesic.h"
+#include "flip_out.h"
 #include "geodesic/closest_point.h"
 #include "parallel_starts.h"
 #include "path_relaxer.h"
@@ -42,6 +46,7 @@ struct GeodesicSolver::Workspace {
       : search(mesh, std::move(graph)),
         relaxer(mesh),
         otherRelaxer(mesh),
+        flipOut(mesh),
         exact(mesh),
         typicalEdge(typicalEdgeLength(mesh)) {}
   EdgePathSearch search;
@@ -50,6 +55,7 @@ struct GeodesicSolver::Workspace {
   std::unique_ptr<EdgePathSearch> otherSearch;
   PathRelaxer relaxer;
   PathRelaxer otherRelaxer;
+  FlipOutShortener flipOut;
   ExactGeodesicSearch exact;
   std::unique_ptr<ClosestPointLocator> locator;  // built on the first projection
   std::vector<SurfacePoint> leg, otherLeg;
@@ -211,6 +217,14 @@ PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int l
       return;
     }
     if (!relaxIt) return;
+    static const int flipRings = getenv("EXP_FLIP") ? atoi(getenv("EXP_FLIP")) : 0;
+    static const int flipFrom = getenv("EXP_FLIP_FROM") ? atoi(getenv("EXP_FLIP_FROM")) : 0;
+    if (!acrossFaces && flipRings > 0 && static_cast<int>(path.size()) >= flipFrom) {
+      auto t0 = std::chrono::steady_clock::now();
+      const FlipOutReport fr = work_->flipOut.shorten(path, 100000000L);
+      auto t1 = std::chrono::steady_clock::now();
+      if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "flipout shortened %d flipouts %d flips %d faces %d in %.2f ms\n", fr.shortened, fr.flipOuts, fr.flips, fr.faces, std::chrono::duration<double, std::milli>(t1 - t0).count());
+    }
     // Cancelled (or the other start failed) before relaxing: never a result.
     if (cancel) {
       relaxation.cancelled = true;

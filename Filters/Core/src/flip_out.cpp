@@ -1,0 +1,198 @@
+#include "flip_out.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace geodesic { extern long g_cornerCalls; }
+long g_scan = 0, g_walk = 0, g_push = 0;
+namespace geodesic {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Joints within this of pi (radians) are left to the relaxation's test.
+constexpr double kAngleSlack = 1e-9;
+constexpr double kStays = 10;  // the angle of a joint that stays (above any)
+
+}  // namespace
+
+bool FlipOutShortener::laterJoint(const Joint& a, const Joint& b) { return a.angle > b.angle; }
+
+std::size_t FlipOutShortener::memoryBytes() const {
+  return triangulation_.memoryBytes() + segments_.capacity() * sizeof(Segment) +
+         heap_.capacity() * sizeof(Joint) +
+         (onPath_.capacity() + wedge_.capacity() + replacement_.capacity()) * sizeof(int) +
+         (crossings_.capacity() + result_.capacity()) * sizeof(SurfacePoint);
+}
+
+double FlipOutShortener::jointAngle(int s) {
+  IntrinsicTriangulation& tri = triangulation_;
+  const int in = segments_[s].halfedge, out = segments_[segments_[s].next].halfedge;
+  const int b = tri.head(in);
+  if (!tri.prepare(b)) {
+    failed_ = true;
+    return kStays;
+  }
+  const int back = tri.twin(in);  // b -> a
+  if (!tri.interior(b) || back == out) return kStays;
+  // The angle on the path's left: counterclockwise from out (b -> c) to back.
+  double left = 0;
+  int g = out;
+  for (int guard = 0; g != back; ++guard) {
+    if (guard > tri.numHalfedges()) return kStays;
+    left += tri.cornerAngle(g);
+    g = tri.ccw(g);
+    ++g_walk;
+  }
+  ++g_push;
+  return std::min(left, tri.coneAngle(b) - left);
+}
+
+void FlipOutShortener::push(int s) {
+  if (s == TriangleMesh::kNone || segments_[s].next == TriangleMesh::kNone) return;
+  const double angle = jointAngle(s);
+  if (!(angle < kPi - kAngleSlack)) return;
+  heap_.push_back({angle, s, segments_[s].next});
+  std::push_heap(heap_.begin(), heap_.end(), laterJoint);
+}
+
+bool FlipOutShortener::flipOutJoint(int s) {
+  IntrinsicTriangulation& tri = triangulation_;
+  const int n = segments_[s].next;
+  const int in = segments_[s].halfedge, out = segments_[n].halfedge;
+  const int b = tri.head(in), back = tri.twin(in);
+  double left = 0;
+  for (int g = out; g != back; g = tri.ccw(g)) left += tri.cornerAngle(g);
+  int from, to;
+  const bool onLeft = left < kPi - kAngleSlack;
+  if (onLeft) {
+    from = out;
+    to = back;
+  } else if (tri.coneAngle(b) - left < kPi - kAngleSlack) {
+    from = back;
+    to = out;
+  } else {
+    return false;
+  }
+  // Flip the wedge's inner edges while one can be: its far end's angle on
+  // the wedge's side below pi (and it is no path edge).
+  for (bool flipped = true; flipped && !failed_;) {
+    flipped = false;
+    for (int w = tri.ccw(from); w != to; w = tri.ccw(w)) {
+      ++g_scan;
+      if (onPath_[tri.edge(w)] > 0) continue;
+      const double atFar = tri.cornerAngle(tri.next(w)) + tri.cornerAngle(tri.twin(w));
+      if (atFar < kPi - kAngleSlack) {
+        if (tri.flip(w)) {
+          if (static_cast<int>(onPath_.size()) < tri.numHalfedges()) {
+            onPath_.resize(tri.numHalfedges(), 0);
+          }
+          flipped = true;
+          break;  // the wedge changed: scan it again
+        }
+      }
+    }
+  }
+  if (static_cast<int>(onPath_.size()) < tri.numHalfedges()) onPath_.resize(tri.numHalfedges(), 0);
+  // The wedge's outer edges, in the path's direction (a to c).
+  wedge_.clear();
+  for (int w = from; w != to; w = tri.ccw(w)) wedge_.push_back(w);
+  replacement_.clear();
+  if (onLeft) {
+    for (auto it = wedge_.rbegin(); it != wedge_.rend(); ++it) {
+      replacement_.push_back(tri.twin(tri.next(*it)));
+    }
+  } else {
+    for (int w : wedge_) replacement_.push_back(tri.next(w));
+  }
+  const double before = tri.length(in) + tri.length(out);
+  double after = 0;
+  for (int h : replacement_) after += tri.length(h);
+  if (!(after < before * (1 - 1e-15))) return false;
+  // Splice: segments s and n give way to the replacement.
+  const int prev = segments_[s].prev, next = segments_[n].next;
+  segments_[s].alive = segments_[n].alive = false;
+  --onPath_[tri.edge(in)];
+  --onPath_[tri.edge(out)];
+  int last = prev;
+  for (int h : replacement_) {
+    const int id = static_cast<int>(segments_.size());
+    segments_.push_back({h, last, TriangleMesh::kNone, true});
+    ++onPath_[tri.edge(h)];
+    if (last == TriangleMesh::kNone) {
+      first_ = id;
+    } else {
+      segments_[last].next = id;
+    }
+    last = id;
+  }
+  segments_[last].next = next;
+  if (next != TriangleMesh::kNone) segments_[next].prev = last;
+  // The joints that changed: at a, inside the replacement, at c.
+  push(prev);
+  for (int id = prev == TriangleMesh::kNone ? first_ : segments_[prev].next; id != next;
+       id = segments_[id].next) {
+    push(id);
+  }
+  return true;
+}
+
+FlipOutReport FlipOutShortener::shorten(std::vector<SurfacePoint>& path, long maxFlipOuts) {
+  FlipOutReport report;
+  const int count = static_cast<int>(path.size());
+  int firstVertex = 0, lastVertex = count - 1;
+  while (firstVertex < count && path[firstVertex].kind != SurfacePoint::Kind::Vertex) ++firstVertex;
+  while (lastVertex >= 0 && path[lastVertex].kind != SurfacePoint::Kind::Vertex) --lastVertex;
+  if (lastVertex - firstVertex < 2) return report;  // no joint to flip out
+  for (int i = firstVertex; i <= lastVertex; ++i) {
+    if (path[i].kind != SurfacePoint::Kind::Vertex) return report;  // not an edge path
+  }
+  IntrinsicTriangulation& tri = triangulation_;
+  tri.clear();
+  failed_ = false;
+  segments_.clear();
+  heap_.clear();
+  int previous = tri.addVertex(path[firstVertex].id);
+  if (!tri.prepare(previous)) return report;
+  for (int i = firstVertex + 1; i <= lastVertex; ++i) {
+    const int v = tri.addVertex(path[i].id);
+    if (!tri.prepare(v)) return report;
+    const int h = tri.halfedgeBetween(previous, v);
+    if (h == TriangleMesh::kNone) return report;
+    const int id = static_cast<int>(segments_.size());
+    segments_.push_back({h, id - 1, id + 1, true});
+    previous = v;
+  }
+  segments_.back().next = TriangleMesh::kNone;
+  first_ = 0;
+  onPath_.assign(tri.numHalfedges(), 0);
+  for (const Segment& seg : segments_) ++onPath_[tri.edge(seg.halfedge)];
+  for (std::size_t i = 0; i + 1 < segments_.size(); ++i) push(static_cast<int>(i));
+  while (!heap_.empty() && !failed_ && report.flipOuts < maxFlipOuts) {
+    std::pop_heap(heap_.begin(), heap_.end(), laterJoint);
+    const Joint joint = heap_.back();
+    heap_.pop_back();
+    const int s = joint.segment;
+    if (!segments_[s].alive || segments_[s].next != joint.next) continue;
+    if (flipOutJoint(s)) ++report.flipOuts;
+  }
+  report.flips = tri.flips();
+  if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "corners %ld scan %ld walk %ld pushes %ld\n", g_cornerCalls, g_scan, g_walk, g_push);
+  report.faces = tri.numFaces();
+  if (failed_) return report;
+  // Trace the chain over the mesh.
+  result_.assign(path.begin(), path.begin() + firstVertex + 1);
+  for (int s = first_; s != TriangleMesh::kNone; s = segments_[s].next) {
+    const int h = segments_[s].halfedge;
+    if (!tri.trace(h, crossings_)) return report;
+    result_.insert(result_.end(), crossings_.begin(), crossings_.end());
+    result_.push_back(SurfacePoint::atVertex(tri.meshVertex(tri.head(h))));
+  }
+  result_.insert(result_.end(), path.begin() + lastVertex + 1, path.end());
+  path.swap(result_);
+  report.shortened = true;
+  return report;
+}
+
+}  // namespace geodesic

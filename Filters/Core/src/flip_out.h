@@ -1,0 +1,86 @@
+// Shortening an edge path by edge flips: FlipOut (Sharp and Crane, "You Can
+// Find Geodesic Paths in Triangle Meshes by Just Flipping Edges", ACM Trans.
+// Graph. 39(6), 2020, Section 4), on an intrinsic triangulation of the faces
+// around the path (intrinsic_triangulation.h).
+//
+// Why: Eberly's passes (path_relaxer.h) move a path across one ring of
+// vertices where the straightened path touches a vertex, and each pass
+// straightens the whole path again, all its points moving: a path far from
+// its geodesic (the shortest edge path on a regular terrain) takes thousands
+// of passes, each as long as the path. Here the path is a chain of intrinsic
+// edges between vertices, each one straight by construction, and moving it
+// past a vertex costs the flips around that vertex.
+//
+// A joint (path vertex) whose angle on one side is below pi is flipped out:
+// the edges inside that wedge are flipped while one can be (its far end's
+// angle on the wedge's side below pi), and the two path edges at the joint
+// give way to the wedge's outer edges, which are shorter (the paper's
+// Section 4.2). Joints are taken smallest angle first (the paper's order:
+// it reached the same geodesics as the relaxation's passes on our meshes,
+// where taking the newest joint first let the path catch on other vertices).
+// Joints at vertices that are not interior (boundary, cuts, several fans)
+// stay. The result is traced over the mesh, and the relaxation then tests
+// and straightens it like any start path: the claim "locally shortest"
+// remains its test's.
+#pragma once
+
+#include <vector>
+
+#include "geodesic/surface_point.h"
+#include "geodesic/triangle_mesh.h"
+#include "intrinsic_triangulation.h"
+
+namespace geodesic {
+
+struct FlipOutReport {
+  bool shortened = false;  // `path` was replaced
+  int flipOuts = 0;        // joints flipped out
+  int flips = 0;
+  int faces = 0;  // mesh faces copied
+};
+
+class FlipOutShortener {
+ public:
+  explicit FlipOutShortener(const TriangleMesh& mesh) : triangulation_(mesh) {}
+
+  // `path` as EdgePathSearch returns it: its points from the first vertex to
+  // the last are vertices joined by mesh edges (the end points before and
+  // after them stay as they are). On success the points between the first
+  // and the last vertex are replaced by the shortened path's vertices and the
+  // mesh edges it crosses; otherwise (faces that cannot be oriented, a trace
+  // that meets a mesh vertex) `path` is left as it was. At most `maxFlipOuts`
+  // joints are flipped out.
+  FlipOutReport shorten(std::vector<SurfacePoint>& path, long maxFlipOuts);
+
+  std::size_t memoryBytes() const;
+
+ private:
+  struct Segment {
+    int halfedge;
+    int prev, next;  // segment ids, or kNone at the path's ends
+    bool alive;
+  };
+  struct Joint {
+    double angle;   // the smaller side's
+    int segment;    // the joint follows this segment
+    int next;       // ... and precedes this one (stale when that changed)
+  };
+  static bool laterJoint(const Joint& a, const Joint& b);  // the heap's order
+  // The smaller angle at the joint after segment s (its vertex prepared);
+  // large when the joint stays (not interior, or the path turns back).
+  double jointAngle(int s);
+  void push(int s);
+  // Flips out the joint after segment s; false when it stays.
+  bool flipOutJoint(int s);
+
+  IntrinsicTriangulation triangulation_;
+  std::vector<Segment> segments_;
+  int first_ = -1;
+  std::vector<int> onPath_;  // per intrinsic edge id: path segments on it
+  std::vector<Joint> heap_;
+  std::vector<int> wedge_, replacement_;
+  std::vector<SurfacePoint> crossings_, result_;
+  bool failed_ = false;
+};
+
+}  // namespace geodesic

@@ -1,0 +1,136 @@
+// An intrinsic triangulation of the faces around a path, with edge flips and
+// signposts: Sharp, Soliman and Crane, "Navigating Intrinsic Triangulations",
+// ACM Trans. Graph. 38(4), 2019 (edge lengths, flips, and the signpost
+// angles by which an intrinsic edge is traced over the mesh).
+//
+// The triangulation holds the mesh faces that the work on it has needed so
+// far: a vertex is prepared (all its mesh faces copied in, its signposts set)
+// before its fan is read or changed, so that a query pays for the part of the
+// mesh it touches, not for the mesh. The faces are copied from the shared,
+// read-only TriangleMesh into arrays of this object, oriented consistently as
+// they come (the mesh keeps no orientation). An edge starts as a mesh edge
+// and becomes, by flips, a geodesic segment between two vertices across
+// several mesh faces; its length is known exactly (the law of cosines in the
+// two faces it is flipped in), and its direction at each end is kept as a
+// signpost: the angle, counterclockwise around the vertex, from the vertex's
+// first mesh edge. Tracing follows that direction straight across the mesh
+// faces, unfolded one after the other, and gives the mesh edges it crosses.
+//
+// A vertex is interior when its mesh faces form one closed fan; the others
+// (on the mesh boundary or a cut, or joining several fans) are never flipped
+// around. A halfedge with no face on its side (the boundary, or a face not
+// yet copied) has a ghost twin; copying the face makes the ghost that face's
+// halfedge, so halfedge ids never change.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "geodesic/surface_point.h"
+#include "geodesic/triangle_mesh.h"
+
+namespace geodesic {
+
+class IntrinsicTriangulation {
+ public:
+  explicit IntrinsicTriangulation(const TriangleMesh& mesh) : mesh_(mesh) {}
+
+  // Empties the triangulation (the per-mesh stamps are kept).
+  void clear();
+  // The local vertex of a mesh vertex, added (unprepared) if new.
+  int addVertex(int meshVertex);
+  // Copies v's mesh faces in and sets its signposts, once. False when the
+  // faces cannot be oriented consistently (a Moebius strip among them); the
+  // triangulation must then not be used.
+  bool prepare(int v);
+  int meshVertex(int v) const { return meshVertexOf_[v]; }
+  // For a prepared vertex.
+  bool interior(int v) const { return interior_[v] != 0; }
+  double coneAngle(int v) const { return cone_[v]; }
+
+  int tail(int h) const { return tail_[h]; }
+  int head(int h) const { return tail_[twin_[h]]; }
+  int next(int h) const { return next_[h]; }
+  int prev(int h) const { return next_[next_[h]]; }
+  int twin(int h) const { return twin_[h]; }
+  bool hasFace(int h) const { return face_[h] >= 0; }
+  double length(int h) const { return length_[h]; }
+  // An edge's id: the smaller of its two halfedge ids.
+  int edge(int h) const { return h < twin_[h] ? h : twin_[h]; }
+  // Whether the edge is still the mesh edge it started as.
+  bool original(int h) const { return flipped_[edge(h)] == 0; }
+  // The interior angle at tail(h) of h's face.
+  double cornerAngle(int h) const {
+    const double c = corner_[h];
+    return c >= 0 ? c : computeCorner(h);
+  }
+  // The next halfedge counterclockwise around tail(h) (h must have a face).
+  int ccw(int h) const { return twin_[prev(h)]; }
+  // The halfedge from prepared vertex u to w before any flip, or kNone.
+  int halfedgeBetween(int u, int w) const;
+
+  // Flips the edge of h (both faces must exist), preparing its four
+  // vertices first; false when its faces do not form a convex quadrilateral
+  // (the new edge would leave them) or preparing failed.
+  bool flip(int h);
+  int flips() const { return flips_; }
+
+  // The mesh edges the intrinsic edge h crosses, from tail(h) to head(h), as
+  // edge points (none for an original edge). False when the trace meets a
+  // mesh vertex on its way, leaves the copied faces or does not arrive at
+  // head(h) within rounding.
+  bool trace(int h, std::vector<SurfacePoint>& crossings) const;
+
+  int numFaces() const { return static_cast<int>(meshFace_.size()); }
+  int numHalfedges() const { return static_cast<int>(tail_.size()); }
+  std::size_t memoryBytes() const;
+
+ private:
+  struct Point2 {
+    double x, y;
+  };
+  // Copies mesh face f in; `reversed`: its corners in the order 0, 2, 1.
+  bool addFace(int f, bool reversed);
+  // Whether mesh face f must be reversed to agree with a copied neighbour
+  // (false when it has none); `found` tells whether it has one.
+  bool orientationFor(int f, bool& found) const;
+  int newHalfedge();
+  void setCorners(int h);  // marks the corner angles of h's face unknown
+  double computeCorner(int h) const;
+  // The original halfedge around prepared vertex v whose face holds the
+  // direction at signpost `angle`, and the angle within that face.
+  bool originalSector(int v, double angle, int& h, double& within) const;
+  double originalCorner(int h) const;
+
+  const TriangleMesh& mesh_;
+  // Per mesh vertex and face: the local id, valid when the stamp is the
+  // current generation (allocated on the first use).
+  std::vector<std::uint32_t> vertexStamp_, faceStamp_;
+  std::vector<int> vertexLocal_, faceLocal_;
+  std::uint32_t generation_ = 0;
+  bool failed_ = false;
+
+  // Per local vertex.
+  std::vector<int> meshVertexOf_;
+  std::vector<char> prepared_, interior_;
+  std::vector<double> cone_;
+  std::vector<int> outBegin_, outCount_;  // into outPool_: original halfedges, counterclockwise
+  std::vector<int> outPool_;
+  // Per local face: its mesh face and the halfedge on each of its mesh edges.
+  std::vector<int> meshFace_, faceHalfedge_;
+  // Per halfedge, current triangulation.
+  std::vector<int> tail_, next_, twin_, face_;
+  std::vector<double> length_, signpost_;
+  // Computed when first read (negative: not yet): most corners of the faces
+  // that flips make are never read.
+  mutable std::vector<double> corner_;
+  std::vector<char> flipped_;  // per edge id
+  int flips_ = 0;
+  // Per halfedge, the mesh face it was copied with (for tracing; twins never
+  // change): its next halfedge there (kNone for a ghost), tail, mesh edge,
+  // length and signpost.
+  std::vector<int> originalNext_, originalTail_, originalEdge_;
+  std::vector<double> originalLength_, originalSignpost_;
+};
+
+}  // namespace geodesic
