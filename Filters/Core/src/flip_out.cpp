@@ -26,7 +26,7 @@ std::size_t FlipOutShortener::memoryBytes() const {
          (crossings_.capacity() + result_.capacity()) * sizeof(SurfacePoint);
 }
 
-double FlipOutShortener::jointAngle(int s) {
+double FlipOutShortener::jointAngle(int s, bool& onLeft) {
   IntrinsicTriangulation& tri = triangulation_;
   const int in = segments_[s].halfedge, out = segments_[segments_[s].next].halfedge;
   const int b = tri.head(in);
@@ -46,53 +46,51 @@ double FlipOutShortener::jointAngle(int s) {
     ++g_walk;
   }
   ++g_push;
-  return std::min(left, tri.coneAngle(b) - left);
+  const double right = tri.coneAngle(b) - left;
+  onLeft = left <= right;
+  return onLeft ? left : right;
 }
 
 void FlipOutShortener::push(int s) {
   if (s == TriangleMesh::kNone || segments_[s].next == TriangleMesh::kNone) return;
-  const double angle = jointAngle(s);
+  bool onLeft;
+  const double angle = jointAngle(s, onLeft);
   if (!(angle < kPi - kAngleSlack)) return;
-  heap_.push_back({angle, s, segments_[s].next});
+  const int b = triangulation_.head(segments_[s].halfedge);
+  heap_.push_back({angle, s, segments_[s].next, triangulation_.fanVersion(b), onLeft});
   std::push_heap(heap_.begin(), heap_.end(), laterJoint);
 }
 
-bool FlipOutShortener::flipOutJoint(int s) {
+bool FlipOutShortener::flipOutJoint(int s, bool onLeft) {
   IntrinsicTriangulation& tri = triangulation_;
   const int n = segments_[s].next;
   const int in = segments_[s].halfedge, out = segments_[n].halfedge;
-  const int b = tri.head(in), back = tri.twin(in);
-  double left = 0;
-  for (int g = out; g != back; g = tri.ccw(g)) left += tri.cornerAngle(g);
-  int from, to;
-  const bool onLeft = left < kPi - kAngleSlack;
-  if (onLeft) {
-    from = out;
-    to = back;
-  } else if (tri.coneAngle(b) - left < kPi - kAngleSlack) {
-    from = back;
-    to = out;
-  } else {
-    return false;
-  }
+  const int back = tri.twin(in);
+  // The wedge runs counterclockwise from `from` to `to`.
+  const int from = onLeft ? out : back, to = onLeft ? back : out;
   // Flip the wedge's inner edges while one can be: its far end's angle on
-  // the wedge's side below pi (and it is no path edge).
-  for (bool flipped = true; flipped && !failed_;) {
-    flipped = false;
-    for (int w = tri.ccw(from); w != to; w = tri.ccw(w)) {
-      ++g_scan;
-      if (onPath_[tri.edge(w)] > 0) continue;
-      const double atFar = tri.cornerAngle(tri.next(w)) + tri.cornerAngle(tri.twin(w));
-      if (atFar < kPi - kAngleSlack) {
-        if (tri.flip(w)) {
-          if (static_cast<int>(onPath_.size()) < tri.numHalfedges()) {
-            onPath_.resize(tri.numHalfedges(), 0);
-          }
-          flipped = true;
-          break;  // the wedge changed: scan it again
-        }
+  // the wedge's side below pi (and it is no path edge). A flip changes the
+  // far-end angles of the two spokes beside it only, so the scan steps back
+  // one spoke after a flip (a stack, as in a convex hull) and is done when it
+  // reaches the wedge's end.
+  int before = from;  // the spoke counterclockwise before w
+  for (int w = tri.ccw(from); w != to && !failed_;) {
+    ++g_scan;
+    if (onPath_[tri.edge(w)] == 0 && tri.cornersBelowPi(tri.next(w), tri.twin(w), kAngleSlack) &&
+        tri.flip(w)) {
+      if (static_cast<int>(onPath_.size()) < tri.numHalfedges()) onPath_.resize(tri.numHalfedges(), 0);
+      // w is gone from b's fan: go back to the spoke before it.
+      w = before;
+      if (w == from) {
+        w = tri.ccw(from);
+      } else {
+        // The spoke before `before`, clockwise around b.
+        before = tri.next(tri.twin(before));
       }
+      continue;
     }
+    before = w;
+    w = tri.ccw(w);
   }
   if (static_cast<int>(onPath_.size()) < tri.numHalfedges()) onPath_.resize(tri.numHalfedges(), 0);
   // The wedge's outer edges, in the path's direction (a to c).
@@ -106,10 +104,10 @@ bool FlipOutShortener::flipOutJoint(int s) {
   } else {
     for (int w : wedge_) replacement_.push_back(tri.next(w));
   }
-  const double before = tri.length(in) + tri.length(out);
+  const double lengthBefore = tri.length(in) + tri.length(out);
   double after = 0;
   for (int h : replacement_) after += tri.length(h);
-  if (!(after < before * (1 - 1e-15))) return false;
+  if (!(after < lengthBefore * (1 - 1e-15))) return false;
   // Splice: segments s and n give way to the replacement.
   const int prev = segments_[s].prev, next = segments_[n].next;
   segments_[s].alive = segments_[n].alive = false;
@@ -175,7 +173,11 @@ FlipOutReport FlipOutShortener::shorten(std::vector<SurfacePoint>& path, long ma
     heap_.pop_back();
     const int s = joint.segment;
     if (!segments_[s].alive || segments_[s].next != joint.next) continue;
-    if (flipOutJoint(s)) ++report.flipOuts;
+    if (joint.version != tri.fanVersion(tri.head(segments_[s].halfedge))) {
+      push(s);  // its fan changed since: measured again
+      continue;
+    }
+    if (flipOutJoint(s, joint.onLeft)) ++report.flipOuts;
   }
   report.flips = tri.flips();
   if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "corners %ld scan %ld walk %ld pushes %ld\n", g_cornerCalls, g_scan, g_walk, g_push);

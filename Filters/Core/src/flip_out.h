@@ -64,14 +64,16 @@ class FlipOutShortener {
     double angle;   // the smaller side's
     int segment;    // the joint follows this segment
     int next;       // ... and precedes this one (stale when that changed)
+    int version;    // the joint vertex's fan version when measured
+    bool onLeft;    // the smaller side is the path's left
   };
   static bool laterJoint(const Joint& a, const Joint& b);  // the heap's order
   // The smaller angle at the joint after segment s (its vertex prepared);
   // large when the joint stays (not interior, or the path turns back).
-  double jointAngle(int s);
+  double jointAngle(int s, bool& onLeft);
   void push(int s);
   // Flips out the joint after segment s; false when it stays.
-  bool flipOutJoint(int s);
+  bool flipOutJoint(int s, bool onLeft);
 
   IntrinsicTriangulation triangulation_;
   std::vector<Segment> segments_;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
 
 namespace geodesic {
 namespace {
@@ -48,15 +51,16 @@ void IntrinsicTriangulation::clear() {
   prepared_.clear();
   interior_.clear();
   cone_.clear();
+  fanVersion_.clear();
+  knownSignposts_.clear();
   outBegin_.clear();
   outCount_.clear();
   outPool_.clear();
   meshFace_.clear();
   faceHalfedge_.clear();
-  for (auto* v : {&tail_, &next_, &twin_, &face_, &originalNext_, &originalTail_, &originalEdge_}) {
-    v->clear();
-  }
-  for (auto* v : {&length_, &signpost_, &corner_, &originalLength_, &originalSignpost_}) v->clear();
+  he_.clear();
+  original_.clear();
+  corner_.clear();
   flipped_.clear();
 }
 
@@ -64,17 +68,10 @@ std::size_t IntrinsicTriangulation::memoryBytes() const {
   std::size_t ints = vertexLocal_.capacity() + faceLocal_.capacity() + meshVertexOf_.capacity() +
                      outBegin_.capacity() + outCount_.capacity() + outPool_.capacity() +
                      meshFace_.capacity() + faceHalfedge_.capacity();
-  for (auto* v : {&tail_, &next_, &twin_, &face_, &originalNext_, &originalTail_, &originalEdge_}) {
-    ints += v->capacity();
-  }
-  std::size_t doubles = cone_.capacity();
-  const std::vector<double>* arrays[] = {&length_, &signpost_, &corner_, &originalLength_,
-                                         &originalSignpost_};
-  for (const std::vector<double>* v : arrays) {
-    doubles += v->capacity();
-  }
+  const std::size_t doubles = cone_.capacity() + corner_.capacity();
   return (vertexStamp_.capacity() + faceStamp_.capacity()) * sizeof(std::uint32_t) +
-         ints * sizeof(int) + doubles * sizeof(double) + prepared_.capacity() +
+         ints * sizeof(int) + doubles * sizeof(double) + he_.capacity() * sizeof(Halfedge) +
+         original_.capacity() * sizeof(OriginalHalfedge) + prepared_.capacity() +
          interior_.capacity() + flipped_.capacity();
 }
 
@@ -87,31 +84,24 @@ int IntrinsicTriangulation::addVertex(int meshVertex) {
   prepared_.push_back(0);
   interior_.push_back(0);
   cone_.push_back(0);
+  fanVersion_.push_back(0);
+  knownSignposts_.push_back(0);
   outBegin_.push_back(0);
   outCount_.push_back(0);
   return v;
 }
 
 int IntrinsicTriangulation::newHalfedge() {
-  const int h = static_cast<int>(tail_.size());
-  tail_.push_back(TriangleMesh::kNone);
-  next_.push_back(TriangleMesh::kNone);
-  twin_.push_back(TriangleMesh::kNone);
-  face_.push_back(-1);
-  length_.push_back(0);
-  signpost_.push_back(0);
+  const int h = static_cast<int>(he_.size());
+  he_.push_back({TriangleMesh::kNone, TriangleMesh::kNone, TriangleMesh::kNone, -1, 0, 0});
   corner_.push_back(0);
   flipped_.push_back(0);
-  originalNext_.push_back(TriangleMesh::kNone);
-  originalTail_.push_back(TriangleMesh::kNone);
-  originalEdge_.push_back(TriangleMesh::kNone);
-  originalLength_.push_back(0);
-  originalSignpost_.push_back(0);
+  original_.push_back({TriangleMesh::kNone, TriangleMesh::kNone, TriangleMesh::kNone, 0, 0});
   return h;
 }
 
 void IntrinsicTriangulation::setCorners(int h) {
-  const int n = next_[h], p = next_[n];
+  const int n = he_[h].next, p = he_[n].next;
   corner_[h] = corner_[n] = corner_[p] = -1;
 }
 
@@ -120,13 +110,34 @@ namespace geodesic { long g_cornerCalls = 0; }
 namespace geodesic {
 double IntrinsicTriangulation::computeCorner(int h) const {
   ++g_cornerCalls;
-  const int n = next_[h], p = next_[n];
-  return corner_[h] = angleOpposite(length_[n], length_[h], length_[p]);
+  const int n = he_[h].next, p = he_[n].next;
+  return corner_[h] = angleOpposite(he_[n].length, he_[h].length, he_[p].length);
 }
 
 double IntrinsicTriangulation::originalCorner(int h) const {
-  const int n = originalNext_[h], p = originalNext_[n];
-  return angleOpposite(originalLength_[n], originalLength_[h], originalLength_[p]);
+  const int n = original_[h].next, p = original_[n].next;
+  return angleOpposite(original_[n].length, original_[h].length, original_[p].length);
+}
+
+bool IntrinsicTriangulation::cornersBelowPi(int h1, int h2, double slack) const {
+  const double a1 = corner_[h1], a2 = corner_[h2];
+  if (a1 >= 0 && a2 >= 0) return a1 + a2 < kPi - slack && a1 + a2 > slack;
+  // cos and sin of the corner at tail(h) from the three lengths.
+  auto cosSin = [&](int h, double& cs, double& sn) {
+    const int n = he_[h].next, p = he_[n].next;
+    const double a = he_[n].length, b = he_[h].length, c = he_[p].length;
+    const double pp = std::max(0.0, (a - b + c) * (a + b - c));
+    const double qq = std::max(0.0, (a + b + c) * (-a + b + c));
+    const double twoBc = 2 * b * c;
+    cs = (b * b + c * c - a * a) / twoBc;
+    sn = std::sqrt(pp * qq) / twoBc;
+  };
+  double c1, s1, c2, s2;
+  cosSin(h1, c1, s1);
+  cosSin(h2, c2, s2);
+  // Both corners lie in (0, pi), so their sum in (0, 2 pi): its sine exceeds
+  // sin(slack) exactly when the sum lies in (slack, pi - slack).
+  return s1 * c2 + c1 * s2 > slack;  // sin(slack) = slack for the slacks used (below 1e-6)
 }
 
 bool IntrinsicTriangulation::orientationFor(int f, bool& found) const {
@@ -142,7 +153,7 @@ bool IntrinsicTriangulation::orientationFor(int f, bool& found) const {
       const int hr = faceHalfedge_[3 * lg + j];
       found = true;
       // As given, f runs fv[k] -> fv[k + 1].
-      return meshVertexOf_[tail_[hr]] == fv[k];
+      return meshVertexOf_[he_[hr].tail] == fv[k];
     }
   }
   found = false;
@@ -172,33 +183,33 @@ bool IntrinsicTriangulation::addFace(int f, bool reversed) {
         if (mesh_.faceEdge(g, j) != e) continue;
         const int hr = faceHalfedge_[3 * lg + j];
         // It runs w -> u, and its twin, a ghost until now, becomes ours.
-        if (tail_[hr] != w || face_[twin_[hr]] >= 0) {
+        if (he_[hr].tail != w || he_[he_[hr].twin].face >= 0) {
           failed_ = true;
           return false;
         }
-        h = twin_[hr];
+        h = he_[hr].twin;
       }
     }
     if (h == TriangleMesh::kNone) {
       h = newHalfedge();
       const int ghost = newHalfedge();
-      twin_[h] = ghost;
-      twin_[ghost] = h;
-      tail_[ghost] = w;
+      he_[h].twin = ghost;
+      he_[ghost].twin = h;
+      he_[ghost].tail = w;
       const double l = distance(mesh_.position(order[k]), mesh_.position(order[(k + 1) % 3]));
-      length_[ghost] = originalLength_[ghost] = l;
-      originalTail_[ghost] = w;
-      originalEdge_[ghost] = e;
+      he_[ghost].length = original_[ghost].length = l;
+      original_[ghost].tail = w;
+      original_[ghost].edge = e;
     }
-    tail_[h] = u;
-    face_[h] = lf;
-    length_[h] = originalLength_[h] = length_[twin_[h]];
-    originalTail_[h] = u;
-    originalEdge_[h] = e;
+    he_[h].tail = u;
+    he_[h].face = lf;
+    he_[h].length = original_[h].length = he_[he_[h].twin].length;
+    original_[h].tail = u;
+    original_[h].edge = e;
     faceHalfedge_[3 * lf + mk] = h;
     ids[k] = h;
   }
-  for (int k = 0; k < 3; ++k) next_[ids[k]] = originalNext_[ids[k]] = ids[(k + 1) % 3];
+  for (int k = 0; k < 3; ++k) he_[ids[k]].next = original_[ids[k]].next = ids[(k + 1) % 3];
   setCorners(ids[0]);
   return true;
 }
@@ -240,7 +251,7 @@ bool IntrinsicTriangulation::prepare(int v) {
     const int lf = faceLocal_[mesh_.incidentFace(i)];
     for (int j = 0; j < 3; ++j) {
       const int h = faceHalfedge_[3 * lf + j];
-      if (tail_[h] == v) return h;
+      if (he_[h].tail == v) return h;
     }
     return static_cast<int>(TriangleMesh::kNone);
   };
@@ -253,13 +264,14 @@ bool IntrinsicTriangulation::prepare(int v) {
   auto walk = [&](int start) {
     double angle = offset;
     for (int h = start;;) {
-      signpost_[h] = originalSignpost_[h] = angle;
+      he_[h].signpost = original_[h].signpost = angle;
+      ++knownSignposts_[v];
       outPool_.push_back(h);
       ++halfedges;
       angle += cornerAngle(h);
       const int n = ccw(h);
-      if (face_[n] < 0) {  // the fan ends on a ghost leaving v
-        signpost_[n] = originalSignpost_[n] = angle;
+      if (he_[n].face < 0) {  // the fan ends on a ghost leaving v
+        he_[n].signpost = original_[n].signpost = angle;
         closed = false;
         break;
       }
@@ -277,7 +289,7 @@ bool IntrinsicTriangulation::prepare(int v) {
     for (int i = begin; i < end; ++i) {
       const int h = leaving(i);
       if (h == TriangleMesh::kNone || walked(h)) continue;
-      if (pass == 1 || face_[twin_[h]] < 0) walk(h);
+      if (pass == 1 || he_[he_[h].twin].face < 0) walk(h);
     }
   }
   outBegin_[v] = first;
@@ -295,27 +307,25 @@ int IntrinsicTriangulation::halfedgeBetween(int u, int w) const {
     const int h = outPool_[i];
     if (head(h) == w) return h;
     const int back = prev(h);  // arrives at u
-    if (tail_[back] == w) return twin_[back];
+    if (he_[back].tail == w) return he_[back].twin;
   }
   return TriangleMesh::kNone;
 }
 
 bool IntrinsicTriangulation::flip(int h) {
-  const int t = twin_[h];
-  if (face_[h] < 0 || face_[t] < 0) return false;
-  const int hn = next_[h], hp = next_[hn], tn = next_[t], tp = next_[tn];
-  const int b = tail_[h], x = tail_[t], y = tail_[hp], z = tail_[tp];
+  const int t = he_[h].twin;
+  if (he_[h].face < 0 || he_[t].face < 0) return false;
+  const int hn = he_[h].next, hp = he_[hn].next, tn = he_[t].next, tp = he_[tn].next;
+  const int b = he_[h].tail, x = he_[t].tail, y = he_[hp].tail, z = he_[tp].tail;
   if (y == z) return false;
   // Faces b x y (h = b->x) and x b z (t = x->b); convex at b and at x.
-  if (!(cornerAngle(h) + cornerAngle(tn) < kPi) || !(cornerAngle(hn) + cornerAngle(t) < kPi)) {
-    return false;
-  }
+  if (!cornersBelowPi(h, tn, 0) || !cornersBelowPi(hn, t, 0)) return false;
   // The four corners' fans change: their signposts must be set first.
   if (!prepare(b) || !prepare(x) || !prepare(y) || !prepare(z)) return false;
   // The new edge y-z, from the quadrilateral laid out on b -> x: y above
   // the line, z below, each from its triangle's three lengths.
-  const double bx = length_[h], by = length_[hp], xy = length_[hn], bz = length_[tn],
-               xz = length_[tp];
+  const double bx = he_[h].length, by = he_[hp].length, xy = he_[hn].length, bz = he_[tn].length,
+               xz = he_[tp].length;
   const double yAlong = (by * by - xy * xy + bx * bx) / (2 * bx);
   const double zAlong = (bz * bz - xz * xz + bx * bx) / (2 * bx);
   const double yHeight = std::sqrt(std::max(0.0, by * by - yAlong * yAlong));
@@ -323,30 +333,64 @@ bool IntrinsicTriangulation::flip(int h) {
   const double dx = yAlong - zAlong, dy = yHeight + zHeight;
   const double yz = std::sqrt(dx * dx + dy * dy);
   if (!(yz > 0)) return false;
-  const int faceA = face_[h], faceB = face_[t];
+  // h leaves b's fan and t leaves x's: a last known signpost there is
+  // passed on to the next halfedge counterclockwise (which stays).
+  auto handOver = [&](int g, int v) {
+    if (std::isnan(he_[g].signpost)) return;
+    if (knownSignposts_[v] == 1) {
+      const int n = ccw(g);
+      if (std::isnan(he_[n].signpost)) {
+        const double angle = he_[g].signpost + cornerAngle(g);
+        he_[n].signpost = cone_[v] > 0 && angle >= cone_[v] ? angle - cone_[v] : angle;
+        ++knownSignposts_[v];
+      }
+    }
+    --knownSignposts_[v];
+  };
+  handOver(h, b);
+  handOver(t, x);
+  const int faceA = he_[h].face, faceB = he_[t].face;
   // Now faces z y b (h = z->y, hp, tn) and y z x (t = y->z, tp, hn).
-  next_[h] = hp;
-  next_[hp] = tn;
-  next_[tn] = h;
-  next_[t] = tp;
-  next_[tp] = hn;
-  next_[hn] = t;
-  tail_[h] = z;
-  tail_[t] = y;
-  face_[tn] = faceA;
-  face_[hn] = faceB;
-  length_[h] = length_[t] = yz;
+  he_[h].next = hp;
+  he_[hp].next = tn;
+  he_[tn].next = h;
+  he_[t].next = tp;
+  he_[tp].next = hn;
+  he_[hn].next = t;
+  he_[h].tail = z;
+  he_[t].tail = y;
+  he_[tn].face = faceA;
+  he_[hn].face = faceB;
+  he_[h].length = he_[t].length = yz;
   setCorners(h);
   setCorners(t);
   flipped_[edge(h)] = 1;
   ++flips_;
-  // Counterclockwise around a vertex, twin(prev(g)) follows g by g's corner.
-  auto wrap = [&](int v, double angle) {
-    return cone_[v] > 0 && angle >= cone_[v] ? angle - cone_[v] : angle;
-  };
-  signpost_[h] = wrap(z, signpost_[tp] + cornerAngle(tp));
-  signpost_[t] = wrap(y, signpost_[hp] + cornerAngle(hp));
+  he_[h].signpost = he_[t].signpost = std::numeric_limits<double>::quiet_NaN();
+  for (int v : {b, x, y, z}) ++fanVersion_[v];
   return true;
+}
+
+double IntrinsicTriangulation::signpostOf(int h) const {
+  if (!std::isnan(he_[h].signpost)) return he_[h].signpost;
+  // Counterclockwise around a vertex, ccw(g) follows g by g's corner; a fan's
+  // ghost at its counterclockwise end is never flipped, so an open fan always
+  // ends on a known signpost.
+  double sum = 0;
+  for (int g = h, guard = 0; guard < numHalfedges(); ++guard) {
+    sum += cornerAngle(g);
+    g = ccw(g);
+    if (g == h) break;
+    if (!std::isnan(he_[g].signpost)) {
+      double angle = he_[g].signpost - sum;
+      const double cone = cone_[he_[h].tail];
+      if (cone > 0 && angle < 0) angle += cone;
+      ++knownSignposts_[he_[h].tail];
+      return he_[h].signpost = angle;
+    }
+    if (he_[g].face < 0) break;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 bool IntrinsicTriangulation::originalSector(int v, double angle, int& h, double& within) const {
@@ -357,7 +401,7 @@ bool IntrinsicTriangulation::originalSector(int v, double angle, int& h, double&
   const int begin = outBegin_[v], end = begin + outCount_[v];
   for (int i = begin; i < end; ++i) {
     const int g = outPool_[i];
-    const double start = originalSignpost_[g];
+    const double start = original_[g].signpost;
     if (angle >= start && angle < start + originalCorner(g)) {
       h = g;
       within = angle - start;
@@ -366,7 +410,7 @@ bool IntrinsicTriangulation::originalSector(int v, double angle, int& h, double&
   }
   if (cone_[v] > 0 && end > begin) {  // rounding past the end of a closed fan
     h = outPool_[end - 1];
-    within = std::min(originalCorner(h), std::max(0.0, angle - originalSignpost_[h]));
+    within = std::min(originalCorner(h), std::max(0.0, angle - original_[h].signpost));
     return true;
   }
   return false;
@@ -375,39 +419,40 @@ bool IntrinsicTriangulation::originalSector(int v, double angle, int& h, double&
 bool IntrinsicTriangulation::trace(int h, std::vector<SurfacePoint>& crossings) const {
   crossings.clear();
   if (original(h)) return true;
-  const int p = tail_[h], q = head(h);
-  const double length = length_[h];
+  const int p = he_[h].tail, q = head(h);
+  const double length = he_[h].length;
   int g;
   double within;
-  if (!originalSector(p, signpost_[h], g, within)) return false;
+  const double signpost = signpostOf(h);
+  if (std::isnan(signpost) || !originalSector(p, signpost, g, within)) { if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "trace fail 1\n", 1); return false; }
   // g's face (p, u, w), laid out with p at the origin and u on the x axis.
-  const int g1 = originalNext_[g], g2 = originalNext_[g1];
+  const int g1 = original_[g].next, g2 = original_[g1].next;
   const double corner = originalCorner(g);
   constexpr double kAlong = 1e-12;
-  if (within <= kAlong) return originalTail_[g1] == q;  // along a mesh edge: to its end only
-  if (corner - within <= kAlong) return originalTail_[g2] == q;
+  if (within <= kAlong) return original_[g1].tail == q;  // along a mesh edge: to its end only
+  if (corner - within <= kAlong) return original_[g2].tail == q;
   const double cx = std::cos(within), cy = std::sin(within);
-  Point2 pu{originalLength_[g], 0};
-  Point2 pw{originalLength_[g2] * std::cos(corner), originalLength_[g2] * std::sin(corner)};
+  Point2 pu{original_[g].length, 0};
+  Point2 pw{original_[g2].length * std::cos(corner), original_[g2].length * std::sin(corner)};
   int e = g1;  // crossed from its tail (right of the ray) to its head (left)
-  for (std::size_t guard = 0; guard <= tail_.size(); ++guard) {
+  for (std::size_t guard = 0; guard <= he_.size(); ++guard) {
     const double ex = pw.x - pu.x, ey = pw.y - pu.y;
     const double denom = cross2(cx, cy, ex, ey);
-    if (!(std::fabs(denom) > 0)) return false;
+    if (!(std::fabs(denom) > 0)) { if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "trace fail 2\n", 2); return false; }
     const double s = -cross2(cx, cy, pu.x, pu.y) / denom;
     const double at = (pu.x + s * ex) * cx + (pu.y + s * ey) * cy;
-    if (!(s > kSnap && s < 1 - kSnap)) return false;    // through a mesh vertex
-    if (at > length * (1 + kArrival)) return false;     // went past q
-    const int meshEdge = originalEdge_[e];
-    const int tailMesh = meshVertexOf_[originalTail_[e]];
+    if (!(s > kSnap && s < 1 - kSnap)) { if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "trace fail 3\n", 3); return false; }    // through a mesh vertex
+    if (at > length * (1 + kArrival)) { if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "trace fail 4\n", 4); return false; }     // went past q
+    const int meshEdge = original_[e].edge;
+    const int tailMesh = meshVertexOf_[original_[e].tail];
     crossings.push_back(
         SurfacePoint::onEdge(meshEdge, mesh_.edgeVertices(meshEdge)[0] == tailMesh ? s : 1 - s));
-    const int te = twin_[e];
-    if (originalNext_[te] == TriangleMesh::kNone) return false;  // a ghost: out of the faces
-    const int te1 = originalNext_[te], te2 = originalNext_[te1];
-    const int r = originalTail_[te2];
+    const int te = he_[e].twin;
+    if (original_[te].next == TriangleMesh::kNone) { if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "trace fail 5\n", 5); return false; }  // a ghost: out of the faces
+    const int te1 = original_[te].next, te2 = original_[te1].next;
+    const int r = original_[te2].tail;
     // r lies right of u -> w (in the face ahead).
-    const double lur = originalLength_[te1], lwr = originalLength_[te2];
+    const double lur = original_[te1].length, lwr = original_[te2].length;
     const double len = std::sqrt(ex * ex + ey * ey);
     const double along = (lur * lur - lwr * lwr + len * len) / (2 * len);
     const double height = std::sqrt(std::max(0.0, lur * lur - along * along));
@@ -420,7 +465,7 @@ bool IntrinsicTriangulation::trace(int h, std::vector<SurfacePoint>& crossings) 
         return true;
       }
     }
-    if (std::fabs(side) <= 1e-14 * length) return false;  // through a mesh vertex
+    if (std::fabs(side) <= 1e-14 * length) { if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "trace fail 6\n", 6); return false; }  // through a mesh vertex
     if (side > 0) {
       e = te1;  // u -> r
       pw = pr;
@@ -429,7 +474,7 @@ bool IntrinsicTriangulation::trace(int h, std::vector<SurfacePoint>& crossings) 
       pu = pr;
     }
   }
-  return false;
+  { if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "trace fail 7\n", 7); return false; }
 }
 
 }  // namespace geodesic

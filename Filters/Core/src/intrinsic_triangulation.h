@@ -48,15 +48,15 @@ class IntrinsicTriangulation {
   bool interior(int v) const { return interior_[v] != 0; }
   double coneAngle(int v) const { return cone_[v]; }
 
-  int tail(int h) const { return tail_[h]; }
-  int head(int h) const { return tail_[twin_[h]]; }
-  int next(int h) const { return next_[h]; }
-  int prev(int h) const { return next_[next_[h]]; }
-  int twin(int h) const { return twin_[h]; }
-  bool hasFace(int h) const { return face_[h] >= 0; }
-  double length(int h) const { return length_[h]; }
+  int tail(int h) const { return he_[h].tail; }
+  int head(int h) const { return he_[he_[h].twin].tail; }
+  int next(int h) const { return he_[h].next; }
+  int prev(int h) const { return he_[he_[h].next].next; }
+  int twin(int h) const { return he_[h].twin; }
+  bool hasFace(int h) const { return he_[h].face >= 0; }
+  double length(int h) const { return he_[h].length; }
   // An edge's id: the smaller of its two halfedge ids.
-  int edge(int h) const { return h < twin_[h] ? h : twin_[h]; }
+  int edge(int h) const { return h < he_[h].twin ? h : he_[h].twin; }
   // Whether the edge is still the mesh edge it started as.
   bool original(int h) const { return flipped_[edge(h)] == 0; }
   // The interior angle at tail(h) of h's face.
@@ -64,8 +64,12 @@ class IntrinsicTriangulation {
     const double c = corner_[h];
     return c >= 0 ? c : computeCorner(h);
   }
+  // Whether the corners at the tails of h1 and h2 sum to less than pi - slack
+  // (and more than slack): by the sine of the sum, from the lengths, without
+  // the angles unless they are known already.
+  bool cornersBelowPi(int h1, int h2, double slack) const;
   // The next halfedge counterclockwise around tail(h) (h must have a face).
-  int ccw(int h) const { return twin_[prev(h)]; }
+  int ccw(int h) const { return he_[prev(h)].twin; }
   // The halfedge from prepared vertex u to w before any flip, or kNone.
   int halfedgeBetween(int u, int w) const;
 
@@ -74,6 +78,8 @@ class IntrinsicTriangulation {
   // (the new edge would leave them) or preparing failed.
   bool flip(int h);
   int flips() const { return flips_; }
+  // Incremented whenever a flip changes v's fan.
+  int fanVersion(int v) const { return fanVersion_[v]; }
 
   // The mesh edges the intrinsic edge h crosses, from tail(h) to head(h), as
   // edge points (none for an original edge). False when the trace meets a
@@ -82,7 +88,7 @@ class IntrinsicTriangulation {
   bool trace(int h, std::vector<SurfacePoint>& crossings) const;
 
   int numFaces() const { return static_cast<int>(meshFace_.size()); }
-  int numHalfedges() const { return static_cast<int>(tail_.size()); }
+  int numHalfedges() const { return static_cast<int>(he_.size()); }
   std::size_t memoryBytes() const;
 
  private:
@@ -101,6 +107,10 @@ class IntrinsicTriangulation {
   // direction at signpost `angle`, and the angle within that face.
   bool originalSector(int v, double angle, int& h, double& within) const;
   double originalCorner(int h) const;
+  // The signpost of h: set when h is copied; after a flip found when first
+  // needed (for tracing), from the nearest known one counterclockwise, and
+  // NaN when none is known around the vertex.
+  double signpostOf(int h) const;
 
   const TriangleMesh& mesh_;
   // Per mesh vertex and face: the local id, valid when the stamp is the
@@ -114,13 +124,21 @@ class IntrinsicTriangulation {
   std::vector<int> meshVertexOf_;
   std::vector<char> prepared_, interior_;
   std::vector<double> cone_;
+  std::vector<int> fanVersion_;
+  // Halfedges leaving the vertex whose signpost is known: never 0 (a flip
+  // taking the last one away passes it on first), so signpostOf finds one.
+  mutable std::vector<int> knownSignposts_;
   std::vector<int> outBegin_, outCount_;  // into outPool_: original halfedges, counterclockwise
   std::vector<int> outPool_;
   // Per local face: its mesh face and the halfedge on each of its mesh edges.
   std::vector<int> meshFace_, faceHalfedge_;
-  // Per halfedge, current triangulation.
-  std::vector<int> tail_, next_, twin_, face_;
-  std::vector<double> length_, signpost_;
+  // Per halfedge, current triangulation (face < 0: a ghost).
+  struct Halfedge {
+    int tail, next, twin, face;
+    double length;
+    mutable double signpost;  // NaN: not known yet (signpostOf)
+  };
+  std::vector<Halfedge> he_;
   // Computed when first read (negative: not yet): most corners of the faces
   // that flips make are never read.
   mutable std::vector<double> corner_;
@@ -129,8 +147,11 @@ class IntrinsicTriangulation {
   // Per halfedge, the mesh face it was copied with (for tracing; twins never
   // change): its next halfedge there (kNone for a ghost), tail, mesh edge,
   // length and signpost.
-  std::vector<int> originalNext_, originalTail_, originalEdge_;
-  std::vector<double> originalLength_, originalSignpost_;
+  struct OriginalHalfedge {
+    int next, tail, edge;
+    double length, signpost;
+  };
+  std::vector<OriginalHalfedge> original_;
 };
 
 }  // namespace geodesic
