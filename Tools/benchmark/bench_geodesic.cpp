@@ -6,7 +6,7 @@
 //                  [--random N] [--seed S] [--vertex-limit M] [--write-pairs OUT.csv]
 //                  [--json OUT.json] [--start edges|faces|best] [--global] [--budget S]
 //                  [--quiet] [--threads N [--rounds R]] [--leg-threads N]
-//                  [--record-as METHOD]
+//                  [--record-as METHOD] [--no-flips]
 //
 // --global measures the certified global mode (GeodesicOptions::global): the
 // status column then says whether each path was certified, and the summary
@@ -22,7 +22,9 @@
 // --leg-threads N sets GeodesicOptions::legThreads (default 1): with 2, each
 // path relaxes its two starts at the same time, as the VTK filter does on a
 // machine with two or more cores. --record-as names the method in the JSON
-// (default ours, or ours-global).
+// (default ours, or ours-global). --no-flips relaxes the edge start without
+// shortening it by flips first (GeodesicOptions::flipEdgeStart = false, where
+// the measured core has the option).
 //
 // PAIRS.csv has a header with `source` and `target` columns (0-based vertex
 // ids of the file); when it also has a `mesh` column, only the rows naming
@@ -66,6 +68,7 @@ struct Args {
   int threads = 0;    // batch mode on this many threads; 0: per-path timing
   int rounds = 3;
   int legThreads = 1;  // GeodesicOptions::legThreads
+  bool flips = true;   // GeodesicOptions::flipEdgeStart
   std::string recordAs;  // the method name in the JSON (default ours / ours-global)
 };
 
@@ -107,6 +110,8 @@ bool parseArgs(int argc, char** argv, Args& a) {
       if (!value(v)) return false;
       a.threads = std::stoi(v);
       if (a.threads < 1) return false;
+    } else if (k == "--no-flips") {
+      a.flips = false;
     } else if (k == "--record-as") {
       if (!value(a.recordAs)) return false;
     } else if (k == "--leg-threads") {
@@ -199,6 +204,15 @@ long long solverBytes(const Solver&, long) {
   return -1;
 }
 
+// GeodesicOptions::flipEdgeStart where the measured core has it (older commits
+// do not: they never flip).
+template <class Options>
+auto setFlips(Options& o, bool flips, int) -> decltype(void(o.flipEdgeStart = flips)) {
+  o.flipEdgeStart = flips;
+}
+template <class Options>
+void setFlips(Options&, bool, long) {}
+
 std::string baseName(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
@@ -213,7 +227,8 @@ int main(int argc, char** argv) {
                  "usage: %s --mesh FILE.obj [--pairs PAIRS.csv [--mesh-name NAME]] [--random N]"
                  " [--seed S] [--vertex-limit M] [--write-pairs OUT.csv] [--json OUT.json]"
                  " [--start edges|faces|best] [--global] [--budget S] [--quiet]"
-                 " [--threads N [--rounds R]] [--leg-threads N] [--record-as METHOD]\n",
+                 " [--threads N [--rounds R]] [--leg-threads N] [--record-as METHOD]"
+                 " [--no-flips]\n",
                  argv[0]);
     return 2;
   }
@@ -271,6 +286,7 @@ int main(int argc, char** argv) {
                                           : geodesic::StartPath::BestOfBoth;
   options.global = args.global;
   options.legThreads = args.legThreads;
+  setFlips(options, args.flips, 0);
   if (args.threads > 0) {
     return geodesic::bench::runBatchBenchmark(mesh, meshPairs, options, args.threads, args.rounds);
   }

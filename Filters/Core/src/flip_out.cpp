@@ -1,19 +1,16 @@
 #include "flip_out.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
-namespace geodesic { extern long g_cornerCalls; }
-long g_scan = 0, g_walk = 0, g_push = 0;
 namespace geodesic {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 // Joints within this of pi (radians) are left to the relaxation's test.
 constexpr double kAngleSlack = 1e-9;
-constexpr double kStays = 10;  // the angle of a joint that stays (above any)
+constexpr double kStays = 10;  // the angle given a joint that stays (above any)
+// How many flip-outs between two calls of the caller's keepGoing.
+constexpr int kCheckEvery = 256;
 
 }  // namespace
 
@@ -38,14 +35,10 @@ double FlipOutShortener::jointAngle(int s, bool& onLeft) {
   if (!tri.interior(b) || back == out) return kStays;
   // The angle on the path's left: counterclockwise from out (b -> c) to back.
   double left = 0;
-  int g = out;
-  for (int guard = 0; g != back; ++guard) {
-    if (guard > tri.numHalfedges()) return kStays;
+  for (int g = out, guard = 0; g != back; g = tri.ccw(g)) {
+    if (++guard > tri.numHalfedges()) return kStays;  // not a fan: never expected
     left += tri.cornerAngle(g);
-    g = tri.ccw(g);
-    ++g_walk;
   }
-  ++g_push;
   const double right = tri.coneAngle(b) - left;
   onLeft = left <= right;
   return onLeft ? left : right;
@@ -53,7 +46,7 @@ double FlipOutShortener::jointAngle(int s, bool& onLeft) {
 
 void FlipOutShortener::push(int s) {
   if (s == TriangleMesh::kNone || segments_[s].next == TriangleMesh::kNone) return;
-  bool onLeft;
+  bool onLeft = false;
   const double angle = jointAngle(s, onLeft);
   if (!(angle < kPi - kAngleSlack)) return;
   const int b = triangulation_.head(segments_[s].halfedge);
@@ -66,7 +59,7 @@ bool FlipOutShortener::flipOutJoint(int s, bool onLeft) {
   const int n = segments_[s].next;
   const int in = segments_[s].halfedge, out = segments_[n].halfedge;
   const int back = tri.twin(in);
-  // The wedge runs counterclockwise from `from` to `to`.
+  // The wedge runs counterclockwise from `from` to `to` around the joint.
   const int from = onLeft ? out : back, to = onLeft ? back : out;
   // Flip the wedge's inner edges while one can be: its far end's angle on
   // the wedge's side below pi (and it is no path edge). A flip changes the
@@ -75,24 +68,23 @@ bool FlipOutShortener::flipOutJoint(int s, bool onLeft) {
   // reaches the wedge's end.
   int before = from;  // the spoke counterclockwise before w
   for (int w = tri.ccw(from); w != to && !failed_;) {
-    ++g_scan;
     if (onPath_[tri.edge(w)] == 0 && tri.cornersBelowPi(tri.next(w), tri.twin(w), kAngleSlack) &&
         tri.flip(w)) {
-      if (static_cast<int>(onPath_.size()) < tri.numHalfedges()) onPath_.resize(tri.numHalfedges(), 0);
-      // w is gone from b's fan: go back to the spoke before it.
-      w = before;
+      if (static_cast<int>(onPath_.size()) < tri.numHalfedges()) {
+        onPath_.resize(tri.numHalfedges(), 0);  // the flip's preparing copied faces in
+      }
+      w = before;  // w left the fan: back to the spoke before it
       if (w == from) {
         w = tri.ccw(from);
       } else {
-        // The spoke before `before`, clockwise around b.
-        before = tri.next(tri.twin(before));
+        before = tri.next(tri.twin(before));  // clockwise around the joint
       }
       continue;
     }
     before = w;
     w = tri.ccw(w);
   }
-  if (static_cast<int>(onPath_.size()) < tri.numHalfedges()) onPath_.resize(tri.numHalfedges(), 0);
+  if (failed_) return false;
   // The wedge's outer edges, in the path's direction (a to c).
   wedge_.clear();
   for (int w = from; w != to; w = tri.ccw(w)) wedge_.push_back(w);
@@ -105,9 +97,11 @@ bool FlipOutShortener::flipOutJoint(int s, bool onLeft) {
     for (int w : wedge_) replacement_.push_back(tri.next(w));
   }
   const double lengthBefore = tri.length(in) + tri.length(out);
-  double after = 0;
-  for (int h : replacement_) after += tri.length(h);
-  if (!(after < lengthBefore * (1 - 1e-15))) return false;
+  double lengthAfter = 0;
+  for (int h : replacement_) lengthAfter += tri.length(h);
+  // Shorter in exact arithmetic (the paper's Section 4.2); kept only when
+  // shorter in floating point too, so that the flip-outs end.
+  if (!(lengthAfter < lengthBefore * (1 - 1e-15))) return false;
   // Splice: segments s and n give way to the replacement.
   const int prev = segments_[s].prev, next = segments_[n].next;
   segments_[s].alive = segments_[n].alive = false;
@@ -136,7 +130,8 @@ bool FlipOutShortener::flipOutJoint(int s, bool onLeft) {
   return true;
 }
 
-FlipOutReport FlipOutShortener::shorten(std::vector<SurfacePoint>& path, long maxFlipOuts) {
+FlipOutReport FlipOutShortener::shorten(std::vector<SurfacePoint>& path, long maxFlipOuts,
+                                        const std::function<bool()>& keepGoing) {
   FlipOutReport report;
   const int count = static_cast<int>(path.size());
   int firstVertex = 0, lastVertex = count - 1;
@@ -165,22 +160,27 @@ FlipOutReport FlipOutShortener::shorten(std::vector<SurfacePoint>& path, long ma
   segments_.back().next = TriangleMesh::kNone;
   first_ = 0;
   onPath_.assign(tri.numHalfedges(), 0);
-  for (const Segment& seg : segments_) ++onPath_[tri.edge(seg.halfedge)];
+  for (const Segment& segment : segments_) ++onPath_[tri.edge(segment.halfedge)];
   for (std::size_t i = 0; i + 1 < segments_.size(); ++i) push(static_cast<int>(i));
+  // Smallest angle first.
   while (!heap_.empty() && !failed_ && report.flipOuts < maxFlipOuts) {
     std::pop_heap(heap_.begin(), heap_.end(), laterJoint);
     const Joint joint = heap_.back();
     heap_.pop_back();
     const int s = joint.segment;
-    if (!segments_[s].alive || segments_[s].next != joint.next) continue;
+    if (!segments_[s].alive || segments_[s].next != joint.next) continue;  // replaced since
     if (joint.version != tri.fanVersion(tri.head(segments_[s].halfedge))) {
-      push(s);  // its fan changed since: measured again
+      push(s);  // its fan changed since it was measured: measure it again
       continue;
     }
-    if (flipOutJoint(s, joint.onLeft)) ++report.flipOuts;
+    if (flipOutJoint(s, joint.onLeft) && ++report.flipOuts % kCheckEvery == 0 && keepGoing &&
+        !keepGoing()) {
+      report.flips = tri.flips();
+      report.faces = tri.numFaces();
+      return report;
+    }
   }
   report.flips = tri.flips();
-  if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "corners %ld scan %ld walk %ld pushes %ld\n", g_cornerCalls, g_scan, g_walk, g_push);
   report.faces = tri.numFaces();
   if (failed_) return report;
   // Trace the chain over the mesh.

@@ -24,6 +24,7 @@
 // remains its test's.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "geodesic/surface_point.h"
@@ -48,9 +49,12 @@ class FlipOutShortener {
   // after them stay as they are). On success the points between the first
   // and the last vertex are replaced by the shortened path's vertices and the
   // mesh edges it crosses; otherwise (faces that cannot be oriented, a trace
-  // that meets a mesh vertex) `path` is left as it was. At most `maxFlipOuts`
-  // joints are flipped out.
-  FlipOutReport shorten(std::vector<SurfacePoint>& path, long maxFlipOuts);
+  // that meets a mesh vertex, `keepGoing` returning false) `path` is left as
+  // it was. At most `maxFlipOuts` joints are flipped out (the path is then
+  // shorter, not yet straight); `keepGoing` (may be empty) is asked every
+  // few hundred.
+  FlipOutReport shorten(std::vector<SurfacePoint>& path, long maxFlipOuts,
+                        const std::function<bool()>& keepGoing);
 
   std::size_t memoryBytes() const;
 

@@ -5,9 +5,6 @@
 #include <cmath>
 #include <sstream>
 #include <utility>
-#include <cstdio>
-#include <chrono>
-#include <cstdlib>
 
 #include "edge_path.h"
 #include "exact_geodesic.h"
@@ -25,6 +22,16 @@ namespace {
 // that is short: on spot (30 reference pairs, 7-35 typical edges apart) 6
 // gave the lowest median, 0.12-0.15 ms against 0.16-0.23 on one thread.
 constexpr double kEdgesForThread = 6;
+// Edge starts of fewer points are relaxed without flips first: their
+// relaxation is short (the shared meshes' reference pairs took the same time
+// either way), and the flips' copy of the faces around a path that sweeps
+// much of a small mesh would be most of the solver's memory (spot: 305
+// instead of 269 bytes per triangle).
+constexpr int kFlipEdgeStartFrom = 64;
+// The flip-outs are capped (each shortens the path, so they end; the cap
+// bounds the time on any input): a flip-out moves the path past about one
+// vertex, and the relaxation goes on from wherever the flips stopped.
+constexpr long kFlipOutsPerVertex = 4;
 
 // The median length of up to 1,025 edges spread over the mesh.
 double typicalEdgeLength(const TriangleMesh& mesh) {
@@ -80,6 +87,7 @@ std::size_t GeodesicSolver::memoryBytes() const {
   const std::size_t otherSearch = work_->otherSearch ? work_->otherSearch->scratchBytes() : 0;
   return work_->search.memoryBytes() + otherSearch + work_->exact.memoryBytes() +
          work_->relaxer.memoryBytes() + work_->otherRelaxer.memoryBytes() +
+         work_->flipOut.memoryBytes() +
          (work_->leg.capacity() + work_->otherLeg.capacity()) * sizeof(SurfacePoint);
 }
 
@@ -217,13 +225,15 @@ PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int l
       return;
     }
     if (!relaxIt) return;
-    static const int flipRings = getenv("EXP_FLIP") ? atoi(getenv("EXP_FLIP")) : 0;
-    static const int flipFrom = getenv("EXP_FLIP_FROM") ? atoi(getenv("EXP_FLIP_FROM")) : 0;
-    if (!acrossFaces && flipRings > 0 && static_cast<int>(path.size()) >= flipFrom) {
-      auto t0 = std::chrono::steady_clock::now();
-      const FlipOutReport fr = work_->flipOut.shorten(path, 100000000L);
-      auto t1 = std::chrono::steady_clock::now();
-      if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "flipout shortened %d flipouts %d flips %d faces %d in %.2f ms\n", fr.shortened, fr.flipOuts, fr.flips, fr.faces, std::chrono::duration<double, std::milli>(t1 - t0).count());
+    if (!acrossFaces && options.flipEdgeStart &&
+        static_cast<int>(path.size()) >= kFlipEdgeStartFrom) {
+      // The flips poll `cancel` (and report progress) as the passes do; a
+      // cancelled or failed shortening leaves the edge path as it was.
+      work_->flipOut.shorten(path, kFlipOutsPerVertex * mesh_.numVertices() + 1024, [&] {
+        if (cancel.load()) return false;
+        if (reportsProgress && onPass && !onPass(0)) cancel = true;
+        return !cancel.load();
+      });
     }
     // Cancelled (or the other start failed) before relaxing: never a result.
     if (cancel) {

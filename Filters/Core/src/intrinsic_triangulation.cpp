@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 namespace geodesic {
@@ -34,16 +32,9 @@ double cross2(double ax, double ay, double bx, double by) { return ax * by - ay 
 }  // namespace
 
 void IntrinsicTriangulation::clear() {
-  if (vertexStamp_.empty()) {
-    vertexStamp_.assign(mesh_.numVertices(), 0);
-    vertexLocal_.assign(mesh_.numVertices(), TriangleMesh::kNone);
-    faceStamp_.assign(mesh_.numFaces(), 0);
-    faceLocal_.assign(mesh_.numFaces(), TriangleMesh::kNone);
-  }
-  if (++generation_ == 0) {  // wrapped: clear the stamps once every 2^32 paths
-    std::fill(vertexStamp_.begin(), vertexStamp_.end(), 0);
-    std::fill(faceStamp_.begin(), faceStamp_.end(), 0);
-    generation_ = 1;
+  if (vertexLocal_.empty()) {
+    vertexLocal_.assign(mesh_.numVertices(), 0);
+    faceLocal_.assign(mesh_.numFaces(), 0);
   }
   failed_ = false;
   flips_ = 0;
@@ -56,6 +47,7 @@ void IntrinsicTriangulation::clear() {
   outBegin_.clear();
   outCount_.clear();
   outPool_.clear();
+  outSignpost_.clear();
   meshFace_.clear();
   faceHalfedge_.clear();
   he_.clear();
@@ -67,17 +59,16 @@ void IntrinsicTriangulation::clear() {
 std::size_t IntrinsicTriangulation::memoryBytes() const {
   std::size_t ints = vertexLocal_.capacity() + faceLocal_.capacity() + meshVertexOf_.capacity() +
                      outBegin_.capacity() + outCount_.capacity() + outPool_.capacity() +
+                     fanVersion_.capacity() + knownSignposts_.capacity() +
                      meshFace_.capacity() + faceHalfedge_.capacity();
-  const std::size_t doubles = cone_.capacity() + corner_.capacity();
-  return (vertexStamp_.capacity() + faceStamp_.capacity()) * sizeof(std::uint32_t) +
-         ints * sizeof(int) + doubles * sizeof(double) + he_.capacity() * sizeof(Halfedge) +
+  const std::size_t doubles = cone_.capacity() + corner_.capacity() + outSignpost_.capacity();
+  return ints * sizeof(int) + doubles * sizeof(double) + he_.capacity() * sizeof(Halfedge) +
          original_.capacity() * sizeof(OriginalHalfedge) + prepared_.capacity() +
          interior_.capacity() + flipped_.capacity();
 }
 
 int IntrinsicTriangulation::addVertex(int meshVertex) {
-  if (vertexStamp_[meshVertex] == generation_) return vertexLocal_[meshVertex];
-  vertexStamp_[meshVertex] = generation_;
+  if (hasVertex(meshVertex)) return vertexLocal_[meshVertex];
   const int v = static_cast<int>(meshVertexOf_.size());
   vertexLocal_[meshVertex] = v;
   meshVertexOf_.push_back(meshVertex);
@@ -96,7 +87,7 @@ int IntrinsicTriangulation::newHalfedge() {
   he_.push_back({TriangleMesh::kNone, TriangleMesh::kNone, TriangleMesh::kNone, -1, 0, 0});
   corner_.push_back(0);
   flipped_.push_back(0);
-  original_.push_back({TriangleMesh::kNone, TriangleMesh::kNone, TriangleMesh::kNone, 0, 0});
+  original_.push_back({TriangleMesh::kNone, TriangleMesh::kNone, TriangleMesh::kNone});
   return h;
 }
 
@@ -105,18 +96,14 @@ void IntrinsicTriangulation::setCorners(int h) {
   corner_[h] = corner_[n] = corner_[p] = -1;
 }
 
-}
-namespace geodesic { long g_cornerCalls = 0; }
-namespace geodesic {
 double IntrinsicTriangulation::computeCorner(int h) const {
-  ++g_cornerCalls;
   const int n = he_[h].next, p = he_[n].next;
   return corner_[h] = angleOpposite(he_[n].length, he_[h].length, he_[p].length);
 }
 
 double IntrinsicTriangulation::originalCorner(int h) const {
   const int n = original_[h].next, p = original_[n].next;
-  return angleOpposite(original_[n].length, original_[h].length, original_[p].length);
+  return angleOpposite(originalLength(n), originalLength(h), originalLength(p));
 }
 
 bool IntrinsicTriangulation::cornersBelowPi(int h1, int h2, double slack) const {
@@ -144,7 +131,7 @@ bool IntrinsicTriangulation::orientationFor(int f, bool& found) const {
   const auto& fv = mesh_.faceVertices(f);
   for (int k = 0; k < 3; ++k) {
     const int g = mesh_.faceAcross(f, k);
-    if (g == TriangleMesh::kNone || faceStamp_[g] != generation_) continue;
+    if (g == TriangleMesh::kNone || !hasMeshFace(g)) continue;
     // The copied halfedge of g on this edge runs u -> w; f must run w -> u.
     const int e = mesh_.faceEdge(f, k);
     const int lg = faceLocal_[g];
@@ -163,7 +150,6 @@ bool IntrinsicTriangulation::orientationFor(int f, bool& found) const {
 bool IntrinsicTriangulation::addFace(int f, bool reversed) {
   const auto& fv = mesh_.faceVertices(f);
   const int lf = static_cast<int>(meshFace_.size());
-  faceStamp_[f] = generation_;
   faceLocal_[f] = lf;
   meshFace_.push_back(f);
   faceHalfedge_.insert(faceHalfedge_.end(), 3, TriangleMesh::kNone);
@@ -177,7 +163,7 @@ bool IntrinsicTriangulation::addFace(int f, bool reversed) {
     const int e = mesh_.faceEdge(f, mk);
     const int g = mesh_.faceAcross(f, mk);
     int h = TriangleMesh::kNone;
-    if (g != TriangleMesh::kNone && faceStamp_[g] == generation_) {
+    if (g != TriangleMesh::kNone && hasMeshFace(g)) {
       const int lg = faceLocal_[g];
       for (int j = 0; j < 3; ++j) {
         if (mesh_.faceEdge(g, j) != e) continue;
@@ -197,13 +183,13 @@ bool IntrinsicTriangulation::addFace(int f, bool reversed) {
       he_[ghost].twin = h;
       he_[ghost].tail = w;
       const double l = distance(mesh_.position(order[k]), mesh_.position(order[(k + 1) % 3]));
-      he_[ghost].length = original_[ghost].length = l;
+      he_[ghost].length = l;
       original_[ghost].tail = w;
       original_[ghost].edge = e;
     }
     he_[h].tail = u;
     he_[h].face = lf;
-    he_[h].length = original_[h].length = he_[he_[h].twin].length;
+    he_[h].length = he_[he_[h].twin].length;
     original_[h].tail = u;
     original_[h].edge = e;
     faceHalfedge_[3 * lf + mk] = h;
@@ -227,7 +213,7 @@ bool IntrinsicTriangulation::prepare(int v) {
     int loose = TriangleMesh::kNone;
     for (int i = begin; i < end; ++i) {
       const int f = mesh_.incidentFace(i);
-      if (faceStamp_[f] == generation_) continue;
+      if (hasMeshFace(f)) continue;
       bool found;
       const bool reversed = orientationFor(f, found);
       if (!found) {
@@ -264,14 +250,15 @@ bool IntrinsicTriangulation::prepare(int v) {
   auto walk = [&](int start) {
     double angle = offset;
     for (int h = start;;) {
-      he_[h].signpost = original_[h].signpost = angle;
+      he_[h].signpost = angle;
+      outSignpost_.push_back(angle);
       ++knownSignposts_[v];
       outPool_.push_back(h);
       ++halfedges;
       angle += cornerAngle(h);
       const int n = ccw(h);
       if (he_[n].face < 0) {  // the fan ends on a ghost leaving v
-        he_[n].signpost = original_[n].signpost = angle;
+        he_[n].signpost = angle;
         closed = false;
         break;
       }
@@ -401,7 +388,7 @@ bool IntrinsicTriangulation::originalSector(int v, double angle, int& h, double&
   const int begin = outBegin_[v], end = begin + outCount_[v];
   for (int i = begin; i < end; ++i) {
     const int g = outPool_[i];
-    const double start = original_[g].signpost;
+    const double start = outSignpost_[i];
     if (angle >= start && angle < start + originalCorner(g)) {
       h = g;
       within = angle - start;
@@ -410,7 +397,7 @@ bool IntrinsicTriangulation::originalSector(int v, double angle, int& h, double&
   }
   if (cone_[v] > 0 && end > begin) {  // rounding past the end of a closed fan
     h = outPool_[end - 1];
-    within = std::min(originalCorner(h), std::max(0.0, angle - original_[h].signpost));
+    within = std::min(originalCorner(h), std::max(0.0, angle - outSignpost_[end - 1]));
     return true;
   }
   return false;
@@ -424,7 +411,7 @@ bool IntrinsicTriangulation::trace(int h, std::vector<SurfacePoint>& crossings) 
   int g;
   double within;
   const double signpost = signpostOf(h);
-  if (std::isnan(signpost) || !originalSector(p, signpost, g, within)) { if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "trace fail 1\n", 1); return false; }
+  if (std::isnan(signpost) || !originalSector(p, signpost, g, within)) return false;
   // g's face (p, u, w), laid out with p at the origin and u on the x axis.
   const int g1 = original_[g].next, g2 = original_[g1].next;
   const double corner = originalCorner(g);
@@ -432,27 +419,28 @@ bool IntrinsicTriangulation::trace(int h, std::vector<SurfacePoint>& crossings) 
   if (within <= kAlong) return original_[g1].tail == q;  // along a mesh edge: to its end only
   if (corner - within <= kAlong) return original_[g2].tail == q;
   const double cx = std::cos(within), cy = std::sin(within);
-  Point2 pu{original_[g].length, 0};
-  Point2 pw{original_[g2].length * std::cos(corner), original_[g2].length * std::sin(corner)};
+  Point2 pu{originalLength(g), 0};
+  const double pwLength = originalLength(g2);
+  Point2 pw{pwLength * std::cos(corner), pwLength * std::sin(corner)};
   int e = g1;  // crossed from its tail (right of the ray) to its head (left)
   for (std::size_t guard = 0; guard <= he_.size(); ++guard) {
     const double ex = pw.x - pu.x, ey = pw.y - pu.y;
     const double denom = cross2(cx, cy, ex, ey);
-    if (!(std::fabs(denom) > 0)) { if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "trace fail 2\n", 2); return false; }
+    if (!(std::fabs(denom) > 0)) return false;
     const double s = -cross2(cx, cy, pu.x, pu.y) / denom;
     const double at = (pu.x + s * ex) * cx + (pu.y + s * ey) * cy;
-    if (!(s > kSnap && s < 1 - kSnap)) { if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "trace fail 3\n", 3); return false; }    // through a mesh vertex
-    if (at > length * (1 + kArrival)) { if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "trace fail 4\n", 4); return false; }     // went past q
+    if (!(s > kSnap && s < 1 - kSnap)) return false;    // through a mesh vertex
+    if (at > length * (1 + kArrival)) return false;     // went past q
     const int meshEdge = original_[e].edge;
     const int tailMesh = meshVertexOf_[original_[e].tail];
     crossings.push_back(
         SurfacePoint::onEdge(meshEdge, mesh_.edgeVertices(meshEdge)[0] == tailMesh ? s : 1 - s));
     const int te = he_[e].twin;
-    if (original_[te].next == TriangleMesh::kNone) { if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "trace fail 5\n", 5); return false; }  // a ghost: out of the faces
+    if (original_[te].next == TriangleMesh::kNone) return false;  // a ghost: out of the faces
     const int te1 = original_[te].next, te2 = original_[te1].next;
     const int r = original_[te2].tail;
     // r lies right of u -> w (in the face ahead).
-    const double lur = original_[te1].length, lwr = original_[te2].length;
+    const double lur = originalLength(te1), lwr = originalLength(te2);
     const double len = std::sqrt(ex * ex + ey * ey);
     const double along = (lur * lur - lwr * lwr + len * len) / (2 * len);
     const double height = std::sqrt(std::max(0.0, lur * lur - along * along));
@@ -465,7 +453,7 @@ bool IntrinsicTriangulation::trace(int h, std::vector<SurfacePoint>& crossings) 
         return true;
       }
     }
-    if (std::fabs(side) <= 1e-14 * length) { if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "trace fail 6\n", 6); return false; }  // through a mesh vertex
+    if (std::fabs(side) <= 1e-14 * length) return false;  // through a mesh vertex
     if (side > 0) {
       e = te1;  // u -> r
       pw = pr;
@@ -474,7 +462,7 @@ bool IntrinsicTriangulation::trace(int h, std::vector<SurfacePoint>& crossings) 
       pu = pr;
     }
   }
-  { if (getenv("EXP_FLIP_TRACE")) fprintf(stderr, "trace fail 7\n", 7); return false; }
+  return false;
 }
 
 }  // namespace geodesic

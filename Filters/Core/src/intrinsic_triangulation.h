@@ -113,11 +113,17 @@ class IntrinsicTriangulation {
   double signpostOf(int h) const;
 
   const TriangleMesh& mesh_;
-  // Per mesh vertex and face: the local id, valid when the stamp is the
-  // current generation (allocated on the first use).
-  std::vector<std::uint32_t> vertexStamp_, faceStamp_;
+  // Per mesh vertex and face: the local id, valid when the local element
+  // names it back (allocated on the first use; never cleared).
   std::vector<int> vertexLocal_, faceLocal_;
-  std::uint32_t generation_ = 0;
+  bool hasVertex(int meshVertex) const {
+    const int v = vertexLocal_[meshVertex];
+    return v < static_cast<int>(meshVertexOf_.size()) && meshVertexOf_[v] == meshVertex;
+  }
+  bool hasMeshFace(int meshFace) const {
+    const int f = faceLocal_[meshFace];
+    return f < static_cast<int>(meshFace_.size()) && meshFace_[f] == meshFace;
+  }
   bool failed_ = false;
 
   // Per local vertex.
@@ -130,6 +136,7 @@ class IntrinsicTriangulation {
   mutable std::vector<int> knownSignposts_;
   std::vector<int> outBegin_, outCount_;  // into outPool_: original halfedges, counterclockwise
   std::vector<int> outPool_;
+  std::vector<double> outSignpost_;  // their signposts as copied
   // Per local face: its mesh face and the halfedge on each of its mesh edges.
   std::vector<int> meshFace_, faceHalfedge_;
   // Per halfedge, current triangulation (face < 0: a ghost).
@@ -149,8 +156,11 @@ class IntrinsicTriangulation {
   // length and signpost.
   struct OriginalHalfedge {
     int next, tail, edge;
-    double length, signpost;
   };
+  double originalLength(int h) const {
+    const auto& ev = mesh_.edgeVertices(original_[h].edge);
+    return distance(mesh_.position(ev[0]), mesh_.position(ev[1]));
+  }
   std::vector<OriginalHalfedge> original_;
 };
 
