@@ -7,6 +7,7 @@ add_executable(geodesic_core_tests
   test_closest_point.cpp
   test_developable.cpp
   test_fan_minimizer.cpp
+  test_flip_out.cpp
   test_fuzz.cpp
   test_hard_meshes.cpp
   test_initial_path.cpp
@@ -23,7 +24,7 @@ add_executable(geodesic_core_tests
   test_radix_heap.cpp
 )
 target_link_libraries(geodesic_core_tests PRIVATE SurfaceGeodesics::Core GTest::gtest GTest::gtest_main)
-# test_sleeve_straightener.cpp and test_radix_heap.cpp test internal classes of the core.
+# test_sleeve_straightener.cpp, test_radix_heap.cpp and test_flip_out.cpp test internal classes of the core.
 target_include_directories(geodesic_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../Filters/Core/src)
 target_compile_definitions(geodesic_core_tests PRIVATE
   GEODESIC_SHARED_DATA_DIR="${SURFACEGEODESICS_SHARED_DATA_DIR}")

@@ -32,14 +32,20 @@ double FlipOutShortener::jointAngle(int s, bool& onLeft) {
     return kStays;
   }
   const int back = tri.twin(in);  // b -> a
-  if (!tri.interior(b) || back == out) return kStays;
-  // The angle on the path's left: counterclockwise from out (b -> c) to back.
-  double left = 0;
-  for (int g = out, guard = 0; g != back; g = tri.ccw(g)) {
-    if (++guard > tri.numHalfedges()) return kStays;  // not a fan: never expected
-    left += tri.cornerAngle(g);
-  }
-  const double right = tri.coneAngle(b) - left;
+  if (back == out) return kStays;
+  // The angle counterclockwise from `from` to `to` around b, or kStays when
+  // the sweep meets the mesh boundary (that side is not the surface's).
+  auto sweep = [&](int from, int to) {
+    double angle = 0;
+    for (int g = from, guard = 0; g != to; g = tri.ccw(g)) {
+      if (!tri.hasFace(g) || ++guard > tri.numHalfedges()) return kStays;
+      angle += tri.cornerAngle(g);
+    }
+    return angle;
+  };
+  // The path's left runs counterclockwise from out (b -> c) to back.
+  const double left = sweep(out, back);
+  const double right = tri.interior(b) ? tri.coneAngle(b) - left : sweep(back, out);
   onLeft = left <= right;
   return onLeft ? left : right;
 }

@@ -18,8 +18,9 @@
 // Section 4.2). Joints are taken smallest angle first (the paper's order:
 // it reached the same geodesics as the relaxation's passes on our meshes,
 // where taking the newest joint first let the path catch on other vertices).
-// Joints at vertices that are not interior (boundary, cuts, several fans)
-// stay. The result is traced over the mesh, and the relaxation then tests
+// At a vertex of the mesh boundary (or a cut) only the side inside the
+// surface can be flipped out; a joint where both sides meet the boundary
+// (a vertex joining several fans) stays. The result is traced over the mesh, and the relaxation then tests
 // and straightens it like any start path: the claim "locally shortest"
 // remains its test's.
 #pragma once

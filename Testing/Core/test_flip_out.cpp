@@ -1,0 +1,342 @@
+// The edge start's shortening by flips (flip_out.h on intrinsic_triangulation.h):
+// - on developable meshes (a plane, an open cylinder) it ends at the exact
+//   geodesic, the straight line of the unrolled surface, and the points it
+//   traces lie on that line, on mesh edges, consecutive ones sharing a face;
+// - the input faces' orientation does not change the result;
+// - faces that cannot be oriented (a Moebius strip) are refused;
+// - in the solver, from the shortest edge path on a bumpy terrain (where the
+//   relaxation alone crawls for hundreds of passes), the flips reach the
+//   geodesic the relaxation reaches, which then takes a few passes; they
+//   report progress and stop when cancelled.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <random>
+#include <vector>
+
+#include "edge_path.h"
+#include "flip_out.h"
+#include "geodesic/geodesic_solver.h"
+#include "intrinsic_triangulation.h"
+#include "path_relaxer.h"
+#include "test_meshes.h"
+
+namespace geodesic {
+namespace {
+
+using testing::MeshArrays;
+
+TriangleMesh built(const MeshArrays& arrays) {
+  TriangleMesh mesh;
+  EXPECT_TRUE(TriangleMesh::build(arrays.points, arrays.triangles, mesh).ok());
+  return mesh;
+}
+
+std::vector<SurfacePoint> edgePath(const TriangleMesh& mesh, int a, int b) {
+  EdgePathSearch search(mesh);
+  std::vector<SurfacePoint> path;
+  double length = 0;
+  EXPECT_TRUE(search.shortestPath(SurfacePoint::atVertex(a), SurfacePoint::atVertex(b), path,
+                                  length)
+                  .ok());
+  return path;
+}
+
+// Every point on an element of the mesh, consecutive points in one face.
+void expectOnSurface(const TriangleMesh& mesh, const std::vector<SurfacePoint>& path) {
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (path[i].kind == SurfacePoint::Kind::Edge) {
+      EXPECT_GE(path[i].edgeT(), 0.0);
+      EXPECT_LE(path[i].edgeT(), 1.0);
+    }
+    if (i > 0) EXPECT_TRUE(shareFace(mesh, path[i - 1], path[i])) << "points " << i - 1 << ", " << i;
+  }
+}
+
+// Distance from x to the segment a-b.
+double offSegment(const Vec3& x, const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const double t = std::max(0.0, std::min(1.0, dot(x - a, d) / dot(d, d)));
+  return distance(x, a + d * t);
+}
+
+// The vertex of the grid mesh nearest to (x, y).
+int nearestVertex(const MeshArrays& arrays, double x, double y) {
+  int best = 0;
+  double bestDistance = 1e300;
+  for (int v = 0; v < arrays.numVertices(); ++v) {
+    const Vec3 p = arrays.point(v);
+    const double d = (p.x - x) * (p.x - x) + (p.y - y) * (p.y - y);
+    if (d < bestDistance) {
+      bestDistance = d;
+      best = v;
+    }
+  }
+  return best;
+}
+
+TEST(FlipOut, OnAPlaneTheStraightSegment) {
+  // Fine enough that flips sweep across vertices until none of their mesh
+  // edges is left (their signposts then come from the edges made by flips).
+  const MeshArrays arrays = testing::planeWithRandomInteriorVertices(60, 11);
+  const TriangleMesh mesh = built(arrays);
+  FlipOutShortener flipOut(mesh);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> inside(0.15, 0.85);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int a = nearestVertex(arrays, inside(random), inside(random));
+    const int b = nearestVertex(arrays, inside(random), inside(random));
+    if (a == b) continue;
+    std::vector<SurfacePoint> path = edgePath(mesh, a, b);
+    const double edgeLength = PathRelaxer::length(mesh, path);
+    const FlipOutReport report = flipOut.shorten(path, 1000000, {});
+    const Vec3 pa = mesh.position(a), pb = mesh.position(b);
+    const double exact = distance(pa, pb);
+    if (path.size() > 2 && edgeLength > exact * (1 + 1e-9)) {
+      ASSERT_TRUE(report.shortened) << "trial " << trial;
+    }
+    EXPECT_NEAR(PathRelaxer::length(mesh, path), exact, 1e-12 * exact) << "trial " << trial;
+    // On the segment up to the rounding that a chain of flips passes on to
+    // the signposts it traces from (a few 1e-12 here).
+    for (const SurfacePoint& p : path) {
+      EXPECT_LT(offSegment(positionOf(mesh, p), pa, pb), 1e-10) << "trial " << trial;
+    }
+    EXPECT_EQ(path.front().id, a);
+    EXPECT_EQ(path.back().id, b);
+    expectOnSurface(mesh, path);
+  }
+}
+
+// Each triangle split in four at its edges' midpoints (a flat subdivision:
+// the surface stays the same, the new vertices are flat).
+MeshArrays subdivided(const MeshArrays& in) {
+  MeshArrays out = in;
+  out.triangles.clear();
+  std::map<std::pair<std::int64_t, std::int64_t>, std::int64_t> middle;
+  auto midpoint = [&](std::int64_t a, std::int64_t b) {
+    const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+    const auto found = middle.find(key);
+    if (found != middle.end()) return found->second;
+    const Vec3 p = (in.point(static_cast<int>(a)) + in.point(static_cast<int>(b))) * 0.5;
+    testing::addPoint(out, p.x, p.y, p.z);
+    return middle[key] = out.numVertices() - 1;
+  };
+  for (int f = 0; f < in.numFaces(); ++f) {
+    const std::int64_t a = in.triangles[3 * f], b = in.triangles[3 * f + 1], c = in.triangles[3 * f + 2];
+    const std::int64_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+    testing::addTriangle(out, a, ab, ca);
+    testing::addTriangle(out, ab, b, bc);
+    testing::addTriangle(out, ca, bc, c);
+    testing::addTriangle(out, ab, bc, ca);
+  }
+  return out;
+}
+
+TEST(FlipOut, ACurvedMeshSubdividedFlatIsTracedWhole) {
+  // The flips sweep across the many flat vertices until some have none of
+  // their mesh edges left: their signposts are then handed on from edge to
+  // edge, and every trace must still arrive.
+  const MeshArrays arrays = subdivided(subdivided(testing::icosphere(3)));
+  const TriangleMesh mesh = built(arrays);
+  FlipOutShortener flipOut(mesh);
+  PathRelaxer relaxer(mesh);
+  std::mt19937 random(3);
+  std::uniform_int_distribution<int> vertex(0, mesh.numVertices() - 1);
+  for (int trial = 0; trial < 30; ++trial) {
+    const int a = vertex(random), b = vertex(random);
+    std::vector<SurfacePoint> path = edgePath(mesh, a, b);
+    if (path.size() < 4) continue;
+    const double edgeLength = PathRelaxer::length(mesh, path);
+    ASSERT_TRUE(flipOut.shorten(path, 1000000, {}).shortened) << "trial " << trial;
+    const double shortened = PathRelaxer::length(mesh, path);
+    EXPECT_LE(shortened, edgeLength) << "trial " << trial;
+    expectOnSurface(mesh, path);
+    // Already a geodesic: the relaxation's test passes at once, without
+    // moving it more than rounding.
+    const RelaxationReport report = relaxer.relax(path, 100, 0, FanOptions(), {});
+    EXPECT_TRUE(report.converged) << "trial " << trial;
+    EXPECT_LE(report.passes, 2) << "trial " << trial;
+    EXPECT_NEAR(PathRelaxer::length(mesh, path), shortened, 1e-9 * shortened) << "trial " << trial;
+  }
+}
+
+TEST(FlipOut, TheInputOrientationDoesNotMatter) {
+  const MeshArrays arrays = testing::planeWithRandomInteriorVertices(24, 3);
+  MeshArrays shuffled = arrays;
+  std::mt19937 random(8);
+  for (int f = 0; f < shuffled.numFaces(); ++f) {
+    if (random() % 2) std::swap(shuffled.triangles[3 * f + 1], shuffled.triangles[3 * f + 2]);
+  }
+  const TriangleMesh mesh = built(arrays), other = built(shuffled);
+  FlipOutShortener flipOut(mesh), otherFlipOut(other);
+  const int a = nearestVertex(arrays, 0.2, 0.3), b = nearestVertex(arrays, 0.8, 0.7);
+  std::vector<SurfacePoint> path = edgePath(mesh, a, b), otherPath = edgePath(other, a, b);
+  ASSERT_TRUE(flipOut.shorten(path, 1000000, {}).shortened);
+  ASSERT_TRUE(otherFlipOut.shorten(otherPath, 1000000, {}).shortened);
+  const double exact = distance(mesh.position(a), mesh.position(b));
+  EXPECT_NEAR(PathRelaxer::length(mesh, path), exact, 1e-12 * exact);
+  EXPECT_NEAR(PathRelaxer::length(other, otherPath), exact, 1e-12 * exact);
+  expectOnSurface(other, otherPath);
+}
+
+TEST(FlipOut, OnAnOpenCylinderTheUnrolledLine) {
+  const double radius = 1, height = 3;
+  const int around = 32, rings = 24;
+  const MeshArrays arrays = testing::cylinder(radius, height, around, rings);
+  const TriangleMesh mesh = built(arrays);
+  FlipOutShortener flipOut(mesh);
+  // Interior rings, up to nearly half way around (the shorter way, which the
+  // edge path takes): the geodesic winds.
+  for (int k = 0; k < 6; ++k) {
+    const int a = 3 * around + k, b = (rings - 3) * around + (3 * k + 5) % around;
+    std::vector<SurfacePoint> path = edgePath(mesh, a, b);
+    ASSERT_TRUE(flipOut.shorten(path, 1000000, {}).shortened) << k;
+    const double exact =
+        testing::cylinderDistance(radius, around, mesh.position(a), mesh.position(b));
+    EXPECT_NEAR(PathRelaxer::length(mesh, path), exact, 1e-12 * exact) << k;
+    expectOnSurface(mesh, path);
+  }
+}
+
+// A Moebius strip: a ring of quads whose last column is glued to the first
+// upside down.
+MeshArrays moebius(int columns) {
+  MeshArrays m;
+  const double pi = 3.14159265358979323846;
+  for (int u = 0; u < columns; ++u) {
+    const double t = 2 * pi * u / columns;
+    for (int v = -1; v <= 1; ++v) {
+      const double r = 2 + 0.5 * v * std::cos(t / 2);
+      testing::addPoint(m, r * std::cos(t), r * std::sin(t), 0.5 * v * std::sin(t / 2));
+    }
+  }
+  auto id = [&](int u, int v) { return static_cast<std::int64_t>(3 * u + v + 1); };
+  for (int u = 0; u < columns; ++u) {
+    const int w = (u + 1) % columns;
+    for (int v = -1; v < 1; ++v) {
+      // The glued column runs the other way up.
+      const std::int64_t a = id(u, v), b = id(u, v + 1);
+      const std::int64_t c = w == 0 ? id(w, -v) : id(w, v), d = w == 0 ? id(w, -v - 1) : id(w, v + 1);
+      testing::addTriangle(m, a, c, d);
+      testing::addTriangle(m, a, d, b);
+    }
+  }
+  return m;
+}
+
+TEST(FlipOut, AMoebiusStripCannotBeOriented) {
+  const TriangleMesh mesh = built(moebius(24));
+  ASSERT_EQ(mesh.nonManifoldEdges(), 0);
+  IntrinsicTriangulation triangulation(mesh);
+  triangulation.clear();
+  bool refused = false;
+  for (int v = 0; v < mesh.numVertices() && !refused; ++v) {
+    refused = !triangulation.prepare(triangulation.addVertex(v));
+  }
+  EXPECT_TRUE(refused);
+  // Half of it can: a path there is shortened.
+  std::vector<SurfacePoint> path = edgePath(mesh, 1, 3 * 10 + 1);
+  FlipOutShortener flipOut(mesh);
+  const std::vector<SurfacePoint> before = path;
+  const FlipOutReport report = flipOut.shorten(path, 1000000, {});
+  expectOnSurface(mesh, path);
+  if (!report.shortened) EXPECT_EQ(path.size(), before.size());
+}
+
+// The bumpy terrain of the long-path benchmark (Tools/benchmark/make_terrain_grid.py),
+// its bumps scaled by `bumps` (0: a regular plane grid, every cell cut the
+// same way).
+MeshArrays terrain(int n, double bumps = 1) {
+  MeshArrays m;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const double x = 10.0 * i / (n - 1), y = 10.0 * j / (n - 1);
+      testing::addPoint(m, x, y,
+                        bumps * (0.3 * std::sin(1.7 * x) * std::cos(1.3 * y) +
+                                 0.2 * std::sin(0.9 * x + 2.1 * y)));
+    }
+  }
+  for (int j = 0; j + 1 < n; ++j) {
+    for (int i = 0; i + 1 < n; ++i) {
+      const std::int64_t v = j * n + i;
+      testing::addTriangle(m, v, v + 1, v + n + 1);
+      testing::addTriangle(m, v, v + n + 1, v + n);
+    }
+  }
+  return m;
+}
+
+TEST(FlipOut, ALongSweepAcrossAFlatGrid) {
+  // On a grid whose cells are all cut the same way the shortest edge path
+  // runs far from the straight line, and the flips sweep across hundreds of
+  // flat vertices, some of which lose every mesh edge they had: their
+  // signposts must be handed on for the trace to arrive.
+  const int n = 80;
+  const MeshArrays arrays = terrain(n, 0);
+  const TriangleMesh mesh = built(arrays);
+  FlipOutShortener flipOut(mesh);
+  for (int row : {15, 30, 50}) {
+    const int a = 0, b = row * n + (n - 1);
+    std::vector<SurfacePoint> path = edgePath(mesh, a, b);
+    const FlipOutReport report = flipOut.shorten(path, 10000000, {});
+    ASSERT_TRUE(report.shortened) << "row " << row;
+    EXPECT_GT(report.flipOuts, 200) << "row " << row;
+    const Vec3 pa = mesh.position(a), pb = mesh.position(b);
+    const double exact = distance(pa, pb);
+    EXPECT_NEAR(PathRelaxer::length(mesh, path), exact, 1e-12 * exact) << "row " << row;
+    for (const SurfacePoint& p : path) {
+      EXPECT_LT(offSegment(positionOf(mesh, p), pa, pb), 1e-9) << "row " << row;
+    }
+    expectOnSurface(mesh, path);
+  }
+}
+
+TEST(FlipEdgeStart, TheRelaxationsGeodesicInAFewPasses) {
+  const int n = 90;
+  const TriangleMesh mesh = built(terrain(n));
+  const std::vector<SurfacePoint> ends = {SurfacePoint::atVertex(0),
+                                          SurfacePoint::atVertex(n * n - 1)};
+  GeodesicOptions options;
+  options.start = StartPath::Edges;
+  options.flipEdgeStart = false;
+  GeodesicSolver solver(mesh);
+  const GeodesicResult relaxed = solver.computePath(ends, options);
+  options.flipEdgeStart = true;
+  const GeodesicResult flipped = solver.computePath(ends, options);
+  ASSERT_TRUE(relaxed.status.ok());
+  ASSERT_TRUE(flipped.status.ok());
+  EXPECT_TRUE(relaxed.locallyShortest);
+  EXPECT_TRUE(flipped.locallyShortest);
+  EXPECT_NEAR(flipped.length, relaxed.length, 1e-12 * relaxed.length);
+  EXPECT_GT(relaxed.iterations, 100);
+  EXPECT_LE(flipped.iterations, 3);
+  std::vector<SurfacePoint> points;
+  for (const PathPoint& p : flipped.points) points.push_back(p.where);
+  expectOnSurface(mesh, points);
+}
+
+TEST(FlipEdgeStart, ReportsProgressAndStopsWhenCancelled) {
+  const int n = 120;
+  const TriangleMesh mesh = built(terrain(n));
+  const std::vector<SurfacePoint> ends = {SurfacePoint::atVertex(0),
+                                          SurfacePoint::atVertex(n * n - 1)};
+  GeodesicOptions options;
+  options.start = StartPath::Edges;
+  std::vector<double> reported;
+  options.progress = [&](double done) {
+    reported.push_back(done);
+    return false;  // cancel at once
+  };
+  GeodesicSolver solver(mesh);
+  const GeodesicResult result = solver.computePath(ends, options);
+  EXPECT_FALSE(result.status.ok());
+  EXPECT_TRUE(result.points.empty());
+  // The first report comes from the flips (no pass has run: 0 done), and
+  // cancelling there ends the path: no pass reports after it.
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0], 0.0);
+}
+
+}  // namespace
+}  // namespace geodesic
