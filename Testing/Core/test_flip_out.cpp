@@ -4,6 +4,8 @@
 //   traces lie on that line, on mesh edges, consecutive ones sharing a face;
 // - the input faces' orientation does not change the result;
 // - faces that cannot be oriented (a Moebius strip) are refused;
+// - after random flips on a plane every intrinsic edge is traced to its
+//   straight segment, also from vertices the flips left with no mesh edge;
 // - in the solver, from the shortest edge path on a bumpy terrain (where the
 //   relaxation alone crawls for hundreds of passes), the flips reach the
 //   geodesic the relaxation reaches, which then takes a few passes; they
@@ -134,9 +136,9 @@ MeshArrays subdivided(const MeshArrays& in) {
 }
 
 TEST(FlipOut, ACurvedMeshSubdividedFlatIsTracedWhole) {
-  // The flips sweep across the many flat vertices until some have none of
-  // their mesh edges left: their signposts are then handed on from edge to
-  // edge, and every trace must still arrive.
+  // A curved surface whose subdivision adds flat vertices by the hundred:
+  // the flips sweep across them, every trace must arrive, and what they
+  // reach is a geodesic by the relaxation's own test.
   const MeshArrays arrays = subdivided(subdivided(testing::icosphere(3)));
   const TriangleMesh mesh = built(arrays);
   FlipOutShortener flipOut(mesh);
@@ -244,6 +246,69 @@ TEST(FlipOut, AMoebiusStripCannotBeOriented) {
   if (!report.shortened) EXPECT_EQ(path.size(), before.size());
 }
 
+TEST(IntrinsicTriangulation, RandomFlipsOnAPlaneKeepEveryEdgeTraceable) {
+  // Random flips around the middle of a jittered plane grid, each edge then
+  // traced: on a plane an intrinsic edge is the straight segment between its
+  // mesh vertices, so its length is their distance and every mesh edge it
+  // crosses lies on that segment. The flips strip vertices of every mesh
+  // edge they had and of every signpost found since: a flip that takes a
+  // vertex's last known signpost away must hand it on, or the trace of
+  // that vertex's edges has no direction to start from.
+  const int n = 14;
+  MeshArrays arrays;
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) testing::addPoint(arrays, i + jitter(random), j + jitter(random), 0);
+  for (int j = 0; j + 1 < n; ++j) {
+    for (int i = 0; i + 1 < n; ++i) {
+      const std::int64_t v = j * n + i;
+      testing::addTriangle(arrays, v, v + 1, v + n + 1);
+      testing::addTriangle(arrays, v, v + n + 1, v + n);
+    }
+  }
+  const TriangleMesh mesh = built(arrays);
+  IntrinsicTriangulation tri(mesh);
+  // The vertices 3 or more rows from the grid's border: flips among them
+  // keep to faces of prepared vertices.
+  std::vector<int> inner;
+  for (int j = 3; j < n - 3; ++j)
+    for (int i = 3; i < n - 3; ++i) inner.push_back(tri.addVertex(j * n + i));
+  for (int v : inner) ASSERT_TRUE(tri.prepare(v));
+  auto innerVertex = [&](int v) {
+    for (int w : inner)
+      if (w == v) return true;
+    return false;
+  };
+  int flips = 0, stripped = 0;
+  std::vector<SurfacePoint> crossings;
+  for (int round = 0; round < 40; ++round) {
+    for (int attempt = 0; attempt < 200; ++attempt) {
+      const int h = std::uniform_int_distribution<int>(0, tri.numHalfedges() - 1)(random);
+      if (!tri.hasFace(h) || !tri.hasFace(tri.twin(h))) continue;
+      if (!innerVertex(tri.tail(h)) || !innerVertex(tri.head(h))) continue;
+      if (tri.flip(h)) ++flips;
+    }
+    for (int v : inner) {
+      bool anyOriginal = false;
+      for (int h = 0; h < tri.numHalfedges(); ++h)
+        if (tri.hasFace(h) && tri.tail(h) == v && tri.original(h)) anyOriginal = true;
+      if (!anyOriginal) ++stripped;
+    }
+    for (int h = 0; h < tri.numHalfedges(); ++h) {
+      if (!tri.hasFace(h) || !innerVertex(tri.tail(h))) continue;
+      const Vec3 a = mesh.position(tri.meshVertex(tri.tail(h)));
+      const Vec3 b = mesh.position(tri.meshVertex(tri.head(h)));
+      ASSERT_TRUE(tri.trace(h, crossings)) << "round " << round << ", halfedge " << h;
+      EXPECT_NEAR(tri.length(h), distance(a, b), 1e-12);
+      for (const SurfacePoint& p : crossings) EXPECT_LT(offSegment(positionOf(mesh, p), a, b), 1e-10);
+    }
+  }
+  EXPECT_GT(flips, 1000);
+  // The case the hand-over is for did occur (counted once per round it held).
+  EXPECT_GT(stripped, 10);
+}
+
 // The bumpy terrain of the long-path benchmark (Tools/benchmark/make_terrain_grid.py),
 // its bumps scaled by `bumps` (0: a regular plane grid, every cell cut the
 // same way).
@@ -270,8 +335,7 @@ MeshArrays terrain(int n, double bumps = 1) {
 TEST(FlipOut, ALongSweepAcrossAFlatGrid) {
   // On a grid whose cells are all cut the same way the shortest edge path
   // runs far from the straight line, and the flips sweep across hundreds of
-  // flat vertices, some of which lose every mesh edge they had: their
-  // signposts must be handed on for the trace to arrive.
+  // flat vertices to reach it.
   const int n = 80;
   const MeshArrays arrays = terrain(n, 0);
   const TriangleMesh mesh = built(arrays);

@@ -23,10 +23,11 @@ namespace {
 // gave the lowest median, 0.12-0.15 ms against 0.16-0.23 on one thread.
 constexpr double kEdgesForThread = 6;
 // Edge starts of fewer points are relaxed without flips first: their
-// relaxation is short (the shared meshes' reference pairs took the same time
-// either way), and the flips' copy of the faces around a path that sweeps
-// much of a small mesh would be most of the solver's memory (spot: 305
-// instead of 269 bytes per triangle).
+// relaxation is short (on 30 random pairs of spot, the bunny and Nefertiti
+// the median time was within noise with or without flips), and the flips'
+// copy of the faces around a path that sweeps much of a small mesh would be
+// most of the solver's memory (spot, flipping every edge start: 305 instead
+// of 269 bytes per triangle).
 constexpr int kFlipEdgeStartFrom = 64;
 // The flip-outs are capped (each shortens the path, so they end; the cap
 // bounds the time on any input): a flip-out moves the path past about one
