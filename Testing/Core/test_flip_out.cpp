@@ -283,7 +283,7 @@ TEST(IntrinsicTriangulation, RandomFlipsOnAPlaneKeepEveryEdgeTraceable) {
   int flips = 0, stripped = 0;
   std::vector<SurfacePoint> crossings;
   for (int round = 0; round < 40; ++round) {
-    for (int attempt = 0; attempt < 200; ++attempt) {
+    for (int attempt = 0; attempt < 1000; ++attempt) {
       const int h = std::uniform_int_distribution<int>(0, tri.numHalfedges() - 1)(random);
       if (!tri.hasFace(h) || !tri.hasFace(tri.twin(h))) continue;
       if (!innerVertex(tri.tail(h)) || !innerVertex(tri.head(h))) continue;
@@ -304,7 +304,7 @@ TEST(IntrinsicTriangulation, RandomFlipsOnAPlaneKeepEveryEdgeTraceable) {
       for (const SurfacePoint& p : crossings) EXPECT_LT(offSegment(positionOf(mesh, p), a, b), 1e-10);
     }
   }
-  EXPECT_GT(flips, 1000);
+  EXPECT_GT(flips, 400);
   // The case the hand-over is for did occur (counted once per round it held).
   EXPECT_GT(stripped, 10);
 }

@@ -68,6 +68,7 @@ std::size_t IntrinsicTriangulation::memoryBytes() const {
 }
 
 int IntrinsicTriangulation::addVertex(int meshVertex) {
+  if (vertexLocal_.empty()) clear();  // the first use allocates the per-mesh ids
   if (hasVertex(meshVertex)) return vertexLocal_[meshVertex];
   const int v = static_cast<int>(meshVertexOf_.size());
   vertexLocal_[meshVertex] = v;

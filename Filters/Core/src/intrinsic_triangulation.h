@@ -35,7 +35,8 @@ class IntrinsicTriangulation {
  public:
   explicit IntrinsicTriangulation(const TriangleMesh& mesh) : mesh_(mesh) {}
 
-  // Empties the triangulation (the per-mesh stamps are kept).
+  // Empties the triangulation (the per-mesh ids are kept; they are allocated
+  // on the first clear() or addVertex()).
   void clear();
   // The local vertex of a mesh vertex, added (unprepared) if new.
   int addVertex(int meshVertex);
