@@ -5,6 +5,8 @@
 // coordinates), waypoints and closed loops. Every result must satisfy the
 // invariants of path_invariants.h, and every locally shortest claim is
 // re-checked independently; every refusal must be one the input explains.
+// On each mesh the edge start's flips (flip_out.h) also shorten an edge path
+// between two random vertices, which must stay on the surface.
 //
 // Reproducing a failure: each case is generated from (master seed, case
 // index) alone, and a failing assertion prints both. Run one case with
@@ -20,8 +22,11 @@
 #include <limits>
 #include <sstream>
 
+#include "edge_path.h"
+#include "flip_out.h"
 #include "geodesic/geodesic_solver.h"
 #include "path_invariants.h"
+#include "path_relaxer.h"
 #include "steiner_graph.h"
 #include "test_meshes.h"
 
@@ -290,7 +295,49 @@ std::string checkGlobal(const TriangleMesh& mesh, GeodesicSolver& solver,
 struct Outcome {
   std::string failure;  // empty: every check passed
   bool converged = true;
+  int flipOutsShortened = 0;  // 0 or 1: checkFlipOut's path was shortened
 };
+
+// The flips of the edge start (flip_out.h), which the solver uses only on
+// long edge paths, run here on every case's mesh from the shortest edge
+// path between two random vertices: the result keeps the end points, lies on
+// the surface (edge points within their edges, consecutive points in one
+// face) and is no longer than the edge path; a refusal leaves the path as
+// it was.
+std::string checkFlipOut(const TriangleMesh& mesh, Random& rng, int& shortened) {
+  const int a = below(rng, mesh.numVertices()), b = below(rng, mesh.numVertices());
+  if (a == b || mesh.vertexFace(a) == TriangleMesh::kNone ||
+      mesh.vertexFace(b) == TriangleMesh::kNone || mesh.component(a) != mesh.component(b))
+    return "";
+  EdgePathSearch search(mesh);
+  std::vector<SurfacePoint> path;
+  double edgeLength = 0;
+  if (!search.shortestPath(SurfacePoint::atVertex(a), SurfacePoint::atVertex(b), path, edgeLength)
+           .ok())
+    return "flip-out: no edge path between vertices of one component";
+  const std::vector<SurfacePoint> before = path;
+  const double lengthBefore = PathRelaxer::length(mesh, path);
+  FlipOutShortener flipOut(mesh);
+  const FlipOutReport report = flipOut.shorten(path, 100000, {});
+  if (!report.shortened) {
+    if (path.size() != before.size()) return "flip-out: a refusal changed the path";
+    return "";
+  }
+  if (path.front().kind != SurfacePoint::Kind::Vertex || path.front().id != a ||
+      path.back().kind != SurfacePoint::Kind::Vertex || path.back().id != b)
+    return "flip-out: the end points moved";
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (path[i].kind == SurfacePoint::Kind::Edge && !(path[i].edgeT() >= 0 && path[i].edgeT() <= 1))
+      return "flip-out: an edge point off its edge";
+    if (i > 0 && !shareFace(mesh, path[i - 1], path[i]))
+      return "flip-out: consecutive points in no common face";
+  }
+  const double lengthAfter = PathRelaxer::length(mesh, path);
+  if (!(lengthAfter <= lengthBefore * (1 + 1e-9)))
+    return "flip-out: the path got longer";
+  shortened = 1;
+  return "";
+}
 
 Outcome runCase(unsigned master, long index, bool verbose) {
   Random rng(master * 2654435761u + static_cast<unsigned>(index) * 40503u + 1u);
@@ -348,6 +395,9 @@ Outcome runCase(unsigned master, long index, bool verbose) {
   }
   const std::string broken = testing::checkResult(mesh, stops, options.closedLoop, r);
   if (!broken.empty()) return fail(broken);
+  // Its random vertices are drawn after the query's.
+  const std::string flipBroken = checkFlipOut(mesh, rng, out.flipOutsShortened);
+  if (!flipBroken.empty()) return fail(flipBroken);
 
   // Which refusals the input explains.
   bool unused = false, same = false, apart = false;
@@ -410,7 +460,7 @@ TEST(Fuzz, RandomMeshesAndEndPointsKeepEveryInvariant) {
   const unsigned master = static_cast<unsigned>(envOr("GEODESIC_FUZZ_SEED", 20240607));
   const long only = envOr("GEODESIC_FUZZ_CASE", -1);
   const long cases = only >= 0 ? 1 : envOr("GEODESIC_FUZZ_CASES", 10000);
-  int failures = 0, unconverged = 0;
+  int failures = 0, unconverged = 0, flipOutsShortened = 0;
   double slowest = 0;
   long slowestCase = -1;
   const auto begin = std::chrono::steady_clock::now();
@@ -424,6 +474,7 @@ TEST(Fuzz, RandomMeshesAndEndPointsKeepEveryInvariant) {
       slowest = seconds;
       slowestCase = index;
     }
+    flipOutsShortened += o.flipOutsShortened;
     if (!o.converged) {
       ++unconverged;
       ADD_FAILURE() << "case " << index << " (GEODESIC_FUZZ_SEED=" << master
@@ -437,11 +488,13 @@ TEST(Fuzz, RandomMeshesAndEndPointsKeepEveryInvariant) {
   }
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-  std::printf("[fuzz] %ld cases, seed %u, %.2f s; slowest case %ld took %.3f s\n", cases, master,
-              total, slowestCase, slowest);
+  std::printf("[fuzz] %ld cases, seed %u, %.2f s; slowest case %ld took %.3f s; %d edge paths "
+              "shortened by flips\n", cases, master, total, slowestCase, slowest, flipOutsShortened);
   // A case that takes this long is a hang in the making, not a slow machine.
   EXPECT_LT(slowest, 5.0) << "case " << slowestCase;
   EXPECT_EQ(unconverged, 0);
+  // The flip-out check must not become vacuous (every path refused).
+  if (cases >= 1000) EXPECT_GT(flipOutsShortened, cases / 10);
 }
 
 }  // namespace
