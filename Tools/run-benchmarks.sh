@@ -184,10 +184,18 @@ mesh_files() {
   esac
 }
 
-seed=7
+# The random pairs' seed is the mesh's own (its place in the full list, as
+# runs before this fix had it), so that a run on a subset of the meshes
+# draws the same pairs as a full run.
+seed_of() {
+  case "$1" in
+    spot) echo 8 ;; stanford-bunny) echo 9 ;; nefertiti) echo 10 ;;
+    bunny-1M) echo 11 ;; bunny-4M) echo 12 ;;
+  esac
+}
 for mesh in ${meshes//,/ }; do
   mesh_files "$mesh"
-  seed=$((seed + 1))
+  seed="$(seed_of "$mesh")"
   if want ours; then
     out="$results/$mesh--ours.json"
     log "ours on $mesh"

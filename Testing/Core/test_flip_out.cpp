@@ -1,15 +1,17 @@
-// The edge start's shortening by flips (flip_out.h on intrinsic_triangulation.h):
-// - on developable meshes (a plane, an open cylinder) it ends at the exact
-//   geodesic, the straight line of the unrolled surface, and the points it
-//   traces lie on that line, on mesh edges, consecutive ones sharing a face;
+// The starts' shortening by flips (flip_out.h on intrinsic_triangulation.h):
+// - on developable meshes (a plane, an open cylinder), from the shortest edge
+//   path or the path with links across edges and in either joint order, it
+//   ends at the exact geodesic, the straight line of the unrolled surface,
+//   and the points it traces lie on that line, on mesh edges, consecutive
+//   ones sharing a face;
 // - the input faces' orientation does not change the result;
 // - faces that cannot be oriented (a Moebius strip) are refused;
 // - after random flips on a plane every intrinsic edge is traced to its
 //   straight segment, also from vertices the flips left with no mesh edge;
-// - in the solver, from the shortest edge path on a bumpy terrain (where the
-//   relaxation alone crawls for hundreds of passes), the flips reach the
-//   geodesic the relaxation reaches, which then takes a few passes; they
-//   report progress and stop when cancelled.
+// - in the solver, from either start on a bumpy terrain (where the
+//   relaxation alone crawls for dozens to hundreds of passes), the flips
+//   reach the geodesic the relaxation reaches, which then takes a few
+//   passes; they report progress and stop when cancelled.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -35,15 +37,20 @@ TriangleMesh built(const MeshArrays& arrays) {
   return mesh;
 }
 
-std::vector<SurfacePoint> edgePath(const TriangleMesh& mesh, int a, int b) {
+// The shortest edge path, or (acrossFaces) the search's path with links
+// across edges (vertex, edge point, vertex).
+std::vector<SurfacePoint> edgePath(const TriangleMesh& mesh, int a, int b,
+                                   bool acrossFaces = false) {
   EdgePathSearch search(mesh);
   std::vector<SurfacePoint> path;
   double length = 0;
   EXPECT_TRUE(search.shortestPath(SurfacePoint::atVertex(a), SurfacePoint::atVertex(b), path,
-                                  length)
+                                  length, acrossFaces)
                   .ok());
   return path;
 }
+
+constexpr JointOrder kOrders[] = {JointOrder::AlongThePath, JointOrder::SmallestAngleFirst};
 
 // Every point on an element of the mesh, consecutive points in one face.
 void expectOnSurface(const TriangleMesh& mesh, const std::vector<SurfacePoint>& path) {
@@ -86,13 +93,18 @@ TEST(FlipOut, OnAPlaneTheStraightSegment) {
   FlipOutShortener flipOut(mesh);
   std::mt19937 random(5);
   std::uniform_real_distribution<double> inside(0.15, 0.85);
+  int acrossLinks = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const int a = nearestVertex(arrays, inside(random), inside(random));
     const int b = nearestVertex(arrays, inside(random), inside(random));
     if (a == b) continue;
-    std::vector<SurfacePoint> path = edgePath(mesh, a, b);
+    // Either start, either order.
+    const bool acrossFaces = trial % 2 == 1;
+    const JointOrder order = kOrders[(trial / 2) % 2];
+    std::vector<SurfacePoint> path = edgePath(mesh, a, b, acrossFaces);
+    for (const SurfacePoint& p : path) acrossLinks += p.kind == SurfacePoint::Kind::Edge;
     const double edgeLength = PathRelaxer::length(mesh, path);
-    const FlipOutReport report = flipOut.shorten(path, 1000000, {});
+    const FlipOutReport report = flipOut.shorten(path, 1000000, order, {});
     const Vec3 pa = mesh.position(a), pb = mesh.position(b);
     const double exact = distance(pa, pb);
     if (path.size() > 2 && edgeLength > exact * (1 + 1e-9)) {
@@ -108,6 +120,7 @@ TEST(FlipOut, OnAPlaneTheStraightSegment) {
     EXPECT_EQ(path.back().id, b);
     expectOnSurface(mesh, path);
   }
+  EXPECT_GT(acrossLinks, 20);  // the starts across faces had links to flip
 }
 
 // Each triangle split in four at its edges' midpoints (a flat subdivision:
@@ -150,7 +163,8 @@ TEST(FlipOut, ACurvedMeshSubdividedFlatIsTracedWhole) {
     std::vector<SurfacePoint> path = edgePath(mesh, a, b);
     if (path.size() < 4) continue;
     const double edgeLength = PathRelaxer::length(mesh, path);
-    ASSERT_TRUE(flipOut.shorten(path, 1000000, {}).shortened) << "trial " << trial;
+    ASSERT_TRUE(flipOut.shorten(path, 1000000, kOrders[trial % 2], {}).shortened)
+        << "trial " << trial;
     const double shortened = PathRelaxer::length(mesh, path);
     EXPECT_LE(shortened, edgeLength) << "trial " << trial;
     expectOnSurface(mesh, path);
@@ -174,8 +188,8 @@ TEST(FlipOut, TheInputOrientationDoesNotMatter) {
   FlipOutShortener flipOut(mesh), otherFlipOut(other);
   const int a = nearestVertex(arrays, 0.2, 0.3), b = nearestVertex(arrays, 0.8, 0.7);
   std::vector<SurfacePoint> path = edgePath(mesh, a, b), otherPath = edgePath(other, a, b);
-  ASSERT_TRUE(flipOut.shorten(path, 1000000, {}).shortened);
-  ASSERT_TRUE(otherFlipOut.shorten(otherPath, 1000000, {}).shortened);
+  ASSERT_TRUE(flipOut.shorten(path, 1000000, JointOrder::AlongThePath, {}).shortened);
+  ASSERT_TRUE(otherFlipOut.shorten(otherPath, 1000000, JointOrder::AlongThePath, {}).shortened);
   const double exact = distance(mesh.position(a), mesh.position(b));
   EXPECT_NEAR(PathRelaxer::length(mesh, path), exact, 1e-12 * exact);
   EXPECT_NEAR(PathRelaxer::length(other, otherPath), exact, 1e-12 * exact);
@@ -192,8 +206,8 @@ TEST(FlipOut, OnAnOpenCylinderTheUnrolledLine) {
   // edge path takes): the geodesic winds.
   for (int k = 0; k < 6; ++k) {
     const int a = 3 * around + k, b = (rings - 3) * around + (3 * k + 5) % around;
-    std::vector<SurfacePoint> path = edgePath(mesh, a, b);
-    ASSERT_TRUE(flipOut.shorten(path, 1000000, {}).shortened) << k;
+    std::vector<SurfacePoint> path = edgePath(mesh, a, b, k >= 3);
+    ASSERT_TRUE(flipOut.shorten(path, 1000000, kOrders[k % 2], {}).shortened) << k;
     const double exact =
         testing::cylinderDistance(radius, around, mesh.position(a), mesh.position(b));
     EXPECT_NEAR(PathRelaxer::length(mesh, path), exact, 1e-12 * exact) << k;
@@ -241,7 +255,7 @@ TEST(FlipOut, AMoebiusStripCannotBeOriented) {
   std::vector<SurfacePoint> path = edgePath(mesh, 1, 3 * 10 + 1);
   FlipOutShortener flipOut(mesh);
   const std::vector<SurfacePoint> before = path;
-  const FlipOutReport report = flipOut.shorten(path, 1000000, {});
+  const FlipOutReport report = flipOut.shorten(path, 1000000, JointOrder::AlongThePath, {});
   expectOnSurface(mesh, path);
   if (!report.shortened) EXPECT_EQ(path.size(), before.size());
 }
@@ -343,7 +357,8 @@ TEST(FlipOut, ALongSweepAcrossAFlatGrid) {
   for (int row : {15, 30, 50}) {
     const int a = 0, b = row * n + (n - 1);
     std::vector<SurfacePoint> path = edgePath(mesh, a, b);
-    const FlipOutReport report = flipOut.shorten(path, 10000000, {});
+    const FlipOutReport report =
+        flipOut.shorten(path, 10000000, kOrders[row == 30 ? 1 : 0], {});
     ASSERT_TRUE(report.shortened) << "row " << row;
     EXPECT_GT(report.flipOuts, 200) << "row " << row;
     const Vec3 pa = mesh.position(a), pb = mesh.position(b);
@@ -356,31 +371,35 @@ TEST(FlipOut, ALongSweepAcrossAFlatGrid) {
   }
 }
 
-TEST(FlipEdgeStart, TheRelaxationsGeodesicInAFewPasses) {
+TEST(FlipStarts, TheRelaxationsGeodesicInAFewPasses) {
   const int n = 90;
   const TriangleMesh mesh = built(terrain(n));
   const std::vector<SurfacePoint> ends = {SurfacePoint::atVertex(0),
                                           SurfacePoint::atVertex(n * n - 1)};
-  GeodesicOptions options;
-  options.start = StartPath::Edges;
-  options.flipEdgeStart = false;
   GeodesicSolver solver(mesh);
-  const GeodesicResult relaxed = solver.computePath(ends, options);
-  options.flipEdgeStart = true;
-  const GeodesicResult flipped = solver.computePath(ends, options);
-  ASSERT_TRUE(relaxed.status.ok());
-  ASSERT_TRUE(flipped.status.ok());
-  EXPECT_TRUE(relaxed.locallyShortest);
-  EXPECT_TRUE(flipped.locallyShortest);
-  EXPECT_NEAR(flipped.length, relaxed.length, 1e-12 * relaxed.length);
-  EXPECT_GT(relaxed.iterations, 100);
-  EXPECT_LE(flipped.iterations, 3);
-  std::vector<SurfacePoint> points;
-  for (const PathPoint& p : flipped.points) points.push_back(p.where);
-  expectOnSurface(mesh, points);
+  // Without flips the edge start crawls for hundreds of passes, the start
+  // across faces for dozens.
+  for (const auto& [start, crawl] : {std::pair{StartPath::Edges, 100}, {StartPath::AcrossFaces, 20}}) {
+    GeodesicOptions options;
+    options.start = start;
+    options.flipStarts = false;
+    const GeodesicResult relaxed = solver.computePath(ends, options);
+    options.flipStarts = true;
+    const GeodesicResult flipped = solver.computePath(ends, options);
+    ASSERT_TRUE(relaxed.status.ok());
+    ASSERT_TRUE(flipped.status.ok());
+    EXPECT_TRUE(relaxed.locallyShortest);
+    EXPECT_TRUE(flipped.locallyShortest);
+    EXPECT_NEAR(flipped.length, relaxed.length, 1e-12 * relaxed.length);
+    EXPECT_GT(relaxed.iterations, crawl);
+    EXPECT_LE(flipped.iterations, 3);
+    std::vector<SurfacePoint> points;
+    for (const PathPoint& p : flipped.points) points.push_back(p.where);
+    expectOnSurface(mesh, points);
+  }
 }
 
-TEST(FlipEdgeStart, ReportsProgressAndStopsWhenCancelled) {
+TEST(FlipStarts, ReportsProgressAndStopsWhenCancelled) {
   const int n = 120;
   const TriangleMesh mesh = built(terrain(n));
   const std::vector<SurfacePoint> ends = {SurfacePoint::atVertex(0),

@@ -5,7 +5,7 @@
 // coordinates), waypoints and closed loops. Every result must satisfy the
 // invariants of path_invariants.h, and every locally shortest claim is
 // re-checked independently; every refusal must be one the input explains.
-// On each mesh the edge start's flips (flip_out.h) also shorten an edge path
+// On each mesh the starts' flips (flip_out.h) also shorten a start path
 // between two random vertices, which must stay on the surface.
 //
 // Reproducing a failure: each case is generated from (master seed, case
@@ -298,9 +298,9 @@ struct Outcome {
   int flipOutsShortened = 0;  // 0 or 1: checkFlipOut's path was shortened
 };
 
-// The flips of the edge start (flip_out.h), which the solver uses only on
-// long edge paths, run here on every case's mesh from the shortest edge
-// path between two random vertices: the result keeps the end points, lies on
+// The flips of the starts (flip_out.h), which the solver uses only on long
+// start paths, run here on every case's mesh from either start between two
+// random vertices: the result keeps the end points, lies on
 // the surface (edge points within their edges, consecutive points in one
 // face) and is no longer than the edge path; a refusal leaves the path as
 // it was.
@@ -309,16 +309,21 @@ std::string checkFlipOut(const TriangleMesh& mesh, Random& rng, int& shortened) 
   if (a == b || mesh.vertexFace(a) == TriangleMesh::kNone ||
       mesh.vertexFace(b) == TriangleMesh::kNone || mesh.component(a) != mesh.component(b))
     return "";
+  // Either start: the shortest edge path or the path with links across edges.
+  const bool acrossFaces = rng.uniform() < 0.5;
   EdgePathSearch search(mesh);
   std::vector<SurfacePoint> path;
   double edgeLength = 0;
-  if (!search.shortestPath(SurfacePoint::atVertex(a), SurfacePoint::atVertex(b), path, edgeLength)
+  if (!search.shortestPath(SurfacePoint::atVertex(a), SurfacePoint::atVertex(b), path, edgeLength,
+                           acrossFaces)
            .ok())
     return "flip-out: no edge path between vertices of one component";
   const std::vector<SurfacePoint> before = path;
   const double lengthBefore = PathRelaxer::length(mesh, path);
   FlipOutShortener flipOut(mesh);
-  const FlipOutReport report = flipOut.shorten(path, 100000, {});
+  const JointOrder order =
+      rng.uniform() < 0.5 ? JointOrder::AlongThePath : JointOrder::SmallestAngleFirst;
+  const FlipOutReport report = flipOut.shorten(path, 100000, order, {});
   if (!report.shortened) {
     if (path.size() != before.size()) return "flip-out: a refusal changed the path";
     return "";
@@ -488,7 +493,7 @@ TEST(Fuzz, RandomMeshesAndEndPointsKeepEveryInvariant) {
   }
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-  std::printf("[fuzz] %ld cases, seed %u, %.2f s; slowest case %ld took %.3f s; %d edge paths "
+  std::printf("[fuzz] %ld cases, seed %u, %.2f s; slowest case %ld took %.3f s; %d start paths "
               "shortened by flips\n", cases, master, total, slowestCase, slowest, flipOutsShortened);
   // A case that takes this long is a hang in the making, not a slow machine.
   EXPECT_LT(slowest, 5.0) << "case " << slowestCase;

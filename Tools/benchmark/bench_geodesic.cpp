@@ -22,8 +22,8 @@
 // --leg-threads N sets GeodesicOptions::legThreads (default 1): with 2, each
 // path relaxes its two starts at the same time, as the VTK filter does on a
 // machine with two or more cores. --record-as names the method in the JSON
-// (default ours, or ours-global). --no-flips relaxes the edge start without
-// shortening it by flips first (GeodesicOptions::flipEdgeStart = false, where
+// (default ours, or ours-global). --no-flips relaxes the starts without
+// shortening it by flips first (GeodesicOptions::flipStarts = false, where
 // the measured core has the option).
 //
 // PAIRS.csv has a header with `source` and `target` columns (0-based vertex
@@ -68,7 +68,7 @@ struct Args {
   int threads = 0;    // batch mode on this many threads; 0: per-path timing
   int rounds = 3;
   int legThreads = 1;  // GeodesicOptions::legThreads
-  bool flips = true;   // GeodesicOptions::flipEdgeStart
+  bool flips = true;   // GeodesicOptions::flipStarts
   std::string recordAs;  // the method name in the JSON (default ours / ours-global)
 };
 
@@ -204,11 +204,11 @@ long long solverBytes(const Solver&, long) {
   return -1;
 }
 
-// GeodesicOptions::flipEdgeStart where the measured core has it (older commits
+// GeodesicOptions::flipStarts where the measured core has it (older commits
 // do not: they never flip).
 template <class Options>
-auto setFlips(Options& o, bool flips, int) -> decltype(void(o.flipEdgeStart = flips)) {
-  o.flipEdgeStart = flips;
+auto setFlips(Options& o, bool flips, int) -> decltype(void(o.flipStarts = flips)) {
+  o.flipStarts = flips;
 }
 template <class Options>
 void setFlips(Options&, bool, long) {}

@@ -18,7 +18,7 @@ bool FlipOutShortener::laterJoint(const Joint& a, const Joint& b) { return a.ang
 
 std::size_t FlipOutShortener::memoryBytes() const {
   return triangulation_.memoryBytes() + segments_.capacity() * sizeof(Segment) +
-         heap_.capacity() * sizeof(Joint) +
+         heap_.capacity() * sizeof(Joint) + across_.capacity() * sizeof(Across) +
          (onPath_.capacity() + wedge_.capacity() + replacement_.capacity()) * sizeof(int) +
          (crossings_.capacity() + result_.capacity()) * sizeof(SurfacePoint);
 }
@@ -57,7 +57,28 @@ void FlipOutShortener::push(int s) {
   if (!(angle < kPi - kAngleSlack)) return;
   const int b = triangulation_.head(segments_[s].halfedge);
   heap_.push_back({angle, s, segments_[s].next, triangulation_.fanVersion(b), onLeft});
-  std::push_heap(heap_.begin(), heap_.end(), laterJoint);
+  if (order_ == JointOrder::SmallestAngleFirst) {
+    std::push_heap(heap_.begin(), heap_.end(), laterJoint);
+  }
+}
+
+bool FlipOutShortener::popJoint(Joint& joint) {
+  if (order_ == JointOrder::SmallestAngleFirst) {
+    if (heap_.empty()) return false;
+    std::pop_heap(heap_.begin(), heap_.end(), laterJoint);
+    joint = heap_.back();
+    heap_.pop_back();
+    return true;
+  }
+  if (queueHead_ == heap_.size()) return false;
+  joint = heap_[queueHead_++];
+  // The queue's taken front is dropped once it is half of it: the memory
+  // stays within twice the joints waiting.
+  if (queueHead_ >= 1024 && 2 * queueHead_ >= heap_.size()) {
+    heap_.erase(heap_.begin(), heap_.begin() + static_cast<std::ptrdiff_t>(queueHead_));
+    queueHead_ = 0;
+  }
+  return true;
 }
 
 bool FlipOutShortener::flipOutJoint(int s, bool onLeft) {
@@ -137,6 +158,7 @@ bool FlipOutShortener::flipOutJoint(int s, bool onLeft) {
 }
 
 FlipOutReport FlipOutShortener::shorten(std::vector<SurfacePoint>& path, long maxFlipOuts,
+                                        JointOrder order,
                                         const std::function<bool()>& keepGoing) {
   FlipOutReport report;
   const int count = static_cast<int>(path.size());
@@ -144,35 +166,78 @@ FlipOutReport FlipOutShortener::shorten(std::vector<SurfacePoint>& path, long ma
   while (firstVertex < count && path[firstVertex].kind != SurfacePoint::Kind::Vertex) ++firstVertex;
   while (lastVertex >= 0 && path[lastVertex].kind != SurfacePoint::Kind::Vertex) --lastVertex;
   if (lastVertex - firstVertex < 2) return report;  // no joint to flip out
-  for (int i = firstVertex; i <= lastVertex; ++i) {
-    if (path[i].kind != SurfacePoint::Kind::Vertex) return report;  // not an edge path
-  }
   IntrinsicTriangulation& tri = triangulation_;
   tri.clear();
   failed_ = false;
   segments_.clear();
   heap_.clear();
+  queueHead_ = 0;
+  order_ = order;
+  // The segments as halfedges: a mesh edge's found before any flip (the
+  // lookup reads the mesh's fans); a link across an edge point (c, point on
+  // edge x-y, d, with c and d opposite x-y) is the edge c-d that flipping
+  // x-y makes, flipped once every mesh edge is found.
+  std::vector<Across>& across = across_;
+  across.clear();
   int previous = tri.addVertex(path[firstVertex].id);
   if (!tri.prepare(previous)) return report;
   for (int i = firstVertex + 1; i <= lastVertex; ++i) {
-    const int v = tri.addVertex(path[i].id);
-    if (!tri.prepare(v)) return report;
-    const int h = tri.halfedgeBetween(previous, v);
-    if (h == TriangleMesh::kNone) return report;
+    int h = TriangleMesh::kNone;
     const int id = static_cast<int>(segments_.size());
+    if (path[i].kind == SurfacePoint::Kind::Edge && i + 1 <= lastVertex &&
+        path[i + 1].kind == SurfacePoint::Kind::Vertex) {
+      const auto& xy = mesh_.edgeVertices(path[i].id);
+      const int x = tri.addVertex(xy[0]), y = tri.addVertex(xy[1]);
+      const int d = tri.addVertex(path[i + 1].id);
+      if (!tri.prepare(x) || !tri.prepare(y) || !tri.prepare(d)) return report;
+      const int xToY = tri.halfedgeBetween(x, y);
+      if (xToY == TriangleMesh::kNone) return report;
+      across.push_back({id, previous, d, xToY});
+      previous = d;
+      ++i;
+    } else if (path[i].kind == SurfacePoint::Kind::Vertex) {
+      const int v = tri.addVertex(path[i].id);
+      if (!tri.prepare(v)) return report;
+      h = tri.halfedgeBetween(previous, v);
+      if (h == TriangleMesh::kNone) return report;
+      previous = v;
+    } else {
+      return report;  // neither a mesh edge nor a link across one
+    }
     segments_.push_back({h, id - 1, id + 1, true});
-    previous = v;
+  }
+  for (const Across& link : across) {
+    // x-y's faces must still be the two the link crosses (an earlier link's
+    // flip may have taken one), with c and d opposite x-y.
+    const int h = link.xy, t = tri.twin(h);
+    if (!tri.original(h) || !tri.hasFace(h) || !tri.hasFace(t)) return report;
+    const int apexH = tri.tail(tri.prev(h)), apexT = tri.tail(tri.prev(t));
+    if (!((apexH == link.c && apexT == link.d) || (apexH == link.d && apexT == link.c))) {
+      return report;
+    }
+    if (!tri.flip(h)) return report;
+    segments_[link.segment].halfedge = tri.tail(h) == link.c ? h : tri.twin(h);
+    if (tri.head(segments_[link.segment].halfedge) != link.d) return report;
+  }
+  // A mesh edge of the path that a link's flip took away: not a path of
+  // this triangulation (the links' segments are flipped edges).
+  if (!across.empty()) {
+    std::size_t next = 0;
+    for (std::size_t id = 0; id < segments_.size(); ++id) {
+      if (next < across.size() && across[next].segment == static_cast<int>(id)) {
+        ++next;
+      } else if (!tri.original(segments_[id].halfedge)) {
+        return report;
+      }
+    }
   }
   segments_.back().next = TriangleMesh::kNone;
   first_ = 0;
   onPath_.assign(tri.numHalfedges(), 0);
   for (const Segment& segment : segments_) ++onPath_[tri.edge(segment.halfedge)];
   for (std::size_t i = 0; i + 1 < segments_.size(); ++i) push(static_cast<int>(i));
-  // Smallest angle first.
-  while (!heap_.empty() && !failed_ && report.flipOuts < maxFlipOuts) {
-    std::pop_heap(heap_.begin(), heap_.end(), laterJoint);
-    const Joint joint = heap_.back();
-    heap_.pop_back();
+  Joint joint;
+  while (!failed_ && report.flipOuts < maxFlipOuts && popJoint(joint)) {
     const int s = joint.segment;
     if (!segments_[s].alive || segments_[s].next != joint.next) continue;  // replaced since
     if (joint.version != tri.fanVersion(tri.head(segments_[s].halfedge))) {

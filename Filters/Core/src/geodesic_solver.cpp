@@ -28,7 +28,7 @@ constexpr double kEdgesForThread = 6;
 // copy of the faces around a path that sweeps much of a small mesh would be
 // most of the solver's memory (spot, flipping every edge start: 305 instead
 // of 269 bytes per triangle).
-constexpr int kFlipEdgeStartFrom = 64;
+constexpr int kFlipStartFrom = 64;
 // The flip-outs are capped (each shortens the path, so they end; the cap
 // bounds the time on any input): a flip-out moves the path past about one
 // vertex, and the relaxation goes on from wherever the flips stopped.
@@ -55,6 +55,7 @@ struct GeodesicSolver::Workspace {
         relaxer(mesh),
         otherRelaxer(mesh),
         flipOut(mesh),
+        otherFlipOut(mesh),
         exact(mesh),
         typicalEdge(typicalEdgeLength(mesh)) {}
   EdgePathSearch search;
@@ -63,7 +64,7 @@ struct GeodesicSolver::Workspace {
   std::unique_ptr<EdgePathSearch> otherSearch;
   PathRelaxer relaxer;
   PathRelaxer otherRelaxer;
-  FlipOutShortener flipOut;
+  FlipOutShortener flipOut, otherFlipOut;  // the edge start's, the across-face start's
   ExactGeodesicSearch exact;
   std::unique_ptr<ClosestPointLocator> locator;  // built on the first projection
   std::vector<SurfacePoint> leg, otherLeg;
@@ -88,7 +89,7 @@ std::size_t GeodesicSolver::memoryBytes() const {
   const std::size_t otherSearch = work_->otherSearch ? work_->otherSearch->scratchBytes() : 0;
   return work_->search.memoryBytes() + otherSearch + work_->exact.memoryBytes() +
          work_->relaxer.memoryBytes() + work_->otherRelaxer.memoryBytes() +
-         work_->flipOut.memoryBytes() +
+         work_->flipOut.memoryBytes() + work_->otherFlipOut.memoryBytes() +
          (work_->leg.capacity() + work_->otherLeg.capacity()) * sizeof(SurfacePoint);
 }
 
@@ -216,7 +217,8 @@ PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int l
   RelaxationReport report, otherReport;
   // One start: its search, then (when `relaxIt`) its relaxation, which polls
   // `cancel` at each pass. Only the calling thread's start reports progress.
-  auto runStart = [&](EdgePathSearch& search, PathRelaxer& relaxer, bool acrossFaces,
+  auto runStart = [&](EdgePathSearch& search, PathRelaxer& relaxer, FlipOutShortener& flipOut,
+                      bool acrossFaces,
                       bool relaxIt, bool reportsProgress, std::vector<SurfacePoint>& path,
                       double& initialLength, Status& status, RelaxationReport& relaxation,
                       std::atomic<bool>& cancel) {
@@ -226,11 +228,15 @@ PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int l
       return;
     }
     if (!relaxIt) return;
-    if (!acrossFaces && options.flipEdgeStart &&
-        static_cast<int>(path.size()) >= kFlipEdgeStartFrom) {
+    if (options.flipStarts && static_cast<int>(path.size()) >= kFlipStartFrom) {
       // The flips poll `cancel` (and report progress) as the passes do; a
-      // cancelled or failed shortening leaves the edge path as it was.
-      work_->flipOut.shorten(path, kFlipOutsPerVertex * mesh_.numVertices() + 1024, [&] {
+      // cancelled or failed shortening leaves the start path as it was.
+      // JointOrder (flip_out.h): the order along the path keeps the edge
+      // start's result the relaxation's more often; the start across faces
+      // kept more pairs within 1e-6 of exact smallest angle first.
+      const JointOrder order =
+          acrossFaces ? JointOrder::SmallestAngleFirst : JointOrder::AlongThePath;
+      flipOut.shorten(path, kFlipOutsPerVertex * mesh_.numVertices() + 1024, order, [&] {
         if (cancel.load()) return false;
         if (reportsProgress && onPass && !onPass(0)) cancel = true;
         return !cancel.load();
@@ -251,14 +257,15 @@ PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int l
   };
   // The edge start runs on the calling thread.
   auto edgeJob = [&](std::atomic<bool>& cancel) {
-    runStart(work_->search, work_->relaxer, false, options.relax && edgeStart, true, leg,
+    runStart(work_->search, work_->relaxer, work_->flipOut, false, options.relax && edgeStart,
+             true, leg,
              result.initialLength, edgeStatus, report, cancel);
   };
   double unusedLength = 0;
-  auto acrossJob = [&](EdgePathSearch& search, PathRelaxer& relaxer, bool reportsProgress,
-                       std::atomic<bool>& cancel) {
-    runStart(search, relaxer, true, true, reportsProgress, other, unusedLength, acrossStatus,
-             otherReport, cancel);
+  auto acrossJob = [&](EdgePathSearch& search, PathRelaxer& relaxer, FlipOutShortener& flipOut,
+                       bool reportsProgress, std::atomic<bool>& cancel) {
+    runStart(search, relaxer, flipOut, true, true, reportsProgress, other, unusedLength,
+             acrossStatus, otherReport, cancel);
   };
   StartsRun run = StartsRun::NoThread;
   if (bothStarts && options.legThreads >= 2 &&
@@ -271,7 +278,8 @@ PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int l
         [&](std::atomic<bool>& cancel, bool) { edgeJob(cancel); },
         // Taken back by the calling thread, it reports progress as in turn.
         [&](std::atomic<bool>& cancel, bool onCallingThread) {
-          acrossJob(*work_->otherSearch, work_->otherRelaxer, onCallingThread, cancel);
+          acrossJob(*work_->otherSearch, work_->otherRelaxer, work_->otherFlipOut, onCallingThread,
+                    cancel);
         },
         [&] { return !progress || progress(relaxShare * 0.5); });
   }
@@ -280,7 +288,9 @@ PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int l
   } else if (run == StartsRun::NoThread) {
     std::atomic<bool> cancel{false};
     edgeJob(cancel);
-    if (acrossStart && !cancel) acrossJob(work_->search, work_->relaxer, true, cancel);
+    if (acrossStart && !cancel) {
+      acrossJob(work_->search, work_->relaxer, work_->flipOut, true, cancel);
+    }
   }
   result.iterations += report.passes + otherReport.passes;
   for (Status* status : {&edgeStatus, &acrossStatus}) {

@@ -60,14 +60,15 @@ struct GeodesicOptions {
   // both, keeping the shorter result (local geodesics from different starts
   // can differ; the best of both is more often the global one).
   StartPath start = StartPath::BestOfBoth;
-  // Shorten a long edge start by edge flips before relaxing it (FlipOut on an
-  // intrinsic triangulation of the faces around it, flip_out.h): the
-  // relaxation then has little left to do where, from the edge path alone,
-  // it would take thousands of passes (an edge path far from its geodesic,
-  // as on a regular terrain). The relaxation still tests the result, so the
-  // path is locally shortest either way; the local geodesic found can
-  // differ. false: the relaxation alone.
-  bool flipEdgeStart = true;
+  // Shorten a long start path (either start) by edge flips before relaxing
+  // it (FlipOut on an intrinsic triangulation of the faces around it,
+  // flip_out.h): the relaxation then has little left to do where, from the
+  // start alone, it would take hundreds or thousands of passes (a path far
+  // from its geodesic, as the shortest edge path on a regular terrain). The
+  // relaxation still tests the result, so the path is locally shortest
+  // either way; the local geodesic found can differ. false: the relaxation
+  // alone.
+  bool flipStarts = true;
   // Threads one leg may use. With 2 or more and the best of both starts, the
   // two starts are searched and relaxed at the same time, on the calling
   // thread and one more (for ends at least 6 typical edge lengths apart):
