@@ -89,14 +89,15 @@ bool FlipOutShortener::flipOutJoint(int s, bool onLeft) {
   // The wedge runs counterclockwise from `from` to `to` around the joint.
   const int from = onLeft ? out : back, to = onLeft ? back : out;
   // Flip the wedge's inner edges while one can be: its far end's angle on
-  // the wedge's side below pi (and it is no path edge). A flip changes the
-  // far-end angles of the two spokes beside it only, so the scan steps back
-  // one spoke after a flip (a stack, as in a convex hull) and is done when it
-  // reaches the wedge's end.
+  // the wedge's side below pi (and it is no path edge; the angle at the
+  // joint is, the wedge's being below pi). A flip changes the far-end angles
+  // of the two spokes beside it only, so the scan steps back one spoke after
+  // a flip (a stack, as in a convex hull) and is done when it reaches the
+  // wedge's end.
   int before = from;  // the spoke counterclockwise before w
   for (int w = tri.ccw(from); w != to && !failed_;) {
     if (onPath_[tri.edge(w)] == 0 && tri.cornersBelowPi(tri.next(w), tri.twin(w), kAngleSlack) &&
-        tri.flip(w)) {
+        tri.flip(w, true)) {
       if (static_cast<int>(onPath_.size()) < tri.numHalfedges()) {
         onPath_.resize(tri.numHalfedges(), 0);  // the flip's preparing copied faces in
       }

@@ -300,14 +300,14 @@ int IntrinsicTriangulation::halfedgeBetween(int u, int w) const {
   return TriangleMesh::kNone;
 }
 
-bool IntrinsicTriangulation::flip(int h) {
+bool IntrinsicTriangulation::flip(int h, bool convex) {
   const int t = he_[h].twin;
   if (he_[h].face < 0 || he_[t].face < 0) return false;
   const int hn = he_[h].next, hp = he_[hn].next, tn = he_[t].next, tp = he_[tn].next;
   const int b = he_[h].tail, x = he_[t].tail, y = he_[hp].tail, z = he_[tp].tail;
   if (y == z) return false;
   // Faces b x y (h = b->x) and x b z (t = x->b); convex at b and at x.
-  if (!cornersBelowPi(h, tn, 0) || !cornersBelowPi(hn, t, 0)) return false;
+  if (!convex && (!cornersBelowPi(h, tn, 0) || !cornersBelowPi(hn, t, 0))) return false;
   // The four corners' fans change: their signposts must be set first.
   if (!prepare(b) || !prepare(x) || !prepare(y) || !prepare(z)) return false;
   // The new edge y-z, from the quadrilateral laid out on b -> x: y above

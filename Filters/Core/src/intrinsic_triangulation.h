@@ -76,8 +76,10 @@ class IntrinsicTriangulation {
 
   // Flips the edge of h (both faces must exist), preparing its four
   // vertices first; false when its faces do not form a convex quadrilateral
-  // (the new edge would leave them) or preparing failed.
-  bool flip(int h);
+  // (the new edge would leave them) or preparing failed. `convex`: the
+  // caller has tested the corners at both ends of h already (a flip-out's
+  // wedge does, the test being most of a flip's work).
+  bool flip(int h, bool convex = false);
   int flips() const { return flips_; }
   // Incremented whenever a flip changes v's fan.
   int fanVersion(int v) const { return fanVersion_[v]; }
