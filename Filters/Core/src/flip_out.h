@@ -44,8 +44,8 @@ enum class JointOrder {
   // waiting: the order of the relaxation's passes, and where the flips
   // reach the geodesic the relaxation reaches from the same start more often
   // (on the edge starts of the benchmark pairs of the bunny, Nefertiti and
-  // the bunny subdivided to 1M and 4M triangles, 90 of 110 pairs, against 73
-  // of 110 smallest angle first), in fewer flips (the grid-800 terrain's
+  // the bunny subdivided to 1M and 4M triangles, 90 of 100 pairs, against 73
+  // of 100 smallest angle first), in fewer flips (the grid-800 terrain's
   // corner to corner path: 157 instead of 190 ms).
   AlongThePath,
   // Smallest angle first (the paper's order). On the start across faces,

@@ -218,10 +218,9 @@ PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int l
   // One start: its search, then (when `relaxIt`) its relaxation, which polls
   // `cancel` at each pass. Only the calling thread's start reports progress.
   auto runStart = [&](EdgePathSearch& search, PathRelaxer& relaxer, FlipOutShortener& flipOut,
-                      bool acrossFaces,
-                      bool relaxIt, bool reportsProgress, std::vector<SurfacePoint>& path,
-                      double& initialLength, Status& status, RelaxationReport& relaxation,
-                      std::atomic<bool>& cancel) {
+                      bool acrossFaces, bool relaxIt, bool reportsProgress,
+                      std::vector<SurfacePoint>& path, double& initialLength, Status& status,
+                      RelaxationReport& relaxation, std::atomic<bool>& cancel) {
     status = search.shortestPath(from, to, path, initialLength, acrossFaces);
     if (!status.ok()) {
       cancel = true;
@@ -258,8 +257,7 @@ PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int l
   // The edge start runs on the calling thread.
   auto edgeJob = [&](std::atomic<bool>& cancel) {
     runStart(work_->search, work_->relaxer, work_->flipOut, false, options.relax && edgeStart,
-             true, leg,
-             result.initialLength, edgeStatus, report, cancel);
+             true, leg, result.initialLength, edgeStatus, report, cancel);
   };
   double unusedLength = 0;
   auto acrossJob = [&](EdgePathSearch& search, PathRelaxer& relaxer, FlipOutShortener& flipOut,
