@@ -15,6 +15,7 @@ add_library(geodesic_core STATIC
   src/front_end.cpp
   src/geodesic_solver.cpp
   src/intrinsic_triangulation.cpp
+  src/intrinsic_triangulation_trace.cpp
   src/parallel_starts.cpp
   src/path_relaxer.cpp
   src/point_welding.cpp
