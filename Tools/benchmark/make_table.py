@@ -433,7 +433,8 @@ def main():
         md += ["### Long paths", "",
                "Corner to corner on the bumpy terrain grid of issue 13 (`make_terrain_grid.py`: "
                "N x N vertices on [0, 10]^2, two triangles per cell); `passes`: our relaxation "
-               "passes (summed over the two starts); excess is against the shortest of the "
+               "passes (summed over the two starts); `ours B/tri`: topology + solver scratch "
+               "after the path, per triangle; excess is against the shortest of the "
                "three lengths (no exact reference).", ""] + long_paths + [""]
         md += ["### Re-query through the VTK filter", "",
                "`vtkSurfaceGeodesicPath` (the C++ filter, from Python) on bunny-1M: the topology "

@@ -53,9 +53,17 @@ def local_speed_table(summary, mesh_order):
     return lines
 
 
+def _bytes_per_triangle(d):
+    """Topology + solver scratch per triangle after the paths, or None."""
+    if d.get("memory_bytes", -1) < 0 or d.get("solver_memory_bytes", -1) < 0:
+        return None
+    return (d["memory_bytes"] + d["solver_memory_bytes"]) / d["triangles"]
+
+
 def long_path_table(runs, grids):
-    lines = ["| grid | triangles | ours ms | passes | MeshLib ms | FlipOut ms | ours / MeshLib | "
-             "FlipOut / ours | excess: ours, MeshLib, FlipOut |", "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| grid | triangles | ours ms | passes | ours B/tri | MeshLib ms | FlipOut ms | "
+             "ours / MeshLib | FlipOut / ours | excess: ours, MeshLib, FlipOut |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for grid in grids:
         o, m, f = (runs.get((grid, k)) for k in ("ours", "meshlib", "flipout"))
         if not o or not _ok_pairs(o):
@@ -65,10 +73,10 @@ def long_path_table(runs, grids):
         excess = ", ".join("-" if x is None else "%.1e" % ((x - shortest) / shortest)
                            for x in lengths)
         om, mm, fm = _median_ms(o), _median_ms(m), _median_ms(f)
-        lines.append("| %s | %d | %s | %d | %s | %s | %s | %s | %s |" % (
+        lines.append("| %s | %d | %s | %d | %s | %s | %s | %s | %s | %s |" % (
             grid, o["triangles"], _fmt(om, "%.4g"), _ok_pairs(o)[0].get("iterations", -1),
-            _fmt(mm, "%.4g"), _fmt(fm, "%.4g"), _fmt(mm and om / mm, "%.2f"),
-            _fmt(fm and fm / om, "%.2f"), excess))
+            _fmt(_bytes_per_triangle(o), "%.0f"), _fmt(mm, "%.4g"), _fmt(fm, "%.4g"),
+            _fmt(mm and om / mm, "%.2f"), _fmt(fm and fm / om, "%.2f"), excess))
     return lines
 
 
@@ -141,6 +149,12 @@ def targets(summary, runs, mesh_order, grids, batch_runs):
         t = _median_ms(db) / _median_ms(da)
         out.append("- Time per path growing no faster than the mesh, %s to %s: time x%.2f for "
                    "triangles x%.2f: %s." % (a, b, t, tri, _verdict(t <= tri * 1.05)))
+    memory = [(_bytes_per_triangle(runs[(g, "ours")]), g) for g in done
+              if _bytes_per_triangle(runs[(g, "ours")]) is not None]
+    if memory:
+        worst = max(memory)
+        out.append("- Memory under 300 bytes per triangle on the long paths (topology + solver "
+                   "scratch): worst %.0f (%s): %s." % (worst[0], worst[1], _verdict(worst[0] < 300)))
     for mesh, by_threads in batch_runs.items():
         one, two = by_threads.get(1), by_threads.get(2)
         if one and two:
