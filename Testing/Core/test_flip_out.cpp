@@ -23,6 +23,7 @@
 #include "flip_out.h"
 #include "geodesic/geodesic_solver.h"
 #include "intrinsic_triangulation.h"
+#include "path_invariants.h"
 #include "path_relaxer.h"
 #include "test_meshes.h"
 
@@ -55,10 +56,7 @@ constexpr JointOrder kOrders[] = {JointOrder::AlongThePath, JointOrder::Smallest
 // Every point on an element of the mesh, consecutive points in one face.
 void expectOnSurface(const TriangleMesh& mesh, const std::vector<SurfacePoint>& path) {
   for (std::size_t i = 0; i < path.size(); ++i) {
-    if (path[i].kind == SurfacePoint::Kind::Edge) {
-      EXPECT_GE(path[i].edgeT(), 0.0);
-      EXPECT_LE(path[i].edgeT(), 1.0);
-    }
+    EXPECT_EQ(testing::checkPoint(mesh, path[i]), "") << "point " << i;
     if (i > 0) EXPECT_TRUE(shareFace(mesh, path[i - 1], path[i])) << "points " << i - 1 << ", " << i;
   }
 }
@@ -371,15 +369,20 @@ TEST(FlipOut, ALongSweepAcrossAFlatGrid) {
   }
 }
 
+// The corner to corner leg of the long-path benchmark on terrain(n).
+std::vector<SurfacePoint> oppositeCorners(int n) {
+  return {SurfacePoint::atVertex(0), SurfacePoint::atVertex(n * n - 1)};
+}
+
 TEST(FlipStarts, TheRelaxationsGeodesicInAFewPasses) {
   const int n = 90;
   const TriangleMesh mesh = built(terrain(n));
-  const std::vector<SurfacePoint> ends = {SurfacePoint::atVertex(0),
-                                          SurfacePoint::atVertex(n * n - 1)};
+  const std::vector<SurfacePoint> ends = oppositeCorners(n);
   GeodesicSolver solver(mesh);
   // Without flips the edge start crawls for hundreds of passes, the start
   // across faces for dozens.
-  for (const auto& [start, crawl] : {std::pair{StartPath::Edges, 100}, {StartPath::AcrossFaces, 20}}) {
+  for (const auto& [start, crawl] :
+       {std::pair{StartPath::Edges, 100}, std::pair{StartPath::AcrossFaces, 20}}) {
     GeodesicOptions options;
     options.start = start;
     options.flipStarts = false;
@@ -402,8 +405,7 @@ TEST(FlipStarts, TheRelaxationsGeodesicInAFewPasses) {
 TEST(FlipStarts, ReportsProgressAndStopsWhenCancelled) {
   const int n = 120;
   const TriangleMesh mesh = built(terrain(n));
-  const std::vector<SurfacePoint> ends = {SurfacePoint::atVertex(0),
-                                          SurfacePoint::atVertex(n * n - 1)};
+  const std::vector<SurfacePoint> ends = oppositeCorners(n);
   GeodesicOptions options;
   options.start = StartPath::Edges;
   std::vector<double> reported;

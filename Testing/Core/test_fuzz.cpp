@@ -300,10 +300,9 @@ struct Outcome {
 
 // The flips of the starts (flip_out.h), which the solver uses only on long
 // start paths, run here on every case's mesh from either start between two
-// random vertices: the result keeps the end points, lies on
-// the surface (edge points within their edges, consecutive points in one
-// face) and is no longer than the edge path; a refusal leaves the path as
-// it was.
+// random vertices: the result keeps the end points, lies on the surface
+// (valid points, testing::checkPoint; consecutive points in one face) and is
+// no longer than the start path; a refusal leaves the path as it was.
 std::string checkFlipOut(const TriangleMesh& mesh, Random& rng, int& shortened) {
   const int a = below(rng, mesh.numVertices()), b = below(rng, mesh.numVertices());
   if (a == b || mesh.vertexFace(a) == TriangleMesh::kNone ||
@@ -332,8 +331,8 @@ std::string checkFlipOut(const TriangleMesh& mesh, Random& rng, int& shortened) 
       path.back().kind != SurfacePoint::Kind::Vertex || path.back().id != b)
     return "flip-out: the end points moved";
   for (std::size_t i = 0; i < path.size(); ++i) {
-    if (path[i].kind == SurfacePoint::Kind::Edge && !(path[i].edgeT() >= 0 && path[i].edgeT() <= 1))
-      return "flip-out: an edge point off its edge";
+    const std::string bad = testing::checkPoint(mesh, path[i]);
+    if (!bad.empty()) return "flip-out: point " + std::to_string(i) + ": " + bad;
     if (i > 0 && !shareFace(mesh, path[i - 1], path[i]))
       return "flip-out: consecutive points in no common face";
   }

@@ -18,7 +18,7 @@ bool FlipOutShortener::laterJoint(const Joint& a, const Joint& b) { return a.ang
 
 std::size_t FlipOutShortener::memoryBytes() const {
   return triangulation_.memoryBytes() + segments_.capacity() * sizeof(Segment) +
-         heap_.capacity() * sizeof(Joint) + across_.capacity() * sizeof(Across) +
+         waiting_.capacity() * sizeof(Joint) + across_.capacity() * sizeof(Across) +
          (onPath_.capacity() + wedge_.capacity() + replacement_.capacity()) * sizeof(int) +
          (crossings_.capacity() + result_.capacity()) * sizeof(SurfacePoint);
 }
@@ -56,26 +56,26 @@ void FlipOutShortener::push(int s) {
   const double angle = jointAngle(s, onLeft);
   if (!(angle < kPi - kAngleSlack)) return;
   const int b = triangulation_.head(segments_[s].halfedge);
-  heap_.push_back({angle, s, segments_[s].next, triangulation_.fanVersion(b), onLeft});
+  waiting_.push_back({angle, s, segments_[s].next, triangulation_.fanVersion(b), onLeft});
   if (order_ == JointOrder::SmallestAngleFirst) {
-    std::push_heap(heap_.begin(), heap_.end(), laterJoint);
+    std::push_heap(waiting_.begin(), waiting_.end(), laterJoint);
   }
 }
 
 bool FlipOutShortener::popJoint(Joint& joint) {
   if (order_ == JointOrder::SmallestAngleFirst) {
-    if (heap_.empty()) return false;
-    std::pop_heap(heap_.begin(), heap_.end(), laterJoint);
-    joint = heap_.back();
-    heap_.pop_back();
+    if (waiting_.empty()) return false;
+    std::pop_heap(waiting_.begin(), waiting_.end(), laterJoint);
+    joint = waiting_.back();
+    waiting_.pop_back();
     return true;
   }
-  if (queueHead_ == heap_.size()) return false;
-  joint = heap_[queueHead_++];
+  if (queueHead_ == waiting_.size()) return false;
+  joint = waiting_[queueHead_++];
   // The queue's taken front is dropped once it is half of it: the memory
   // stays within twice the joints waiting.
-  if (queueHead_ >= 1024 && 2 * queueHead_ >= heap_.size()) {
-    heap_.erase(heap_.begin(), heap_.begin() + static_cast<std::ptrdiff_t>(queueHead_));
+  if (queueHead_ >= 1024 && 2 * queueHead_ >= waiting_.size()) {
+    waiting_.erase(waiting_.begin(), waiting_.begin() + static_cast<std::ptrdiff_t>(queueHead_));
     queueHead_ = 0;
   }
   return true;
@@ -171,15 +171,14 @@ FlipOutReport FlipOutShortener::shorten(std::vector<SurfacePoint>& path, long ma
   tri.clear();
   failed_ = false;
   segments_.clear();
-  heap_.clear();
+  waiting_.clear();
   queueHead_ = 0;
   order_ = order;
   // The segments as halfedges: a mesh edge's found before any flip (the
   // lookup reads the mesh's fans); a link across an edge point (c, point on
   // edge x-y, d, with c and d opposite x-y) is the edge c-d that flipping
   // x-y makes, flipped once every mesh edge is found.
-  std::vector<Across>& across = across_;
-  across.clear();
+  across_.clear();
   int previous = tri.addVertex(path[firstVertex].id);
   if (!tri.prepare(previous)) return report;
   for (int i = firstVertex + 1; i <= lastVertex; ++i) {
@@ -193,7 +192,7 @@ FlipOutReport FlipOutShortener::shorten(std::vector<SurfacePoint>& path, long ma
       if (!tri.prepare(x) || !tri.prepare(y) || !tri.prepare(d)) return report;
       const int xToY = tri.halfedgeBetween(x, y);
       if (xToY == TriangleMesh::kNone) return report;
-      across.push_back({id, previous, d, xToY});
+      across_.push_back({id, previous, d, xToY});
       previous = d;
       ++i;
     } else if (path[i].kind == SurfacePoint::Kind::Vertex) {
@@ -207,7 +206,7 @@ FlipOutReport FlipOutShortener::shorten(std::vector<SurfacePoint>& path, long ma
     }
     segments_.push_back({h, id - 1, id + 1, true});
   }
-  for (const Across& link : across) {
+  for (const Across& link : across_) {
     // x-y's faces must still be the two the link crosses (an earlier link's
     // flip may have taken one), with c and d opposite x-y.
     const int h = link.xy, t = tri.twin(h);
@@ -222,10 +221,10 @@ FlipOutReport FlipOutShortener::shorten(std::vector<SurfacePoint>& path, long ma
   }
   // A mesh edge of the path that a link's flip took away: not a path of
   // this triangulation (the links' segments are flipped edges).
-  if (!across.empty()) {
+  if (!across_.empty()) {
     std::size_t next = 0;
     for (std::size_t id = 0; id < segments_.size(); ++id) {
-      if (next < across.size() && across[next].segment == static_cast<int>(id)) {
+      if (next < across_.size() && across_[next].segment == static_cast<int>(id)) {
         ++next;
       } else if (!tri.original(segments_[id].halfedge)) {
         return report;
@@ -238,23 +237,21 @@ FlipOutReport FlipOutShortener::shorten(std::vector<SurfacePoint>& path, long ma
   for (const Segment& segment : segments_) ++onPath_[tri.edge(segment.halfedge)];
   for (std::size_t i = 0; i + 1 < segments_.size(); ++i) push(static_cast<int>(i));
   Joint joint;
-  while (!failed_ && report.flipOuts < maxFlipOuts && popJoint(joint)) {
+  bool cancelled = false;
+  while (!failed_ && !cancelled && report.flipOuts < maxFlipOuts && popJoint(joint)) {
     const int s = joint.segment;
     if (!segments_[s].alive || segments_[s].next != joint.next) continue;  // replaced since
     if (joint.version != tri.fanVersion(tri.head(segments_[s].halfedge))) {
       push(s);  // its fan changed since it was measured: measure it again
       continue;
     }
-    if (flipOutJoint(s, joint.onLeft) && ++report.flipOuts % kCheckEvery == 0 && keepGoing &&
-        !keepGoing()) {
-      report.flips = tri.flips();
-      report.faces = tri.numFaces();
-      return report;
+    if (flipOutJoint(s, joint.onLeft) && ++report.flipOuts % kCheckEvery == 0 && keepGoing) {
+      cancelled = !keepGoing();
     }
   }
   report.flips = tri.flips();
   report.faces = tri.numFaces();
-  if (failed_) return report;
+  if (failed_ || cancelled) return report;  // the path stays as it was
   // Trace the chain over the mesh.
   result_.assign(path.begin(), path.begin() + firstVertex + 1);
   for (int s = first_; s != TriangleMesh::kNone; s = segments_[s].next) {

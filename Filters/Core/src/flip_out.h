@@ -97,11 +97,12 @@ class FlipOutShortener {
     bool onLeft;    // the smaller side is the path's left
   };
   static bool laterJoint(const Joint& a, const Joint& b);  // the heap's order
-  // The joints waiting: a heap (SmallestAngleFirst) or a queue from
+  // The next joint of waiting_: a heap (SmallestAngleFirst) or a queue from
   // queueHead_ (AlongThePath).
   bool popJoint(Joint& joint);
-  // The smaller angle at the joint after segment s (its vertex prepared);
-  // large when the joint stays (not interior, or the path turns back).
+  // The smaller angle at the joint after segment s (its vertex prepared),
+  // on a side inside the surface; large when the joint stays (both sides
+  // meet the boundary, or the path turns back).
   double jointAngle(int s, bool& onLeft);
   void push(int s);
   // Flips out the joint after segment s; false when it stays.
@@ -117,7 +118,7 @@ class FlipOutShortener {
   int first_ = -1;
   std::vector<int> onPath_;  // per intrinsic edge id: path segments on it
   JointOrder order_ = JointOrder::AlongThePath;
-  std::vector<Joint> heap_;
+  std::vector<Joint> waiting_;  // the joints to flip out (see popJoint)
   std::size_t queueHead_ = 0;
   std::vector<int> wedge_, replacement_;
   std::vector<SurfacePoint> crossings_, result_;

@@ -22,9 +22,9 @@ namespace {
 // that is short: on spot (30 reference pairs, 7-35 typical edges apart) 6
 // gave the lowest median, 0.12-0.15 ms against 0.16-0.23 on one thread.
 constexpr double kEdgesForThread = 6;
-// Edge starts of fewer points are relaxed without flips first: their
-// relaxation is short (on 30 random pairs of spot, the bunny and Nefertiti
-// the median time was within noise with or without flips), and the flips'
+// Starts of fewer points are relaxed without flips: their relaxation is
+// short (on 30 random pairs of spot, the bunny and Nefertiti the median time
+// was within noise with or without flipping the edge start), and the flips'
 // copy of the faces around a path that sweeps much of a small mesh would be
 // most of the solver's memory (spot, flipping every edge start: 305 instead
 // of 269 bytes per triangle).

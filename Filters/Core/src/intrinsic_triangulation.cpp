@@ -305,11 +305,8 @@ bool IntrinsicTriangulation::flip(int h, bool convex) {
   // the line, z below, each from its triangle's three lengths.
   const double bx = he_[h].length, by = he_[hp].length, xy = he_[hn].length, bz = he_[tn].length,
                xz = he_[tp].length;
-  const double yAlong = (by * by - xy * xy + bx * bx) / (2 * bx);
-  const double zAlong = (bz * bz - xz * xz + bx * bx) / (2 * bx);
-  const double yHeight = std::sqrt(std::max(0.0, by * by - yAlong * yAlong));
-  const double zHeight = std::sqrt(std::max(0.0, bz * bz - zAlong * zAlong));
-  const double dx = yAlong - zAlong, dy = yHeight + zHeight;
+  const Point2 yUp = layOut(bx, by, xy), zUp = layOut(bx, bz, xz);
+  const double dx = yUp.x - zUp.x, dy = yUp.y + zUp.y;
   const double yz = std::sqrt(dx * dx + dy * dy);
   if (!(yz > 0)) return false;
   // h leaves b's fan and t leaves x's: a last known signpost there is

@@ -16,13 +16,16 @@
 // first mesh edge. Tracing follows that direction straight across the mesh
 // faces, unfolded one after the other, and gives the mesh edges it crosses.
 //
-// A vertex is interior when its mesh faces form one closed fan; the others
-// (on the mesh boundary or a cut, or joining several fans) are never flipped
-// around. A halfedge with no face on its side (the boundary, or a face not
-// yet copied) has a ghost twin; copying the face makes the ghost that face's
+// A vertex is interior when its mesh faces form one closed fan, whose
+// corners sum to its cone angle; the fans of the others (on the mesh boundary
+// or a cut, or joining several fans) end at ghosts, which are never flipped.
+// A halfedge with no face on its side (the boundary, or a face not yet
+// copied) has a ghost twin; copying the face makes the ghost that face's
 // halfedge, so halfedge ids never change.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -98,6 +101,12 @@ class IntrinsicTriangulation {
   struct Point2 {
     double x, y;
   };
+  // The third corner of a triangle laid out on its side from (0, 0) to
+  // (base, 0), above it, from the corner's distances to the two ends.
+  static Point2 layOut(double base, double fromStart, double fromEnd) {
+    const double along = (fromStart * fromStart - fromEnd * fromEnd + base * base) / (2 * base);
+    return {along, std::sqrt(std::max(0.0, fromStart * fromStart - along * along))};
+  }
   // Copies mesh face f in; `reversed`: its corners in the order 0, 2, 1.
   bool addFace(int f, bool reversed);
   // Whether mesh face f must be reversed to agree with a copied neighbour
@@ -155,8 +164,8 @@ class IntrinsicTriangulation {
   std::vector<char> flipped_;  // per edge id
   int flips_ = 0;
   // Per halfedge, the mesh face it was copied with (for tracing; twins never
-  // change): its next halfedge there (kNone for a ghost), tail, mesh edge,
-  // length and signpost.
+  // change): its next halfedge there (kNone for a ghost), tail and mesh edge
+  // (the length is the mesh edge's, the signpost kept in outSignpost_).
   struct OriginalHalfedge {
     int next, tail, edge;
   };

@@ -107,10 +107,9 @@ bool IntrinsicTriangulation::trace(int h, std::vector<SurfacePoint>& crossings) 
     // r lies right of u -> w (in the face ahead).
     const double lur = originalLength(te1), lwr = originalLength(te2);
     const double len = std::sqrt(ex * ex + ey * ey);
-    const double along = (lur * lur - lwr * lwr + len * len) / (2 * len);
-    const double height = std::sqrt(std::max(0.0, lur * lur - along * along));
+    const Point2 rUp = layOut(len, lur, lwr);  // above u -> w: r is below, to its right
     const double ux = ex / len, uy = ey / len;
-    const Point2 pr{pu.x + along * ux + height * uy, pu.y + along * uy - height * ux};
+    const Point2 pr{pu.x + rUp.x * ux + rUp.y * uy, pu.y + rUp.x * uy - rUp.y * ux};
     const double side = cross2(cx, cy, pr.x, pr.y);
     if (r == q) {
       const double reach = pr.x * cx + pr.y * cy;
