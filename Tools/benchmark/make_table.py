@@ -220,11 +220,12 @@ def ours_table(runs, mesh_order):
             continue
         tris = d["triangles"]
         solver = d.get("solver_memory_bytes", -1)
+        total = speed_tables.bytes_per_triangle(d)
         lines.append("| %s | {:,} | %.3f | %.3f | %s | %.0f | %s | %s | %.0f |".format(tris) % (
             mesh.replace(".obj", ""), d["setup_s"], d["setup_s"] * 1e6 / tris,
             fmt(d.get("first_path_ms"), ".3g"), d["memory_bytes"] / tris,
             "%.0f" % (solver / tris) if solver >= 0 else "-",
-            "%.0f" % ((solver + d["memory_bytes"]) / tris) if solver >= 0 else "-",
+            "%.0f" % total if total is not None else "-",
             d["peak_rss_bytes"] / 1e6))
     return lines
 

@@ -53,7 +53,7 @@ def local_speed_table(summary, mesh_order):
     return lines
 
 
-def _bytes_per_triangle(d):
+def bytes_per_triangle(d):
     """Topology + solver scratch per triangle after the paths, or None."""
     if d.get("memory_bytes", -1) < 0 or d.get("solver_memory_bytes", -1) < 0:
         return None
@@ -75,7 +75,7 @@ def long_path_table(runs, grids):
         om, mm, fm = _median_ms(o), _median_ms(m), _median_ms(f)
         lines.append("| %s | %d | %s | %d | %s | %s | %s | %s | %s | %s |" % (
             grid, o["triangles"], _fmt(om, "%.4g"), _ok_pairs(o)[0].get("iterations", -1),
-            _fmt(_bytes_per_triangle(o), "%.0f"), _fmt(mm, "%.4g"), _fmt(fm, "%.4g"),
+            _fmt(bytes_per_triangle(o), "%.0f"), _fmt(mm, "%.4g"), _fmt(fm, "%.4g"),
             _fmt(mm and om / mm, "%.2f"), _fmt(fm and fm / om, "%.2f"), excess))
     return lines
 
@@ -149,8 +149,8 @@ def targets(summary, runs, mesh_order, grids, batch_runs):
         t = _median_ms(db) / _median_ms(da)
         out.append("- Time per path growing no faster than the mesh, %s to %s: time x%.2f for "
                    "triangles x%.2f: %s." % (a, b, t, tri, _verdict(t <= tri * 1.05)))
-    memory = [(_bytes_per_triangle(runs[(g, "ours")]), g) for g in done
-              if _bytes_per_triangle(runs[(g, "ours")]) is not None]
+    memory = [(bytes_per_triangle(runs[(g, "ours")]), g) for g in done
+              if bytes_per_triangle(runs[(g, "ours")]) is not None]
     if memory:
         worst = max(memory)
         out.append("- Memory under 300 bytes per triangle on the long paths (topology + solver "
