@@ -41,8 +41,9 @@ void IntrinsicTriangulation::clear() {
   outSignpost_.clear();
   meshFace_.clear();
   faceHalfedge_.clear();
+  reversed_.clear();
   he_.clear();
-  original_.clear();
+  copiedAt_.clear();
   corner_.clear();
   flipped_.clear();
 }
@@ -51,11 +52,10 @@ std::size_t IntrinsicTriangulation::memoryBytes() const {
   std::size_t ints = vertexLocal_.capacity() + faceLocal_.capacity() + meshVertexOf_.capacity() +
                      outBegin_.capacity() + outCount_.capacity() + outPool_.capacity() +
                      fanVersion_.capacity() + knownSignposts_.capacity() +
-                     meshFace_.capacity() + faceHalfedge_.capacity();
+                     meshFace_.capacity() + faceHalfedge_.capacity() + copiedAt_.capacity();
   const std::size_t doubles = cone_.capacity() + corner_.capacity() + outSignpost_.capacity();
   return ints * sizeof(int) + doubles * sizeof(double) + he_.capacity() * sizeof(Halfedge) +
-         original_.capacity() * sizeof(OriginalHalfedge) + prepared_.capacity() +
-         interior_.capacity() + flipped_.capacity();
+         prepared_.capacity() + interior_.capacity() + flipped_.capacity() + reversed_.capacity();
 }
 
 int IntrinsicTriangulation::addVertex(int meshVertex) {
@@ -76,10 +76,10 @@ int IntrinsicTriangulation::addVertex(int meshVertex) {
 
 int IntrinsicTriangulation::newHalfedge() {
   const int h = static_cast<int>(he_.size());
-  he_.push_back({TriangleMesh::kNone, TriangleMesh::kNone, TriangleMesh::kNone, -1, 0, 0});
+  he_.push_back({TriangleMesh::kNone, TriangleMesh::kNone, 0, 0});
   corner_.push_back(0);
   flipped_.push_back(0);
-  original_.push_back({TriangleMesh::kNone, TriangleMesh::kNone, TriangleMesh::kNone});
+  copiedAt_.push_back(TriangleMesh::kNone);
   return h;
 }
 
@@ -94,7 +94,7 @@ double IntrinsicTriangulation::computeCorner(int h) const {
 }
 
 double IntrinsicTriangulation::originalCorner(int h) const {
-  const int n = original_[h].next, p = original_[n].next;
+  const int n = originalNext(h), p = originalNext(n);
   return angleOpposite(originalLength(n), originalLength(h), originalLength(p));
 }
 
@@ -145,6 +145,7 @@ bool IntrinsicTriangulation::addFace(int f, bool reversed) {
   faceLocal_[f] = lf;
   meshFace_.push_back(f);
   faceHalfedge_.insert(faceHalfedge_.end(), 3, TriangleMesh::kNone);
+  reversed_.push_back(reversed);
   const int order[3] = {fv[0], reversed ? fv[2] : fv[1], reversed ? fv[1] : fv[2]};
   int local[3];
   for (int k = 0; k < 3; ++k) local[k] = addVertex(order[k]);
@@ -161,33 +162,28 @@ bool IntrinsicTriangulation::addFace(int f, bool reversed) {
         if (mesh_.faceEdge(g, j) != e) continue;
         const int hr = faceHalfedge_[3 * lg + j];
         // It runs w -> u, and its twin, a ghost until now, becomes ours.
-        if (he_[hr].tail != w || he_[he_[hr].twin].face >= 0) {
+        if (he_[hr].tail != w || hasFace(twin(hr))) {
           failed_ = true;
           return false;
         }
-        h = he_[hr].twin;
+        h = twin(hr);
       }
     }
     if (h == TriangleMesh::kNone) {
-      h = newHalfedge();
+      h = newHalfedge();  // even: its twin, the ghost, is h + 1
       const int ghost = newHalfedge();
-      he_[h].twin = ghost;
-      he_[ghost].twin = h;
       he_[ghost].tail = w;
       const double l = distance(mesh_.position(order[k]), mesh_.position(order[(k + 1) % 3]));
       he_[ghost].length = l;
-      original_[ghost].tail = w;
-      original_[ghost].edge = e;
     }
     he_[h].tail = u;
-    he_[h].face = lf;
-    he_[h].length = he_[he_[h].twin].length;
-    original_[h].tail = u;
-    original_[h].edge = e;
+    he_[h].length = he_[twin(h)].length;
+    copiedAt_[h] = 3 * lf + mk;
     faceHalfedge_[3 * lf + mk] = h;
     ids[k] = h;
   }
-  for (int k = 0; k < 3; ++k) he_[ids[k]].next = original_[ids[k]].next = ids[(k + 1) % 3];
+  // Setting next gives the three halfedges their face.
+  for (int k = 0; k < 3; ++k) he_[ids[k]].next = ids[(k + 1) % 3];
   setCorners(ids[0]);
   return true;
 }
@@ -249,7 +245,7 @@ bool IntrinsicTriangulation::prepare(int v) {
       ++halfedges;
       angle += cornerAngle(h);
       const int n = ccw(h);
-      if (he_[n].face < 0) {  // the fan ends on a ghost leaving v
+      if (!hasFace(n)) {  // the fan ends on a ghost leaving v
         he_[n].signpost = angle;
         closed = false;
         break;
@@ -268,7 +264,7 @@ bool IntrinsicTriangulation::prepare(int v) {
     for (int i = begin; i < end; ++i) {
       const int h = leaving(i);
       if (h == TriangleMesh::kNone || walked(h)) continue;
-      if (pass == 1 || he_[he_[h].twin].face < 0) walk(h);
+      if (pass == 1 || !hasFace(twin(h))) walk(h);
     }
   }
   outBegin_[v] = first;
@@ -286,14 +282,14 @@ int IntrinsicTriangulation::halfedgeBetween(int u, int w) const {
     const int h = outPool_[i];
     if (head(h) == w) return h;
     const int back = prev(h);  // arrives at u
-    if (he_[back].tail == w) return he_[back].twin;
+    if (he_[back].tail == w) return twin(back);
   }
   return TriangleMesh::kNone;
 }
 
 bool IntrinsicTriangulation::flip(int h, bool convex) {
-  const int t = he_[h].twin;
-  if (he_[h].face < 0 || he_[t].face < 0) return false;
+  const int t = twin(h);
+  if (!hasFace(h) || !hasFace(t)) return false;
   const int hn = he_[h].next, hp = he_[hn].next, tn = he_[t].next, tp = he_[tn].next;
   const int b = he_[h].tail, x = he_[t].tail, y = he_[hp].tail, z = he_[tp].tail;
   if (y == z) return false;
@@ -325,7 +321,6 @@ bool IntrinsicTriangulation::flip(int h, bool convex) {
   };
   handOver(h, b);
   handOver(t, x);
-  const int faceA = he_[h].face, faceB = he_[t].face;
   // Now faces z y b (h = z->y, hp, tn) and y z x (t = y->z, tp, hn).
   he_[h].next = hp;
   he_[hp].next = tn;
@@ -335,8 +330,6 @@ bool IntrinsicTriangulation::flip(int h, bool convex) {
   he_[hn].next = t;
   he_[h].tail = z;
   he_[t].tail = y;
-  he_[tn].face = faceA;
-  he_[hn].face = faceB;
   he_[h].length = he_[t].length = yz;
   setCorners(h);
   setCorners(t);

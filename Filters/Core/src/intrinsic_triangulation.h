@@ -21,7 +21,8 @@
 // or a cut, or joining several fans) end at ghosts, which are never flipped.
 // A halfedge with no face on its side (the boundary, or a face not yet
 // copied) has a ghost twin; copying the face makes the ghost that face's
-// halfedge, so halfedge ids never change.
+// halfedge, so halfedge ids never change. Halfedges are made in pairs, so
+// the twin of h is h ^ 1 and an edge's id is its even halfedge.
 #pragma once
 
 #include <algorithm>
@@ -53,14 +54,14 @@ class IntrinsicTriangulation {
   double coneAngle(int v) const { return cone_[v]; }
 
   int tail(int h) const { return he_[h].tail; }
-  int head(int h) const { return he_[he_[h].twin].tail; }
+  int head(int h) const { return he_[h ^ 1].tail; }
   int next(int h) const { return he_[h].next; }
   int prev(int h) const { return he_[he_[h].next].next; }
-  int twin(int h) const { return he_[h].twin; }
-  bool hasFace(int h) const { return he_[h].face >= 0; }
+  int twin(int h) const { return h ^ 1; }
+  bool hasFace(int h) const { return he_[h].next >= 0; }
   double length(int h) const { return he_[h].length; }
   // An edge's id: the smaller of its two halfedge ids.
-  int edge(int h) const { return h < he_[h].twin ? h : he_[h].twin; }
+  int edge(int h) const { return h & ~1; }
   // Whether the edge is still the mesh edge it started as.
   bool original(int h) const { return flipped_[edge(h)] == 0; }
   // The interior angle at tail(h) of h's face.
@@ -73,7 +74,7 @@ class IntrinsicTriangulation {
   // the angles unless they are known already.
   bool cornersBelowPi(int h1, int h2, double slack) const;
   // The next halfedge counterclockwise around tail(h) (h must have a face).
-  int ccw(int h) const { return he_[prev(h)].twin; }
+  int ccw(int h) const { return prev(h) ^ 1; }
   // The halfedge from prepared vertex u to w before any flip, or kNone.
   int halfedgeBetween(int u, int w) const;
 
@@ -149,11 +150,15 @@ class IntrinsicTriangulation {
   std::vector<int> outBegin_, outCount_;  // into outPool_: original halfedges, counterclockwise
   std::vector<int> outPool_;
   std::vector<double> outSignpost_;  // their signposts as copied
-  // Per local face: its mesh face and the halfedge on each of its mesh edges.
+  // Per local face: its mesh face, the halfedge on each of its mesh edges
+  // (by the mesh's edge order k, 3 f + k), and whether its corners were
+  // copied in the order 0, 2, 1.
   std::vector<int> meshFace_, faceHalfedge_;
-  // Per halfedge, current triangulation (face < 0: a ghost).
+  std::vector<char> reversed_;
+  // Per halfedge, current triangulation (next < 0: a ghost, which has no
+  // face; a face's halfedges keep one through flips).
   struct Halfedge {
-    int tail, next, twin, face;
+    int tail, next;
     double length;
     mutable double signpost;  // NaN: not known yet (signpostOf)
   };
@@ -163,17 +168,32 @@ class IntrinsicTriangulation {
   mutable std::vector<double> corner_;
   std::vector<char> flipped_;  // per edge id
   int flips_ = 0;
-  // Per halfedge, the mesh face it was copied with (for tracing; twins never
-  // change): its next halfedge there (kNone for a ghost), tail and mesh edge
-  // (the length is the mesh edge's, the signpost kept in outSignpost_).
-  struct OriginalHalfedge {
-    int next, tail, edge;
-  };
+  // Per halfedge, where it was copied (for tracing): 3 f + k for edge k of
+  // local face f, kNone for a ghost. Its original next halfedge, tail and
+  // mesh edge follow from the face (the length is the mesh edge's, the
+  // signpost kept in outSignpost_).
+  std::vector<int> copiedAt_;
+  int originalNext(int h) const {
+    const int at = copiedAt_[h];
+    if (at < 0) return TriangleMesh::kNone;
+    const int f = at / 3, k = at % 3;
+    return faceHalfedge_[3 * f + (reversed_[f] ? (k + 2) % 3 : (k + 1) % 3)];
+  }
+  // For a face halfedge (not a ghost).
+  int originalEdge(int h) const {
+    const int at = copiedAt_[h];
+    return mesh_.faceEdge(meshFace_[at / 3], at % 3);
+  }
+  int originalTail(int h) const {
+    const int at = copiedAt_[h];
+    const int f = at / 3, k = at % 3;
+    // Mesh edge k joins corners k and k + 1: reversed, it runs k + 1 -> k.
+    return vertexLocal_[mesh_.faceVertices(meshFace_[f])[reversed_[f] ? (k + 1) % 3 : k]];
+  }
   double originalLength(int h) const {
-    const auto& ev = mesh_.edgeVertices(original_[h].edge);
+    const auto& ev = mesh_.edgeVertices(originalEdge(h));
     return distance(mesh_.position(ev[0]), mesh_.position(ev[1]));
   }
-  std::vector<OriginalHalfedge> original_;
 };
 
 }  // namespace geodesic

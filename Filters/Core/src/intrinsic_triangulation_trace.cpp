@@ -40,7 +40,7 @@ double IntrinsicTriangulation::signpostOf(int h) const {
       ++knownSignposts_[he_[h].tail];
       return he_[h].signpost = angle;
     }
-    if (he_[g].face < 0) break;
+    if (!hasFace(g)) break;
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
@@ -78,11 +78,11 @@ bool IntrinsicTriangulation::trace(int h, std::vector<SurfacePoint>& crossings) 
   const double signpost = signpostOf(h);
   if (std::isnan(signpost) || !originalSector(p, signpost, g, within)) return false;
   // g's face (p, u, w), laid out with p at the origin and u on the x axis.
-  const int g1 = original_[g].next, g2 = original_[g1].next;
+  const int g1 = originalNext(g), g2 = originalNext(g1);
   const double corner = originalCorner(g);
   constexpr double kAlong = 1e-12;
-  if (within <= kAlong) return original_[g1].tail == q;  // along a mesh edge: to its end only
-  if (corner - within <= kAlong) return original_[g2].tail == q;
+  if (within <= kAlong) return originalTail(g1) == q;  // along a mesh edge: to its end only
+  if (corner - within <= kAlong) return originalTail(g2) == q;
   const double cx = std::cos(within), cy = std::sin(within);
   Point2 pu{originalLength(g), 0};
   const double pwLength = originalLength(g2);
@@ -96,14 +96,15 @@ bool IntrinsicTriangulation::trace(int h, std::vector<SurfacePoint>& crossings) 
     const double at = (pu.x + s * ex) * cx + (pu.y + s * ey) * cy;
     if (!(s > kSnap && s < 1 - kSnap)) return false;    // through a mesh vertex
     if (at > length * (1 + kArrival)) return false;     // went past q
-    const int meshEdge = original_[e].edge;
-    const int tailMesh = meshVertexOf_[original_[e].tail];
+    const int meshEdge = originalEdge(e);
+    const int tailMesh = meshVertexOf_[originalTail(e)];
     crossings.push_back(
         SurfacePoint::onEdge(meshEdge, mesh_.edgeVertices(meshEdge)[0] == tailMesh ? s : 1 - s));
-    const int te = he_[e].twin;
-    if (original_[te].next == TriangleMesh::kNone) return false;  // a ghost: out of the faces
-    const int te1 = original_[te].next, te2 = original_[te1].next;
-    const int r = original_[te2].tail;
+    const int te = twin(e);
+    const int te1 = originalNext(te);
+    if (te1 == TriangleMesh::kNone) return false;  // a ghost: out of the faces
+    const int te2 = originalNext(te1);
+    const int r = originalTail(te2);
     // r lies right of u -> w (in the face ahead).
     const double lur = originalLength(te1), lwr = originalLength(te2);
     const double len = std::sqrt(ex * ex + ey * ey);
