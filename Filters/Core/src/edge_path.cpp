@@ -109,7 +109,7 @@ Status EdgePathSearch::prepare(const SurfacePoint& source, const SurfacePoint& t
   graph();
   if (state_.empty()) {
     state_.assign(graph_->numVertices(),
-                  VertexState{0, 0, TriangleMesh::kNone, TriangleMesh::kNone, 0, 0});
+                  VertexState{0, 0, TriangleMesh::kNone, 0});
   }
   links(source, sourceLinks_);
   links(target, targetLinks_);
@@ -119,10 +119,11 @@ Status EdgePathSearch::prepare(const SurfacePoint& source, const SurfacePoint& t
 int EdgePathSearch::search(const std::vector<Link>& starts, const std::vector<Link>& goals,
                            const Vec3& goal, bool acrossFaces, double& best) {
   const SearchGraph& graph = *graph_;
-  if (++generation_ == 0) {  // wrapped: reset the stamps once every 2^32 queries
-    for (VertexState& st : state_) st.stamp = st.closed = 0;
+  if (++generation_ == 1u << 31) {  // wrapped: reset the stamps once every 2^31 queries
+    for (VertexState& st : state_) st.stamp = 0;
     generation_ = 1;
   }
+  const std::uint32_t seen = generation_ << 1, settled = seen | 1;
   // The heuristic of a vertex, fixed when the search first sees it: the
   // larger of the straight line to the goal and the landmarks' bound.
   const LandmarkBounds& landmarks = graph.landmarks(acrossFaces);
@@ -134,24 +135,22 @@ int EdgePathSearch::search(const std::vector<Link>& starts, const std::vector<Li
   // Vertices seen for the first time in this search start at infinity.
   auto touch = [&](int v) -> VertexState& {
     VertexState& st = state_[v];
-    if (st.stamp != generation_) {
-      st = {std::numeric_limits<double>::infinity(), heuristic(v), TriangleMesh::kNone,
-            TriangleMesh::kNone, generation_, 0};
+    if ((st.stamp | 1) != settled) {
+      st = {std::numeric_limits<double>::infinity(), heuristic(v), TriangleMesh::kNone, seen};
     }
     return st;
   };
   heap_.clear();
-  auto push = [&](int v, VertexState& st, double d, int parent, int parentArc) {
+  auto push = [&](int v, VertexState& st, double d, int parentArc) {
     st.dist = d;
-    st.parent = parent;
     st.parentArc = parentArc;
-    st.closed = 0;  // (re)opened: expanded when next popped
+    st.stamp = seen;  // (re)opened: expanded when next popped
     heap_.push(d + st.heuristic, v);
     graph.prefetchArcs(v);
   };
   for (const Link& l : starts) {
     VertexState& st = touch(l.vertex);
-    if (l.cost < st.dist) push(l.vertex, st, l.cost, TriangleMesh::kNone, TriangleMesh::kNone);
+    if (l.cost < st.dist) push(l.vertex, st, l.cost, TriangleMesh::kNone);
   }
   best = std::numeric_limits<double>::infinity();
   int bestVertex = TriangleMesh::kNone;
@@ -160,8 +159,8 @@ int EdgePathSearch::search(const std::vector<Link>& starts, const std::vector<Li
     if (top.key >= best) break;
     const int u = top.vertex;
     VertexState& su = state_[u];
-    if (su.closed == generation_) continue;  // a stale entry: expanded already
-    su.closed = generation_;
+    if (su.stamp == settled) continue;  // a stale entry: expanded already
+    su.stamp = settled;
     ++settled_;
     const double du = su.dist;
     // The few vertices joined to the goal are checked here rather than
@@ -182,11 +181,11 @@ int EdgePathSearch::search(const std::vector<Link>& starts, const std::vector<Li
         // never decrease along arcs, as the monotone queue needs; a settled
         // vertex reached again by a shorter path is expanded again.
         sw.heuristic = std::max(sw.heuristic, su.heuristic - arc.length);
-      } else if (sw.closed == generation_) {
+      } else if (sw.stamp == settled) {
         continue;
       }
       const double dw = du + arc.length;
-      if (dw < sw.dist) push(arc.to, sw, dw, u, a);
+      if (dw < sw.dist) push(arc.to, sw, dw, a);
     }
   }
   return bestVertex;
@@ -199,7 +198,11 @@ void EdgePathSearch::trace(const SurfacePoint& source, const SurfacePoint& targe
   // chain_[k] and chain_[k + 1]) crossed a face when chain_[k] was reached
   // by an across arc of its parent.
   chain_.clear();
-  for (int v = last; v != TriangleMesh::kNone; v = state_[v].parent) chain_.push_back(v);
+  for (int v = last; v != TriangleMesh::kNone;) {
+    chain_.push_back(v);
+    const int a = state_[v].parentArc;
+    v = a == TriangleMesh::kNone ? TriangleMesh::kNone : graph.arcTail(a);
+  }
   const std::size_t n = chain_.size();
   auto acrossStep = [&](std::size_t k) {
     return state_[chain_[k]].parentArc >= graph.acrossBegin(chain_[k + 1]);

@@ -83,18 +83,19 @@ class EdgePathSearch {
 
   const TriangleMesh& mesh_;
   std::shared_ptr<const SearchGraph> graph_;
-  // Search state of one vertex (by search id), 32 bytes so that two share a
-  // cache line and visiting a vertex touches one (the search is memory-bound).
+  // Search state of one vertex (by search id), 24 bytes (the search is
+  // memory-bound, and the state is allocated for every vertex).
   struct VertexState {
     double dist;       // tentative distance from the source
     double heuristic;  // Euclidean distance to the target, computed once
-    int parent;        // previous vertex on the path, or kNone
-    int parentArc;     // arc from the parent (tells edge from across link), or kNone
-    std::uint32_t stamp;   // generation in which the fields above were set
-    std::uint32_t closed;  // generation in which the vertex was settled
+    // The arc from the previous vertex on the path (which it tells, and
+    // whether the step was along an edge or across faces), or kNone.
+    int parentArc;
+    // 2 g + 1 when set in generation g and settled, 2 g when set only.
+    std::uint32_t stamp;
   };
   std::vector<VertexState> state_;
-  std::uint32_t generation_ = 0;
+  std::uint32_t generation_ = 0;  // below 2^31
   int settled_ = 0;
   RadixHeap heap_;
   std::vector<Link> sourceLinks_, targetLinks_;

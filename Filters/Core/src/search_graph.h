@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstddef>
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -71,6 +72,11 @@ class SearchGraph {
   int acrossBegin(int s) const { return acrossBegin_[s]; }
   int arcEnd(int s) const { return arcBegin_[s + 1]; }
   const Arc& arc(int a) const { return arcs_[a]; }
+  // The vertex whose arcs hold arc a (a binary search: for tracing a path back).
+  int arcTail(int a) const {
+    return static_cast<int>(std::upper_bound(arcBegin_.begin(), arcBegin_.end(), a) -
+                            arcBegin_.begin()) - 1;
+  }
   // Asks the processor to fetch the arcs of s (two cache lines: about 12 of
   // 8 bytes across faces, 6 along edges). A search calls it when it queues
   // s: they are read when s is popped, usually long after, and are then in
