@@ -121,7 +121,7 @@ Status TriangleMesh::build(const std::vector<double>& points,
       ++start[std::min({to[f[0]], to[f[1]], to[f[2]]}) + 1];
     } else {
       mesh.faces_.push_back(f);
-      mesh.inputTriangle_.push_back(t);
+      mesh.inputTriangle_.push_back(static_cast<int>(t));
     }
   }
   if (mesh.droppedFaces_ == numTriangles) {
@@ -286,7 +286,7 @@ void TriangleMesh::placeFacesSpatially(const std::vector<std::int64_t>& triangle
                                   meshVertex_[triangles[3 * t + 2]]};
     const int slot = start[std::min({f[0], f[1], f[2]})]++;
     faces_[slot] = f;
-    inputTriangle_[slot] = static_cast<std::int64_t>(t);
+    inputTriangle_[slot] = static_cast<int>(t);
   }
   const int nv = numVertices();
   std::vector<Vec3> positions(nv);
@@ -303,9 +303,9 @@ int TriangleMesh::findEdge(int u, int v) const {
 
 std::size_t TriangleMesh::memoryBytes() const {
   return positions_.capacity() * sizeof(Vec3) + faces_.capacity() * sizeof(faces_[0]) +
-         inputTriangle_.capacity() * sizeof(std::int64_t) +
-         (inputVertex_.capacity() + meshVertex_.capacity()) * sizeof(int) +
-         (faceEdges_.capacity() + faceAcross_.capacity()) * sizeof(int) +
+         (inputTriangle_.capacity() + inputVertex_.capacity() + meshVertex_.capacity() +
+          faceEdges_.capacity() + faceAcross_.capacity()) *
+             sizeof(int) +
          (edgeVertices_.capacity() + edgeFaces_.capacity()) * sizeof(edgeFaces_[0]) +
          edgeCut_.capacity() +
          (adjacencyOffsets_.capacity() + adjacency_.capacity() + adjacencyEdges_.capacity() +

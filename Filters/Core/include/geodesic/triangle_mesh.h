@@ -115,7 +115,7 @@ class TriangleMesh {
 
   std::vector<Vec3> positions_;
   std::vector<std::array<int, 3>> faces_;
-  std::vector<std::int64_t> inputTriangle_;
+  std::vector<int> inputTriangle_;  // int: build() takes at most INT_MAX / 4 triangles
   std::vector<int> inputVertex_, meshVertex_;  // empty: vertex i is input point i
   std::vector<int> faceEdges_;
   std::vector<int> faceAcross_;
