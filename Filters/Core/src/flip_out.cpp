@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "scratch_room.h"
+
 namespace geodesic {
 namespace {
 
@@ -98,8 +100,9 @@ bool FlipOutShortener::flipOutJoint(int s, bool onLeft) {
   for (int w = tri.ccw(from); w != to && !failed_;) {
     if (onPath_[tri.edge(w)] == 0 && tri.cornersBelowPi(tri.next(w), tri.twin(w), kAngleSlack) &&
         tri.flip(w, true)) {
-      if (static_cast<int>(onPath_.size()) < tri.numHalfedges()) {
-        onPath_.resize(tri.numHalfedges(), 0);  // the flip's preparing copied faces in
+      if (static_cast<int>(onPath_.size()) < tri.numEdges()) {
+        reserveRoom(onPath_, tri.numEdges());  // the flip's preparing copied faces in
+        onPath_.resize(tri.numEdges(), 0);
       }
       w = before;  // w left the fan: back to the spoke before it
       if (w == from) {
@@ -138,6 +141,7 @@ bool FlipOutShortener::flipOutJoint(int s, bool onLeft) {
   int last = prev;
   for (int h : replacement_) {
     const int id = static_cast<int>(segments_.size());
+    reserveRoom(segments_, segments_.size() + 1);
     segments_.push_back({h, last, TriangleMesh::kNone, true});
     ++onPath_[tri.edge(h)];
     if (last == TriangleMesh::kNone) {
@@ -233,7 +237,7 @@ FlipOutReport FlipOutShortener::shorten(std::vector<SurfacePoint>& path, long ma
   }
   segments_.back().next = TriangleMesh::kNone;
   first_ = 0;
-  onPath_.assign(tri.numHalfedges(), 0);
+  onPath_.assign(tri.numEdges(), 0);
   for (const Segment& segment : segments_) ++onPath_[tri.edge(segment.halfedge)];
   for (std::size_t i = 0; i + 1 < segments_.size(); ++i) push(static_cast<int>(i));
   Joint joint;

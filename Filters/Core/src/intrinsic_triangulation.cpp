@@ -1,5 +1,7 @@
 #include "intrinsic_triangulation.h"
 
+#include "scratch_room.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -58,9 +60,37 @@ std::size_t IntrinsicTriangulation::memoryBytes() const {
          prepared_.capacity() + interior_.capacity() + flipped_.capacity() + reversed_.capacity();
 }
 
+void IntrinsicTriangulation::growVertices() {
+  const std::size_t room = grownRoom(meshVertexOf_.capacity(), meshVertexOf_.size() + 1);
+  meshVertexOf_.reserve(room);
+  prepared_.reserve(room);
+  interior_.reserve(room);
+  cone_.reserve(room);
+  fanVersion_.reserve(room);
+  knownSignposts_.reserve(room);
+  outBegin_.reserve(room);
+  outCount_.reserve(room);
+}
+
+void IntrinsicTriangulation::growHalfedges() {
+  const std::size_t room = grownRoom(he_.capacity(), he_.size() + 2);
+  he_.reserve(room);
+  corner_.reserve(room);
+  copiedAt_.reserve(room);
+  flipped_.reserve(room / 2 + 1);
+}
+
+void IntrinsicTriangulation::growFaces() {
+  const std::size_t room = grownRoom(meshFace_.capacity(), meshFace_.size() + 1);
+  meshFace_.reserve(room);
+  reversed_.reserve(room);
+  faceHalfedge_.reserve(3 * room);
+}
+
 int IntrinsicTriangulation::addVertex(int meshVertex) {
   if (vertexLocal_.empty()) clear();  // the first use allocates the per-mesh ids
   if (hasVertex(meshVertex)) return vertexLocal_[meshVertex];
+  if (meshVertexOf_.size() == meshVertexOf_.capacity()) growVertices();
   const int v = static_cast<int>(meshVertexOf_.size());
   vertexLocal_[meshVertex] = v;
   meshVertexOf_.push_back(meshVertex);
@@ -75,11 +105,12 @@ int IntrinsicTriangulation::addVertex(int meshVertex) {
 }
 
 int IntrinsicTriangulation::newHalfedge() {
+  if (he_.size() == he_.capacity()) growHalfedges();
   const int h = static_cast<int>(he_.size());
   he_.push_back({TriangleMesh::kNone, TriangleMesh::kNone, 0, 0});
   corner_.push_back(0);
-  flipped_.push_back(0);
   copiedAt_.push_back(TriangleMesh::kNone);
+  if (h % 2 == 0) flipped_.push_back(0);  // a new edge
   return h;
 }
 
@@ -141,6 +172,7 @@ bool IntrinsicTriangulation::orientationFor(int f, bool& found) const {
 
 bool IntrinsicTriangulation::addFace(int f, bool reversed) {
   const auto& fv = mesh_.faceVertices(f);
+  if (meshFace_.size() == meshFace_.capacity()) growFaces();
   const int lf = static_cast<int>(meshFace_.size());
   faceLocal_[f] = lf;
   meshFace_.push_back(f);
@@ -218,6 +250,9 @@ bool IntrinsicTriangulation::prepare(int v) {
   // clockwise neighbour has no face (an open fan), then around the closed
   // ones. No flip has touched v's faces yet (flips prepare their corners).
   const int first = static_cast<int>(outPool_.size());
+  // At most one halfedge leaving v per face.
+  reserveRoom(outPool_, outPool_.size() + (end - begin));
+  reserveRoom(outSignpost_, outSignpost_.size() + (end - begin));
   int fans = 0, halfedges = 0;
   bool closed = false;
   double offset = 0, total = 0;

@@ -22,7 +22,7 @@
 // A halfedge with no face on its side (the boundary, or a face not yet
 // copied) has a ghost twin; copying the face makes the ghost that face's
 // halfedge, so halfedge ids never change. Halfedges are made in pairs, so
-// the twin of h is h ^ 1 and an edge's id is its even halfedge.
+// the twin of h is h ^ 1 and an edge's id is h / 2.
 #pragma once
 
 #include <algorithm>
@@ -60,8 +60,8 @@ class IntrinsicTriangulation {
   int twin(int h) const { return h ^ 1; }
   bool hasFace(int h) const { return he_[h].next >= 0; }
   double length(int h) const { return he_[h].length; }
-  // An edge's id: the smaller of its two halfedge ids.
-  int edge(int h) const { return h & ~1; }
+  // An edge's id (0 .. numEdges() - 1).
+  int edge(int h) const { return h >> 1; }
   // Whether the edge is still the mesh edge it started as.
   bool original(int h) const { return flipped_[edge(h)] == 0; }
   // The interior angle at tail(h) of h's face.
@@ -96,6 +96,7 @@ class IntrinsicTriangulation {
 
   int numFaces() const { return static_cast<int>(meshFace_.size()); }
   int numHalfedges() const { return static_cast<int>(he_.size()); }
+  int numEdges() const { return static_cast<int>(flipped_.size()); }
   std::size_t memoryBytes() const;
 
  private:
@@ -114,6 +115,11 @@ class IntrinsicTriangulation {
   // (false when it has none); `found` tells whether it has one.
   bool orientationFor(int f, bool& found) const;
   int newHalfedge();
+  // Room for more local vertices, halfedges, faces: all arrays of one kind
+  // at once, by a quarter (scratch_room.h).
+  void growVertices();
+  void growHalfedges();
+  void growFaces();
   void setCorners(int h);  // marks the corner angles of h's face unknown
   double computeCorner(int h) const;
   // The original halfedge around prepared vertex v whose face holds the
