@@ -132,22 +132,23 @@ double IntrinsicTriangulation::originalCorner(int h) const {
 bool IntrinsicTriangulation::cornersBelowPi(int h1, int h2, double slack) const {
   const double a1 = corner_[h1], a2 = corner_[h2];
   if (a1 >= 0 && a2 >= 0) return a1 + a2 < kPi - slack && a1 + a2 > slack;
-  // cos and sin of the corner at tail(h) from the three lengths.
-  auto cosSin = [&](int h, double& cs, double& sn) {
+  // cos and sin of the corner at tail(h) from the three lengths, both times
+  // 2 b c (> 0): the test below multiplies through instead of dividing.
+  auto cosSin = [&](int h, double& cs, double& sn, double& twoBc) {
     const int n = he_[h].next, p = he_[n].next;
     const double a = he_[n].length, b = he_[h].length, c = he_[p].length;
     const double pp = std::max(0.0, (a - b + c) * (a + b - c));
     const double qq = std::max(0.0, (a + b + c) * (-a + b + c));
-    const double twoBc = 2 * b * c;
-    cs = (b * b + c * c - a * a) / twoBc;
-    sn = std::sqrt(pp * qq) / twoBc;
+    twoBc = 2 * b * c;
+    cs = b * b + c * c - a * a;
+    sn = std::sqrt(pp * qq);
   };
-  double c1, s1, c2, s2;
-  cosSin(h1, c1, s1);
-  cosSin(h2, c2, s2);
+  double c1, s1, d1, c2, s2, d2;
+  cosSin(h1, c1, s1, d1);
+  cosSin(h2, c2, s2, d2);
   // Both corners lie in (0, pi), so their sum in (0, 2 pi): its sine exceeds
   // sin(slack) exactly when the sum lies in (slack, pi - slack).
-  return s1 * c2 + c1 * s2 > slack;  // sin(slack) = slack for the slacks used (below 1e-6)
+  return s1 * c2 + c1 * s2 > slack * d1 * d2;  // sin(slack) = slack for the slacks used (< 1e-6)
 }
 
 bool IntrinsicTriangulation::orientationFor(int f, bool& found) const {
