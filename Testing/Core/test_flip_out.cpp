@@ -5,6 +5,8 @@
 //   and the points it traces lie on that line, on mesh edges, consecutive
 //   ones sharing a face;
 // - the input faces' orientation does not change the result;
+// - a joint whose vertex is first prepared when it is measured finds its
+//   edges' path counts;
 // - faces that cannot be oriented (a Moebius strip) are refused;
 // - after random flips on a plane every intrinsic edge is traced to its
 //   straight segment, also from vertices the flips left with no mesh edge;
@@ -119,6 +121,32 @@ TEST(FlipOut, OnAPlaneTheStraightSegment) {
     expectOnSurface(mesh, path);
   }
   EXPECT_GT(acrossLinks, 20);  // the starts across faces had links to flip
+}
+
+TEST(FlipOut, AJointWhoseVertexIsPreparedWhenMeasured) {
+  // The path 1 -> 0 -> 2 on a small flat mesh, whose straight line from 1 to
+  // 2 is 4 long. Flipping out the joint at 0 makes 3 and 4 path vertices;
+  // measuring their joints copies their faces in before any flip does, and
+  // the path counts of those faces' edges must exist when the next flip-out
+  // reads them (they were read past their end: the sanitizer build's
+  // container assertions stop there).
+  const std::vector<double> points = {0, 0,   0, -2, 1, 0, 2, 1, 0, -0.5, 0.8, 0, 0.5, 0.8, 0,
+                                      0, -1,  0, -1, 2, 0, 0, 2, 0, 1,    2,   0};
+  const std::vector<std::int64_t> triangles = {0, 2, 4, 0, 4, 3, 0, 3, 1, 0, 1, 5, 0, 5, 2,
+                                               3, 4, 7, 3, 7, 6, 3, 6, 1, 4, 2, 8, 4, 8, 7};
+  TriangleMesh mesh;
+  ASSERT_TRUE(TriangleMesh::build(points, triangles, mesh).ok());
+  for (JointOrder order : kOrders) {
+    FlipOutShortener flipOut(mesh);
+    std::vector<SurfacePoint> path = {SurfacePoint::atVertex(1), SurfacePoint::atVertex(0),
+                                      SurfacePoint::atVertex(2)};
+    const FlipOutReport report = flipOut.shorten(path, 1000, order, {});
+    ASSERT_TRUE(report.shortened);
+    EXPECT_NEAR(PathRelaxer::length(mesh, path), 4.0, 1e-12);
+    EXPECT_EQ(path.front().id, 1);
+    EXPECT_EQ(path.back().id, 2);
+    expectOnSurface(mesh, path);
+  }
 }
 
 // Each triangle split in four at its edges' midpoints (a flat subdivision:

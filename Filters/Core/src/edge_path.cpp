@@ -119,7 +119,7 @@ Status EdgePathSearch::prepare(const SurfacePoint& source, const SurfacePoint& t
 int EdgePathSearch::search(const std::vector<Link>& starts, const std::vector<Link>& goals,
                            const Vec3& goal, bool acrossFaces, double& best) {
   const SearchGraph& graph = *graph_;
-  if (++generation_ == 1u << 31) {  // wrapped: reset the stamps once every 2^31 queries
+  if (++generation_ == 1u << 31) {  // wrapped: reset the stamps once every 2^31 - 1 searches
     for (VertexState& st : state_) st.stamp = 0;
     generation_ = 1;
   }
@@ -164,7 +164,7 @@ int EdgePathSearch::search(const std::vector<Link>& starts, const std::vector<Li
     ++settled_;
     const double du = su.dist;
     // The few vertices joined to the goal are checked here rather than
-    // flagged in every vertex's state (which then fits in 32 bytes).
+    // flagged in every vertex's state (which then fits in 24 bytes).
     for (const Link& l : goals) {
       if (l.vertex == u && du + l.cost < best) {
         best = du + l.cost;

@@ -83,8 +83,18 @@ bool FlipOutShortener::popJoint(Joint& joint) {
   return true;
 }
 
+void FlipOutShortener::countNewEdges() {
+  const int edges = triangulation_.numEdges();
+  if (static_cast<int>(onPath_.size()) < edges) {
+    reserveRoom(onPath_, edges);
+    onPath_.resize(edges, 0);
+  }
+}
+
 bool FlipOutShortener::flipOutJoint(int s, bool onLeft) {
   IntrinsicTriangulation& tri = triangulation_;
+  // Measuring the joint prepared its vertex, which may have copied faces in.
+  countNewEdges();
   const int n = segments_[s].next;
   const int in = segments_[s].halfedge, out = segments_[n].halfedge;
   const int back = tri.twin(in);
@@ -100,10 +110,7 @@ bool FlipOutShortener::flipOutJoint(int s, bool onLeft) {
   for (int w = tri.ccw(from); w != to && !failed_;) {
     if (onPath_[tri.edge(w)] == 0 && tri.cornersBelowPi(tri.next(w), tri.twin(w), kAngleSlack) &&
         tri.flip(w, true)) {
-      if (static_cast<int>(onPath_.size()) < tri.numEdges()) {
-        reserveRoom(onPath_, tri.numEdges());  // the flip's preparing copied faces in
-        onPath_.resize(tri.numEdges(), 0);
-      }
+      countNewEdges();  // the flip's preparing copied faces in
       w = before;  // w left the fan: back to the spoke before it
       if (w == from) {
         w = tri.ccw(from);

@@ -107,6 +107,10 @@ class FlipOutShortener {
   void push(int s);
   // Flips out the joint after segment s; false when it stays.
   bool flipOutJoint(int s, bool onLeft);
+  // Extends onPath_ (with zeros) to the edges that preparing vertices made:
+  // before it is read for a joint whose vertex was just prepared, and after
+  // each flip.
+  void countNewEdges();
 
   struct Across {
     int segment, c, d, xy;  // segment's link c -> d crosses the edge of xy
