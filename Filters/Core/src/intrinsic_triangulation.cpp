@@ -151,27 +151,35 @@ bool IntrinsicTriangulation::cornersBelowPi(int h1, int h2, double slack) const 
   return s1 * c2 + c1 * s2 > slack * d1 * d2;  // sin(slack) = slack for the slacks used (< 1e-6)
 }
 
-bool IntrinsicTriangulation::orientationFor(int f, bool& found) const {
-  const auto& fv = mesh_.faceVertices(f);
+bool IntrinsicTriangulation::copiedNeighbours(int f, int across[3]) const {
+  bool any = false;
   for (int k = 0; k < 3; ++k) {
+    across[k] = TriangleMesh::kNone;
     const int g = mesh_.faceAcross(f, k);
     if (g == TriangleMesh::kNone || !hasMeshFace(g)) continue;
-    // The copied halfedge of g on this edge runs u -> w; f must run w -> u.
     const int e = mesh_.faceEdge(f, k);
     const int lg = faceLocal_[g];
     for (int j = 0; j < 3; ++j) {
       if (mesh_.faceEdge(g, j) != e) continue;
-      const int hr = faceHalfedge_[3 * lg + j];
-      found = true;
-      // As given, f runs fv[k] -> fv[k + 1].
-      return meshVertexOf_[he_[hr].tail] == fv[k];
+      across[k] = faceHalfedge_[3 * lg + j];
+      any = true;
+      break;
     }
   }
-  found = false;
+  return any;
+}
+
+bool IntrinsicTriangulation::orientationFor(int f, const int across[3]) const {
+  const auto& fv = mesh_.faceVertices(f);
+  for (int k = 0; k < 3; ++k) {
+    // The copied halfedge of the neighbour on edge k runs u -> w; f must run
+    // w -> u. As given, f runs fv[k] -> fv[k + 1].
+    if (across[k] != TriangleMesh::kNone) return meshVertexOf_[he_[across[k]].tail] == fv[k];
+  }
   return false;
 }
 
-bool IntrinsicTriangulation::addFace(int f, bool reversed) {
+bool IntrinsicTriangulation::addFace(int f, bool reversed, const int across[3]) {
   const auto& fv = mesh_.faceVertices(f);
   if (meshFace_.size() == meshFace_.capacity()) growFaces();
   const int lf = static_cast<int>(meshFace_.size());
@@ -186,21 +194,14 @@ bool IntrinsicTriangulation::addFace(int f, bool reversed) {
   for (int k = 0; k < 3; ++k) {
     const int u = local[k], w = local[(k + 1) % 3];
     const int mk = reversed ? 2 - k : k;  // the mesh edge joining corners k, k + 1
-    const int e = mesh_.faceEdge(f, mk);
-    const int g = mesh_.faceAcross(f, mk);
     int h = TriangleMesh::kNone;
-    if (g != TriangleMesh::kNone && hasMeshFace(g)) {
-      const int lg = faceLocal_[g];
-      for (int j = 0; j < 3; ++j) {
-        if (mesh_.faceEdge(g, j) != e) continue;
-        const int hr = faceHalfedge_[3 * lg + j];
-        // It runs w -> u, and its twin, a ghost until now, becomes ours.
-        if (he_[hr].tail != w || hasFace(twin(hr))) {
-          failed_ = true;
-          return false;
-        }
-        h = twin(hr);
+    if (const int hr = across[mk]; hr != TriangleMesh::kNone) {
+      // It runs w -> u, and its twin, a ghost until now, becomes ours.
+      if (he_[hr].tail != w || hasFace(twin(hr))) {
+        failed_ = true;
+        return false;
       }
+      h = twin(hr);
     }
     if (h == TriangleMesh::kNone) {
       h = newHalfedge();  // even: its twin, the ghost, is h + 1
@@ -235,17 +236,20 @@ bool IntrinsicTriangulation::prepare(int v) {
     for (int i = begin; i < end; ++i) {
       const int f = mesh_.incidentFace(i);
       if (hasMeshFace(f)) continue;
-      bool found;
-      const bool reversed = orientationFor(f, found);
-      if (!found) {
+      int across[3];
+      if (!copiedNeighbours(f, across)) {
         left = true;
         if (loose == TriangleMesh::kNone) loose = f;
         continue;
       }
-      if (!addFace(f, reversed)) return false;
+      if (!addFace(f, orientationFor(f, across), across)) return false;
       added = true;
     }
-    if (left && !added && !addFace(loose, false)) return false;  // a fan of its own
+    if (left && !added) {  // a fan of its own
+      int across[3];
+      copiedNeighbours(loose, across);  // none: nothing was copied since it was seen
+      if (!addFace(loose, false, across)) return false;
+    }
   }
   // The signposts, counterclockwise around each fan: from a halfedge whose
   // clockwise neighbour has no face (an open fan), then around the closed

@@ -109,11 +109,15 @@ class IntrinsicTriangulation {
     const double along = (fromStart * fromStart - fromEnd * fromEnd + base * base) / (2 * base);
     return {along, std::sqrt(std::max(0.0, fromStart * fromStart - along * along))};
   }
-  // Copies mesh face f in; `reversed`: its corners in the order 0, 2, 1.
-  bool addFace(int f, bool reversed);
-  // Whether mesh face f must be reversed to agree with a copied neighbour
-  // (false when it has none); `found` tells whether it has one.
-  bool orientationFor(int f, bool& found) const;
+  // The halfedges of the copied faces across mesh face f's edges (by its
+  // edge order k; kNone where none is copied); false when there is none.
+  bool copiedNeighbours(int f, int across[3]) const;
+  // Whether mesh face f must be reversed to agree with its first copied
+  // neighbour (false when it has none).
+  bool orientationFor(int f, const int across[3]) const;
+  // Copies mesh face f in, joined to its copied neighbours `across`;
+  // `reversed`: its corners in the order 0, 2, 1.
+  bool addFace(int f, bool reversed, const int across[3]);
   int newHalfedge();
   // Room for more local vertices, halfedges, faces: all arrays of one kind
   // at once, by a quarter (scratch_room.h).
