@@ -7,6 +7,8 @@
 // - the input faces' orientation does not change the result;
 // - a joint whose vertex is first prepared when it is measured finds its
 //   edges' path counts;
+// - on slivers, where the flips' lengths lose digits, the result is never
+//   longer than the start;
 // - faces that cannot be oriented (a Moebius strip) are refused;
 // - after random flips on a plane every intrinsic edge is traced to its
 //   straight segment, also from vertices the flips left with no mesh edge;
@@ -145,6 +147,54 @@ TEST(FlipOut, AJointWhoseVertexIsPreparedWhenMeasured) {
     EXPECT_NEAR(PathRelaxer::length(mesh, path), 4.0, 1e-12);
     EXPECT_EQ(path.front().id, 1);
     EXPECT_EQ(path.back().id, 2);
+    expectOnSurface(mesh, path);
+  }
+}
+
+TEST(FlipOut, NeverLongerOnSlivers) {
+  // Meshes of slivers found by a stress run (minimized): the flips' lengths
+  // lose digits there (the new edge of a needle quadrilateral, corners
+  // between a tiny and two long edges), and the traced path came out 3.4%
+  // (three faces) and 5.5e-7 (eight faces) longer than the start; such a
+  // result is refused, the start kept.
+  struct Case {
+    std::vector<double> points;
+    std::vector<std::int64_t> triangles;
+    int a, b;
+    long maxFlipOuts;
+  };
+  const Case cases[] = {
+      {{0.49490412209677442, 2.0218662210059115, 0, 0.68944805798342967, 3.477796805172364, 0,
+        0.68944805798342967, 3.4777968327846795, 0, 0.68944805344753379, 3.4777968327846795, 0,
+        0.68944805344753379, 3.4777968387682106, 0},
+       {0, 1, 2, 0, 2, 3, 3, 2, 4},
+       1,
+       4,
+       1},
+      {{0, 3.0879353472907818, -0.13398441732180044, 0.00015988814508119197, 3.0879353472907818,
+        -0.13396613505657157, 0, 3.088080659354123, -0.13403410106194727, 0.67108657721309772,
+        3.0879353472907818, -0.04465642901454888, 0.67108657721309772, 3.088080659354123,
+        -0.044672988391074843, 0.00015988814508119197, 3.088080659354123, -0.13401581201733812,
+        0.67108658190728421, 3.0879353472907818, -0.044656428326425461, 0.67108658190728421,
+        3.088080659354123, -0.04467298770269626, 1.9008214517989444, 3.0879353472907818,
+        0.12924231281570753, 1.9008214517989444, 3.088080659354123, 0.1292902381014554,
+        0.079225564627496803, 3.0880807165664539, -0.12475540492974423, 1.9008214517989444,
+        3.0880807821672795, 0.12929027860599993},
+       {0, 1, 2, 3, 4, 5, 3, 6, 7, 3, 7, 4, 6, 8, 7, 8, 9, 7, 2, 5, 10, 7, 9, 11},
+       11,
+       0,
+       1000000},
+  };
+  for (const Case& c : cases) {
+    TriangleMesh mesh;
+    ASSERT_TRUE(TriangleMesh::build(c.points, c.triangles, mesh).ok());
+    std::vector<SurfacePoint> path = edgePath(mesh, c.a, c.b, true);
+    const double before = PathRelaxer::length(mesh, path);
+    FlipOutShortener flipOut(mesh);
+    const FlipOutReport report = flipOut.shorten(path, c.maxFlipOuts, JointOrder::AlongThePath, {});
+    EXPECT_LE(PathRelaxer::length(mesh, path), before) << "shortened " << report.shortened;
+    EXPECT_EQ(path.front().id, c.a);
+    EXPECT_EQ(path.back().id, c.b);
     expectOnSurface(mesh, path);
   }
 }

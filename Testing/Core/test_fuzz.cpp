@@ -337,8 +337,8 @@ std::string checkFlipOut(const TriangleMesh& mesh, Random& rng, int& shortened) 
       return "flip-out: consecutive points in no common face";
   }
   const double lengthAfter = PathRelaxer::length(mesh, path);
-  if (!(lengthAfter <= lengthBefore * (1 + 1e-9)))
-    return "flip-out: the path got longer";
+  // Exactly: shorten checks the traced length itself.
+  if (!(lengthAfter <= lengthBefore)) return "flip-out: the path got longer";
   shortened = 1;
   return "";
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "path_relaxer.h"
 #include "scratch_room.h"
 
 namespace geodesic {
@@ -272,6 +273,12 @@ FlipOutReport FlipOutShortener::shorten(std::vector<SurfacePoint>& path, long ma
     result_.push_back(SurfacePoint::atVertex(tri.meshVertex(tri.head(h))));
   }
   result_.insert(result_.end(), path.begin() + lastVertex + 1, path.end());
+  // The flips shorten the path in intrinsic lengths; traced over the mesh it
+  // is checked again: on slivers and near-degenerate faces a flip's new
+  // length and the signposts lose digits (the layout of a needle triangle,
+  // a corner between a tiny and two long edges), and the traced polyline
+  // can come out longer than the start.
+  if (!(PathRelaxer::length(mesh_, result_) <= PathRelaxer::length(mesh_, path))) return report;
   path.swap(result_);
   report.shortened = true;
   return report;

@@ -73,9 +73,10 @@ class FlipOutShortener {
   // as the search across faces gives them); the end points before and after
   // them stay as they are. On success the points between the first
   // and the last vertex are replaced by the shortened path's vertices and the
-  // mesh edges it crosses; otherwise (faces that cannot be oriented, a trace
-  // that meets a mesh vertex, `keepGoing` returning false) `path` is left as
-  // it was. At most `maxFlipOuts` joints are flipped out (the path is then
+  // mesh edges it crosses, a path no longer over the mesh than `path`;
+  // otherwise (faces that cannot be oriented, a trace that meets a mesh
+  // vertex or comes out longer, `keepGoing` returning false) `path` is left
+  // as it was. At most `maxFlipOuts` joints are flipped out (the path is then
   // shorter, not yet straight); `keepGoing` (may be empty) is asked every
   // few hundred.
   FlipOutReport shorten(std::vector<SurfacePoint>& path, long maxFlipOuts, JointOrder order,
