@@ -1,4 +1,5 @@
-// The starts' shortening by flips (flip_out.h on intrinsic_triangulation.h):
+// The starts' shortening by flips (flip_out.h on intrinsic_triangulation.h),
+// whose scratch grows by a quarter (scratch_room.h):
 // - on developable meshes (a plane, an open cylinder), from the shortest edge
 //   path or the path with links across edges and in either joint order, it
 //   ends at the exact geodesic, the straight line of the unrolled surface,
@@ -29,6 +30,7 @@
 #include "intrinsic_triangulation.h"
 #include "path_invariants.h"
 #include "path_relaxer.h"
+#include "scratch_room.h"
 #include "test_meshes.h"
 
 namespace geodesic {
@@ -85,6 +87,21 @@ int nearestVertex(const MeshArrays& arrays, double x, double y) {
     }
   }
   return best;
+}
+
+TEST(ScratchRoom, GrowsByAQuarter) {
+  // The flips' kept scratch holds at most a quarter more than it used (and
+  // a few elements), where doubling left up to half of it empty.
+  std::vector<int> v;
+  std::size_t reallocations = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const std::size_t before = v.capacity();
+    reserveRoom(v, v.size() + 1);
+    reallocations += v.capacity() != before;
+    v.push_back(i);
+    ASSERT_LE(v.capacity(), v.size() + v.size() / 4 + 16) << "at " << i;
+  }
+  EXPECT_LT(reallocations, 60u);  // geometric: about log(200000 / 16) / log(1.25)
 }
 
 TEST(FlipOut, OnAPlaneTheStraightSegment) {

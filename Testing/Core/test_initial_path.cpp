@@ -3,6 +3,7 @@
 // (Filters/Core/src/landmark_bounds.h): a bound that overestimated would
 // return a longer path. On a cylinder the far pairs wrap around it, where the
 // straight line to the target is a weak bound and the landmarks' decides.
+// Every arc of the search graph names its tail (how the path is traced back).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "geodesic/geodesic_solver.h"
+#include "search_graph.h"
 #include "test_meshes.h"
 
 namespace geodesic {
@@ -83,6 +85,27 @@ TEST(InitialPath, ShortestEdgePathWithLandmarkBounds) {
     const SurfacePoint q = testing::randomFacePoint(b.mesh, again);
     EXPECT_EQ(solver.computePath({p, q}, best).length, first[k]) << "pair " << k;
   }
+}
+
+TEST(InitialPath, EveryArcKnowsItsTail) {
+  // The search traces its path back through the arcs the vertices were
+  // reached by (SearchGraph::arcTail): every arc must name the vertex whose
+  // arcs hold it, also around vertices with none (points no triangle uses).
+  testing::MeshArrays arrays = testing::perturbed(testing::cylinder(1.0, 3.0, 40, 30), 0.008, 3);
+  testing::addPoint(arrays, 5, 5, 5);
+  const int firstLoose = arrays.numVertices() - 1;
+  testing::addPoint(arrays, 6, 5, 5);
+  testing::BuiltMesh b(arrays);
+  const SearchGraph graph(b.mesh, 1);
+  int arcs = 0;
+  for (int s = 0; s < graph.numVertices(); ++s) {
+    for (int a = graph.arcBegin(s); a < graph.arcEnd(s); ++a, ++arcs) {
+      ASSERT_EQ(graph.arcTail(a), s) << "arc " << a;
+    }
+  }
+  const int loose = graph.searchId(b.mesh.meshVertex(firstLoose));
+  EXPECT_EQ(graph.arcBegin(loose), graph.arcEnd(loose));
+  EXPECT_GT(arcs, 6 * 40 * 30);
 }
 
 }  // namespace
