@@ -149,8 +149,8 @@ def targets(summary, runs, mesh_order, grids, batch_runs):
         t = _median_ms(db) / _median_ms(da)
         out.append("- Time per path growing no faster than the mesh, %s to %s: time x%.2f for "
                    "triangles x%.2f: %s." % (a, b, t, tri, _verdict(t <= tri * 1.05)))
-    memory = [(bytes_per_triangle(runs[(g, "ours")]), g) for g in done
-              if bytes_per_triangle(runs[(g, "ours")]) is not None]
+    memory = [(b, g) for g in done
+              if (b := bytes_per_triangle(runs[(g, "ours")])) is not None]
     if memory:
         worst = max(memory)
         out.append("- Memory under 300 bytes per triangle on the long paths (topology + solver "

@@ -147,9 +147,9 @@ bool FlipOutShortener::flipOutJoint(int s, bool onLeft) {
   --onPath_[tri.edge(in)];
   --onPath_[tri.edge(out)];
   int last = prev;
+  reserveRoom(segments_, segments_.size() + replacement_.size());
   for (int h : replacement_) {
     const int id = static_cast<int>(segments_.size());
-    reserveRoom(segments_, segments_.size() + 1);
     segments_.push_back({h, last, TriangleMesh::kNone, true});
     ++onPath_[tri.edge(h)];
     if (last == TriangleMesh::kNone) {

@@ -1,10 +1,10 @@
 #include "intrinsic_triangulation.h"
 
-#include "scratch_room.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "scratch_room.h"
 
 namespace geodesic {
 namespace {
@@ -14,11 +14,18 @@ constexpr double kPi = 3.14159265358979323846;
 // that a direction names one fan (a fan's angles stay far below it).
 constexpr double kFanGap = 1000;
 
-// Interior angle opposite side a of a triangle with sides a, b, c (the
-// half-angle formula: no cancellation near 0 or pi).
+// The two products of the half-angle formula for the angle A opposite side
+// a of a triangle with sides a, b, c: tan(A / 2) = sqrt(p / q), and
+// sin(A) = sqrt(p q) / (2 b c). No cancellation near 0 or pi.
+void halfAngleTerms(double a, double b, double c, double& p, double& q) {
+  p = std::max(0.0, (a - b + c) * (a + b - c));
+  q = std::max(0.0, (a + b + c) * (-a + b + c));
+}
+
+// Interior angle opposite side a of a triangle with sides a, b, c.
 double angleOpposite(double a, double b, double c) {
-  const double p = std::max(0.0, (a - b + c) * (a + b - c));
-  const double q = std::max(0.0, (a + b + c) * (-a + b + c));
+  double p, q;
+  halfAngleTerms(a, b, c, p, q);
   return 2 * std::atan2(std::sqrt(p), std::sqrt(q));
 }
 
@@ -137,8 +144,8 @@ bool IntrinsicTriangulation::cornersBelowPi(int h1, int h2, double slack) const 
   auto cosSin = [&](int h, double& cs, double& sn, double& twoBc) {
     const int n = he_[h].next, p = he_[n].next;
     const double a = he_[n].length, b = he_[h].length, c = he_[p].length;
-    const double pp = std::max(0.0, (a - b + c) * (a + b - c));
-    const double qq = std::max(0.0, (a + b + c) * (-a + b + c));
+    double pp, qq;
+    halfAngleTerms(a, b, c, pp, qq);
     twoBc = 2 * b * c;
     cs = b * b + c * c - a * a;
     sn = std::sqrt(pp * qq);
@@ -194,7 +201,7 @@ bool IntrinsicTriangulation::addFace(int f, bool reversed, const int across[3]) 
   for (int k = 0; k < 3; ++k) {
     const int u = local[k], w = local[(k + 1) % 3];
     const int mk = reversed ? 2 - k : k;  // the mesh edge joining corners k, k + 1
-    int h = TriangleMesh::kNone;
+    int h;
     if (const int hr = across[mk]; hr != TriangleMesh::kNone) {
       // It runs w -> u, and its twin, a ghost until now, becomes ours.
       if (he_[hr].tail != w || hasFace(twin(hr))) {
@@ -202,8 +209,7 @@ bool IntrinsicTriangulation::addFace(int f, bool reversed, const int across[3]) 
         return false;
       }
       h = twin(hr);
-    }
-    if (h == TriangleMesh::kNone) {
+    } else {
       h = newHalfedge();  // even: its twin, the ghost, is h + 1
       const int ghost = newHalfedge();
       he_[ghost].tail = w;
@@ -245,10 +251,9 @@ bool IntrinsicTriangulation::prepare(int v) {
       if (!addFace(f, orientationFor(f, across), across)) return false;
       added = true;
     }
-    if (left && !added) {  // a fan of its own
-      int across[3];
-      copiedNeighbours(loose, across);  // none: nothing was copied since it was seen
-      if (!addFace(loose, false, across)) return false;
+    if (left && !added) {  // a fan of its own: no neighbour copied since it was seen
+      const int none[3] = {TriangleMesh::kNone, TriangleMesh::kNone, TriangleMesh::kNone};
+      if (!addFace(loose, false, none)) return false;
     }
   }
   // The signposts, counterclockwise around each fan: from a halfedge whose

@@ -16,8 +16,8 @@
 // std::shared_ptr<const SearchGraph>.
 #pragma once
 
-#include <cstddef>
 #include <algorithm>
+#include <cstddef>
 #include <memory>
 #include <vector>
 
