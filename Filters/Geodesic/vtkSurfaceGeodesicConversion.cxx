@@ -1,5 +1,7 @@
 #include "vtkSurfaceGeodesicConversion.h"
 
+#include <algorithm>
+
 #include "vtkSurfaceGeodesicTopology.h"
 
 #include "vtkCellArray.h"
@@ -76,6 +78,17 @@ bool ConvertSurface(vtkPolyData* input, SurfaceArrays& out, std::string& error)
     if (n == 3)
     {
       AddTriangle(out, ids[0], ids[1], ids[2], cellId);
+      continue;
+    }
+    // A polygon naming a point that does not exist is not ear cut (its
+    // coordinates cannot be read): fanned, it gets the core's sentence for a
+    // triangle with such a corner, as a triangle or strip would.
+    if (!std::all_of(ids, ids + n, [&](vtkIdType id) { return id >= 0 && id < numPoints; }))
+    {
+      for (vtkIdType k = 1; k + 1 < n; ++k)
+      {
+        AddTriangle(out, ids[0], ids[k], ids[k + 1], cellId);
+      }
       continue;
     }
     // Ear cut handles non-convex polygons; a fan is only the fallback for

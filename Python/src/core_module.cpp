@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -101,19 +102,6 @@ class Mesh {
   nb::dict compute(const std::vector<Waypoint>& waypoints, const std::string& source,
                    bool closedLoop, bool relax, bool global, int maxIterations,
                    double lengthTolerance, nb::object progress, int threads) {
-    std::vector<geodesic::SurfacePoint> points;
-    for (const Waypoint& w : waypoints) {
-      const std::string& label = std::get<0>(w);
-      geodesic::Status status =
-          std::get<1>(w) ? geodesic::addCoordinateWaypoint(batch_->solver(), std::get<3>(w).data(), label, points)
-                         : geodesic::addVertexWaypoint(mesh_, std::get<2>(w), label, points, standsFor(std::get<2>(w)));
-      if (!status.ok()) {
-        throw nb::value_error(status.message.c_str());
-      }
-    }
-    if (points.size() < 2) {
-      throw nb::value_error(geodesic::tooFewWaypointsMessage(source, points.size()).c_str());
-    }
     geodesic::GeodesicOptions options;
     options.maxIterations = maxIterations;
     options.lengthTolerance = lengthTolerance;
@@ -132,20 +120,47 @@ class Mesh {
       };
     }
     geodesic::GeodesicResult result;
+    std::string error;
     {
+      // One query at a time on this mesh: the solver's scratch (and the
+      // projection's) is not shared between threads. The GIL goes first, so
+      // that a thread waiting here does not hold it from the progress
+      // callback of the query running.
       nb::gil_scoped_release release;
-      result = batch_->computePaths({{points, options}}, batchOptions).front();
+      std::lock_guard<std::mutex> oneQuery(queryMutex_);
+      std::vector<geodesic::SurfacePoint> points;
+      for (const Waypoint& w : waypoints) {
+        const std::string& label = std::get<0>(w);
+        const geodesic::Status status =
+            std::get<1>(w) ? geodesic::addCoordinateWaypoint(batch_->solver(), std::get<3>(w).data(), label, points)
+                           : geodesic::addVertexWaypoint(mesh_, std::get<2>(w), label, points, standsFor(std::get<2>(w)));
+        if (!status.ok()) {
+          error = status.message;
+          break;
+        }
+      }
+      if (error.empty() && points.size() < 2) {
+        error = geodesic::tooFewWaypointsMessage(source, points.size());
+      }
+      if (error.empty()) {
+        result = batch_->computePaths({{points, options}}, batchOptions).front();
+      }
+    }
+    if (!error.empty()) {
+      throw nb::value_error(error.c_str());
     }
     const bool notConverged = result.status.code == geodesic::StatusCode::NotConverged;
     if (!result.status.ok() && !notConverged) {
       throw nb::value_error(geodesic::pathFailureMessage(source, result.status).c_str());
     }
-    nb::dict d = toDict(result, notConverged);
+    // Cancelled: no path, and the caller raises this error (without the
+    // advice of a path the iteration cap stopped).
+    const bool cancelled = notConverged && result.points.empty();
+    nb::dict d = toDict(result, notConverged && !cancelled);
     const bool uncertified = options.global && !result.globallyShortest && !result.points.empty();
     d["global_warning"] = uncertified ? nb::cast(geodesic::notGloballyShortestWarning(result)) : nb::none();
-    if (result.points.empty()) {
-      // Cancelled: the caller reports the warning, then this error, as the filter does.
-      d["error"] = "The geodesic core returned an empty path for " + source + ".";
+    if (cancelled) {
+      d["error"] = "The path for " + source + " was cancelled by the progress callback: no path was computed.";
     }
     return d;
   }
@@ -186,6 +201,7 @@ class Mesh {
   std::unique_ptr<geodesic::PathBatch> batch_;  // its solvers refer to mesh_
   std::vector<std::string> warnings_;
   std::vector<std::int64_t> representative_;  // empty: no welding
+  std::mutex queryMutex_;
 };
 
 // geodesic::weldCoincidentPoints: (representative of each point, welded count).

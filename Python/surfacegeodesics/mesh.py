@@ -143,9 +143,11 @@ class GeodesicMesh:
         global_ (default True, as the C++ filter's Global): make every leg
         the globally shortest path and certify it; False: the local
         geodesic of the relaxation only (faster).
-        progress(fraction) is called during long work; returning False
-        cancels (ValueError, whose .warning says so); it is called on this
-        thread only. threads: the legs of a path with several legs run in
+        progress(fraction) is called during long work; returning False (or
+        another false value; None, a callback that returns nothing, goes on)
+        cancels with a ValueError that says so; it is called on this thread
+        only. Queries on one GeodesicMesh from several Python threads run one
+        at a time. threads: the legs of a path with several legs run in
         parallel on this many threads, and with two threads or more per leg
         each leg computes its two start paths at once (0, the default: all
         cores; 1: no thread started; the path is the same whatever the
@@ -155,15 +157,20 @@ class GeodesicMesh:
         max_iterations = min(max(int(max_iterations), 0), MAX_ITERATIONS)
         convergence_tolerance = min(max(float(convergence_tolerance), 0.0), 1.0)
         items = [_waypoint(label, value) for label, value in waypoints]
+        keep_going = None
+        if progress is not None:
+            def keep_going(fraction):
+                answer = progress(fraction)
+                return answer is None or bool(answer)
         result = self._mesh.compute(items, source, bool(closed_loop), not initial_path, bool(global_),
-                                    max_iterations, convergence_tolerance, progress,
+                                    max_iterations, convergence_tolerance, keep_going,
                                     min(max(int(threads), 0), INT_MAX))
         messages = [m for m in (result["warning"], result["global_warning"]) if m]
         for message in messages if warn else ():
             warnings.warn(message, RuntimeWarning, stacklevel=2)
         if "error" in result:  # cancelled by progress
             error = ValueError(result["error"])
-            error.warning = result["warning"]
+            error.cancelled = True
             raise error
         return GeodesicPath(
             points=result["points"], element_type=result["element_type"],
@@ -181,6 +188,8 @@ class GeodesicMesh:
 def _waypoint(label, value):
     """(label, is a coordinate, vertex id, coordinate) for the extension."""
     if _is_vertex_id(value):
+        if not -2 ** 63 <= int(value) < 2 ** 63:
+            raise ValueError("%s = %d is not a point id of the mesh." % (label, value))
         return (label, False, int(value), (0.0, 0.0, 0.0))
     coordinate = np.asarray(value, dtype=np.float64).ravel() if not isinstance(value, str) else None
     if coordinate is None or coordinate.shape != (3,):

@@ -13,9 +13,11 @@ topology; for many queries on one mesh keep a vtkSurfaceGeodesicPath or a
 GeodesicMesh.
 """
 import numbers
+import warnings
 
+import numpy as np
 import pyvista
-from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand
 
 from .vtk_filter import vtkSurfaceGeodesicPath
 
@@ -31,7 +33,14 @@ def _vertex_or_point(mesh, value):
         if not 0 <= value < mesh.n_points:
             raise IndexError("Invalid point indices.")
         return int(value)
-    return tuple(float(c) for c in value)
+    try:
+        point = np.asarray(value, dtype=np.float64).ravel() if not isinstance(value, (str, bool)) else None
+    except (TypeError, ValueError):
+        point = None
+    if point is None or point.shape != (3,):
+        raise TypeError("%r is neither a point id (an integer) nor a point (x, y, z): give one of them."
+                        % (value,))
+    return tuple(float(c) for c in point)
 
 
 def _run(mesh, start_vertex, end_vertex, progress_bar, max_iterations=10000,
@@ -53,9 +62,19 @@ def _run(mesh, start_vertex, end_vertex, progress_bar, max_iterations=10000,
     algorithm.SetMaximumIterations(max_iterations)
     algorithm.SetConvergenceTolerance(convergence_tolerance)
     algorithm.SetOutputInitialPath(initial_path)
-    # Raised below instead of printed by VTK.
+    # Raised below instead of printed by VTK; the warnings (degenerate
+    # triangles, non-manifold edges, a path not relaxed to the end) as Python
+    # warnings, which PyVista's own output window would swallow.
     algorithm.AddObserver(vtkCommand.ErrorEvent, lambda *_: None)
+    reported = []
+
+    def on_warning(caller, event, text):
+        reported.append(text.strip().split("): ", 1)[-1].strip())
+    on_warning.CallDataType = VTK_STRING
+    algorithm.AddObserver(vtkCommand.WarningEvent, on_warning)
     _update_alg(algorithm, progress_bar=progress_bar, message="Calculating the Geodesic Path")
+    for message in reported:
+        warnings.warn(message, RuntimeWarning, stacklevel=3)
     if algorithm.last_error:
         raise ValueError(algorithm.last_error)
     return pyvista.wrap(algorithm.GetOutput())

@@ -59,6 +59,9 @@ class _TopologyCache:
             self.points = surface.points
         except ValueError as error:
             self.error = str(error)
+        except BaseException:
+            self.key = None  # not a valid build of this input: the next update tries again
+            raise
         return True
 
     def soup_hint(self):
@@ -149,6 +152,7 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         if self._waypoint_ids is None:
             self._observe("_waypoint_ids", vtkIdList())
         self._waypoint_ids.InsertNextId(point_id)
+        self.Modified()  # InsertNextId fires no ModifiedEvent
 
     def RemoveAllWaypointIds(self):
         self._observe("_waypoint_ids", None)
@@ -165,6 +169,7 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
             points.SetDataType(VTK_DOUBLE)
             self._observe("_waypoints", points)
         self._waypoints.InsertNextPoint(x, y, z)
+        self.Modified()  # InsertNextPoint fires no ModifiedEvent
 
     def RemoveAllWaypoints(self):
         self._observe("_waypoints", None)
@@ -299,14 +304,11 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
                 convergence_tolerance=v["ConvergenceTolerance"], initial_path=v["OutputInitialPath"],
                 progress=self._progress, warn=False, threads=v["NumberOfThreads"])
         except ValueError as error:
-            cancelled = getattr(error, "warning", None) is not None
-            if cancelled and self.GetAbortExecute():
+            if getattr(error, "cancelled", False) and self.GetAbortExecute():
                 # AbortExecuteOn() during the run: an empty output, as VTK's
                 # filters leave it; not an error (as in the C++ filter).
                 output.Initialize()
                 return 1
-            if cancelled:
-                self._report(vtkCommand.WarningEvent, "Warning", error.warning)
             return self._fail(output, str(error))
         if self.GetAbortExecute():
             output.Initialize()

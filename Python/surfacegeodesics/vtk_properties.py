@@ -32,6 +32,9 @@ def _setter(name, kind, clamp):
         else:
             (value,) = value
             value = kind(value)
+            if kind is int and not -2 ** 63 <= value < 2 ** 63:
+                # As the C++ class's wrapping does for a vtkIdType argument.
+                raise OverflowError("Set%s: %d does not fit in a 64-bit point id" % (name, value))
             if clamp:
                 value = min(max(value, clamp[0]), clamp[1])
         if self._values[name] != value:

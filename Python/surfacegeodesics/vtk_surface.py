@@ -9,7 +9,7 @@ import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import (VTK_DOUBLE, VTK_ID_TYPE, vtkDoubleArray, vtkIdList,
                                       vtkIntArray, vtkPoints)
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData, vtkPolygon
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPointSet, vtkPolyData, vtkPolygon
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 
 from . import _core
@@ -69,7 +69,14 @@ def _polygon_triangles(offsets, connectivity, first_cell, points, out):
         if n < 3:
             out.skipped_cells += 1
             continue
-        cell_triangles = ids.reshape(1, 3) if n == 3 else _ear_cut(ids, points, polygon, local)
+        if n == 3:
+            cell_triangles = ids.reshape(1, 3)
+        elif np.all((ids >= 0) & (ids < len(points))):
+            cell_triangles = _ear_cut(ids, points, polygon, local)
+        else:
+            # A point that does not exist: no coordinates to ear cut; fanned,
+            # the core rejects it as it does a triangle with that corner.
+            cell_triangles = np.stack([np.full(n - 2, ids[0]), ids[1:-1], ids[2:]], axis=1)
         if cell_triangles is None:
             out.fan_triangulated += 1
             cell_triangles = np.stack([np.full(n - 2, ids[0]), ids[1:-1], ids[2:]], axis=1)
@@ -150,7 +157,9 @@ class Welding:
 
 def _dataset_points(dataset):
     """All the points of a vtkDataSet as an (N, 3) float64 array."""
-    points = dataset.GetPoints() if hasattr(dataset, "GetPoints") else None
+    # vtkPointSet's points; vtkImageData and vtkRectilinearGrid compute theirs
+    # (before VTK 9.4 the latter has a GetPoints(vtkPoints) that fills one).
+    points = dataset.GetPoints() if isinstance(dataset, vtkPointSet) else None
     if points is not None:
         return vtk_to_numpy(points.GetData()).astype(np.float64)
     return np.array([dataset.GetPoint(i) for i in range(dataset.GetNumberOfPoints())],

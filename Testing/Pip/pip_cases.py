@@ -284,6 +284,11 @@ def _no_points():
     return _polydata([])
 
 
+def _quad_naming(missing_point):
+    """A 3 x 3 grid of quads whose second quad names a point that does not exist."""
+    return lambda: _polydata(_grid_points(3, 3), polys=[[0, 1, 4, 3], [1, 2, 5, missing_point]])
+
+
 def _abort_on_progress(geodesic):
     """Cancels the run from its first progress report inside the path search."""
     def on_progress(caller, event):
@@ -303,6 +308,10 @@ BAD_INPUTS = {
     "nan_waypoint": (grid_quads, lambda f: (f.AddWaypoint(1, 0, 0), f.AddWaypoint(0, math.nan, 0))),
     "infinite_start_point": (grid_quads, lambda f: (f.UseCoordinatesOn(), f.SetStartPoint(math.inf, 0, 0))),
     "single_waypoint_id": (grid_quads, lambda f: f.AddWaypointId(3)),
+    # A polygon's point beyond the points, or negative: not ear cut (the C++ filter read its
+    # coordinates and crashed), the core's sentence for the triangle.
+    "quad_point_out_of_range": (_quad_naming(100000), lambda f: (f.SetStartVertex(0), f.SetEndVertex(4))),
+    "quad_negative_point": (_quad_naming(-100000000), lambda f: (f.SetStartVertex(0), f.SetEndVertex(4))),
     "same_point_twice": (grid_quads, lambda f: (f.SetStartVertex(4), f.SetEndVertex(4))),
     "all_degenerate": (_degenerate, lambda f: (f.SetStartVertex(0), f.SetEndVertex(2))),
     "empty_waypoints_input": (grid_quads, lambda f: f.SetWaypointsData(_no_points())),

@@ -129,10 +129,15 @@ def test_warnings_and_progress():
     seen = []
     mesh.path(0, 3, progress=lambda f: seen.append(f) or True)
     assert seen and all(0 <= f <= 1 for f in seen)
-    with pytest.raises(ValueError, match="^The geodesic core returned an empty path for StartVertex/EndVertex") \
-            as error, pytest.warns(RuntimeWarning, match="cancelled by the caller"):
-        mesh.path(0, 3, progress=lambda f: False)
-    assert "cancelled by the caller" in error.value.warning
+    for stop in (False, 0, np.bool_(False)):
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # a cancelled query warns of nothing
+            with pytest.raises(ValueError, match="^The path for StartVertex/EndVertex was cancelled by the "
+                                                 "progress callback: no path was computed"):
+                mesh.path(0, 3, progress=lambda f, stop=stop: stop)
+    # A callback that returns nothing (a print) or a true value goes on.
+    for go_on in (lambda f: None, lambda f: 1, lambda f: np.bool_(True)):
+        assert mesh.path(0, 3, progress=go_on).length == mesh.path(0, 3).length
 
 
 def test_global_and_local_modes():
@@ -145,3 +150,28 @@ def test_global_and_local_modes():
     assert certified.length <= local.length * (1 + 1e-12)
     initial = mesh.path(case["start_point"], case["end_point"], initial_path=True)
     assert not initial.globally_shortest and initial.length >= local.length
+
+
+def test_one_mesh_from_several_threads():
+    """Queries on one GeodesicMesh from several Python threads run one at a
+    time (its solver's scratch is not shared), each with the path it asked for."""
+    import threading
+    mesh, _ = mesh_of("data_terrain_corners")
+    pairs = [(0, mesh.n_points - 1 - k) for k in range(0, 40, 5)]
+    expected = [mesh.path(a, b, global_=False).length for a, b in pairs]
+    got, failures = {}, []
+
+    def worker(index):
+        try:
+            for _ in range(5):
+                a, b = pairs[index]
+                got.setdefault(index, set()).add(mesh.path(a, b, global_=False, progress=lambda f: True).length)
+        except Exception as error:  # reported below
+            failures.append(error)
+    threads = [threading.Thread(target=worker, args=(i,)) for i in range(len(pairs))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert failures == []
+    assert [got[i] for i in range(len(pairs))] == [{length} for length in expected]

@@ -75,6 +75,28 @@ def test_errors_like_pyvista():
         surfacegeodesics.geodesic_path(pyvista.ImageData(dimensions=(3, 3, 3)), 0, 1)
 
 
+def test_endpoints_neither_ids_nor_points():
+    mesh = read("sphere_vertices")
+    for bad in (1.5, True, None, "0", (1.0, 2.0), np.zeros((2, 3))):
+        with pytest.raises(TypeError, match="is neither a point id \\(an integer\\) nor a point \\(x, y, z\\)"):
+            surfacegeodesics.geodesic_path(mesh, bad, 5)
+    # A point as a (1, 3) array, as numpy slices give it.
+    one_row = surfacegeodesics.geodesic_path(mesh, mesh.points[100:101], 700)
+    assert one_row.field_data["GeodesicLength"][0] == pytest.approx(
+        surfacegeodesics.geodesic_distance(mesh, 100, 700), rel=1e-12)
+
+
+def test_filter_warnings_reach_python():
+    """The filter's warnings (here: a degenerate triangle ignored) are Python
+    warnings, not lost in PyVista's output window."""
+    points = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0], [2, 0, 0]], dtype=float)
+    faces = np.hstack([[3, 0, 1, 2], [3, 1, 3, 2], [3, 0, 1, 4]])
+    mesh = pyvista.PolyData(points, faces)
+    with pytest.warns(RuntimeWarning, match="degenerate"):
+        path = surfacegeodesics.geodesic_path(mesh, 0, 3)
+    assert path.field_data["GeodesicLength"][0] == pytest.approx(np.sqrt(2), rel=1e-12)
+
+
 def test_inplace():
     mesh = read("sphere_vertices")
     result = surfacegeodesics.geodesic_path(mesh, 100, 700, inplace=True)

@@ -154,6 +154,46 @@ def test_editing_a_waypoint_list_reexecutes():
     assert geodesic.GetOutput().GetNumberOfPoints() == 0  # StartVertex -1: an error
 
 
+def test_adding_waypoints_after_an_update_reexecutes():
+    """AddWaypointId and AddWaypoint mark the filter modified, as the C++
+    class does (vtkIdList and vtkPoints inserts fire no ModifiedEvent)."""
+    sphere, geodesic = sphere_pipeline()
+    geodesic.AddWaypointId(0)
+    geodesic.Update()
+    assert geodesic.GetOutput().GetNumberOfPoints() == 0  # one waypoint: an error
+    geodesic.AddWaypointId(100)
+    geodesic.Update()
+    one_leg = length(geodesic)
+    assert one_leg > 0
+    geodesic.AddWaypointId(300)
+    geodesic.Update()
+    assert length(geodesic) > one_leg
+    geodesic.RemoveAllWaypointIds()
+    geodesic.AddWaypoint(0.5, 0, 0)
+    geodesic.AddWaypoint(0, 0.5, 0)
+    geodesic.Update()
+    assert length(geodesic) == pytest.approx(math.pi / 4, rel=1e-2)
+    geodesic.AddWaypoint(0, 0, 0.5)
+    geodesic.Update()
+    assert length(geodesic) == pytest.approx(math.pi / 2, rel=1e-2)
+
+
+def test_a_failed_conversion_is_retried():
+    """An input the converter cannot take is not remembered as converted: a
+    second Update reports the same error instead of failing otherwise."""
+    geodesic = vtkSurfaceGeodesicPath()
+    messages = pip_cases.Messages(geodesic)
+    geodesic.SetInputData(pip_cases.BAD_INPUTS["quad_point_out_of_range"][0]())
+    geodesic.SetStartVertex(0)
+    geodesic.SetEndVertex(4)
+    geodesic.Update()
+    geodesic.Modified()
+    geodesic.Update()
+    assert len(messages.errors) == 2 and messages.errors[0] == messages.errors[1]
+    assert "100000" in messages.errors[0]
+    assert geodesic.GetOutput().GetNumberOfPoints() == 0
+
+
 def test_waypoints_input_port_takes_precedence():
     sphere, geodesic = sphere_pipeline()
     line = vtkLineSource()

@@ -51,6 +51,31 @@ class FilterErrorsTest(unittest.TestCase):
         self.assertEqual(len(messages.errors), 1)
         self.assertIn("has no polygons or triangle strips", messages.errors[0])
 
+    def test_polygon_naming_a_missing_point(self):
+        """A quad whose fourth point does not exist (or is negative): the ear
+        cut would read its coordinates; the error names the point instead."""
+        for missing in (100000, -100000000):
+            points = vtkPoints()
+            for j in range(3):
+                for i in range(3):
+                    points.InsertNextPoint(i, j, 0)
+            polys = vtkCellArray()
+            for cell in ((0, 1, 4, 3), (1, 2, 5, missing)):
+                polys.InsertNextCell(len(cell))
+                for i in cell:
+                    polys.InsertCellPoint(i)
+            data = vtkPolyData()
+            data.SetPoints(points)
+            data.SetPolys(polys)
+            geodesic = vtkSurfaceGeodesicPath()
+            geodesic.SetInputData(data)
+            geodesic.SetStartVertex(0)
+            geodesic.SetEndVertex(4)
+            output, messages = self.run_filter(geodesic, "polygon_missing_point")
+            self.assert_empty(output)
+            self.assertEqual(len(messages.errors), 1)
+            self.assertIn(str(missing), messages.errors[0])
+
     def test_bad_vertex_then_fixed(self):
         sphere = sphere_source(1.0, 16, 8)
         sphere.Update()
