@@ -208,10 +208,12 @@ MeshArrays scaled(MeshArrays m, double s, double offset) {
 }
 
 TEST(ClosestPointLocator, MatchesBruteForceAtExtremeScales) {
-  // Beyond single-precision range (boxes are normalized to the mesh).
+  // At the ends of the scales TriangleMesh::build takes (kSmallestExtent,
+  // kLargestCoordinate), where squared distances in single precision would
+  // underflow or overflow (boxes are normalized to the mesh).
   const MeshArrays sphere = testing::icosphere(2);
-  expectLocatorMatchesBruteForce(scaled(sphere, 1e-72, 0), -1.5e-72, 1.5e-72, 1e-84, 1e-87);
-  expectLocatorMatchesBruteForce(scaled(sphere, 1e72, 0), -1.5e72, 1.5e72, 1e60, 1e57);
+  expectLocatorMatchesBruteForce(scaled(sphere, 1e-29, 0), -1.5e-29, 1.5e-29, 1e-41, 1e-44);
+  expectLocatorMatchesBruteForce(scaled(sphere, 1e29, 0), -1.5e29, 1.5e29, 1e17, 1e14);
   // Millimetre features a thousand kilometres from the origin, where a
   // coordinate's rounding is 1.2e-10.
   const double off = 1e6;

@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
+#include "geodesic/geodesic_solver.h"
 #include "geodesic/triangle_mesh.h"
 #include "test_meshes.h"
 
@@ -74,7 +76,9 @@ TEST(TriangleMesh, DegenerateFacesAreDroppedAndUnreferencedPointsKept) {
 // coordinates near overflow or underflow, by the exact one.
 TEST(TriangleMesh, TheDegeneracyThresholdIsTheSameAtEveryScale) {
   const double heights[] = {0, 0.5e-12, 0.99e-12, 1.01e-12, 1.5e-12, 2.5e-12, 1e-6, 0.5};
-  for (double scale : {1.0, 1e-60, 1e-140, 1e60, 1e150}) {
+  // Down to kSmallestExtent and up to kLargestCoordinate (beyond, build
+  // refuses the mesh: ScalesTheArithmeticCannotTakeAreRefused).
+  for (double scale : {1.0, 1e-29, 1e-12, 1e12, 1e29}) {
     std::vector<double> points;
     std::vector<std::int64_t> triangles;
     for (double h : heights) {  // a needle (0,0,0), (1,0,0), (0.5,h,0), scaled
@@ -136,6 +140,53 @@ TEST(TriangleMesh, ErrorsNameTheElement) {
   EXPECT_NE(s.message.find("no triangles"), std::string::npos) << s.message;
   s = TriangleMesh::build({0, 0, 0, 1, 0, 0, 2, 0, 0}, {0, 1, 2}, mesh);
   EXPECT_NE(s.message.find("degenerate"), std::string::npos) << s.message;
+}
+
+// Outside the scales the arithmetic takes, an error that says so (a 5 x 5
+// terrain scaled by 1e-80 was certified globally shortest with a longer path,
+// by 1e40 it had "no edge path"); within them, the same path scaled.
+TEST(TriangleMesh, ScalesTheArithmeticCannotTakeAreRefused) {
+  const MeshArrays unit = testing::perturbed(testing::planeStrip(5, 5, 3), 0.2, 7);
+  auto scaled = [&](double s, double shift) {
+    MeshArrays m = unit;
+    for (double& c : m.points) c = c * s + shift;
+    return m;
+  };
+  TriangleMesh mesh;
+  for (double s : {1e-80, 1e-31}) {
+    const MeshArrays m = scaled(s, 0);
+    const Status status = TriangleMesh::build(m.points, m.triangles, mesh);
+    EXPECT_EQ(status.code, StatusCode::InvalidMesh);
+    EXPECT_NE(status.message.find("across: below 1e-30 the path's arithmetic would underflow"),
+              std::string::npos) << status.message;
+    EXPECT_EQ(mesh.numFaces(), 0);
+  }
+  for (auto [s, shift] : {std::pair{1e40, 0.0}, std::pair{1.0, 2e30}}) {
+    const MeshArrays m = scaled(s, shift);
+    const Status status = TriangleMesh::build(m.points, m.triangles, mesh);
+    EXPECT_EQ(status.code, StatusCode::InvalidMesh);
+    EXPECT_NE(status.message.find("beyond 1e+30 the path's arithmetic would overflow"),
+              std::string::npos) << status.message;
+  }
+  ASSERT_TRUE(TriangleMesh::build(unit.points, unit.triangles, mesh).ok());
+  GeodesicSolver unitSolver(mesh);
+  GeodesicOptions options;
+  options.global = true;
+  const int last = mesh.numVertices() - 1;
+  const GeodesicResult reference =
+      unitSolver.computePath({SurfacePoint::atVertex(0), SurfacePoint::atVertex(last)}, options);
+  ASSERT_TRUE(reference.status.ok() && reference.globallyShortest);
+  for (double s : {1e-25, 1e25}) {
+    const MeshArrays m = scaled(s, 0);
+    TriangleMesh big;
+    ASSERT_TRUE(TriangleMesh::build(m.points, m.triangles, big).ok()) << s;
+    GeodesicSolver solver(big);
+    const GeodesicResult r =
+        solver.computePath({SurfacePoint::atVertex(0), SurfacePoint::atVertex(last)}, options);
+    ASSERT_TRUE(r.status.ok()) << s << ": " << r.status.message;
+    EXPECT_TRUE(r.globallyShortest) << s;
+    EXPECT_NEAR(r.length / s, reference.length, 1e-12 * reference.length) << s;
+  }
 }
 
 TEST(TriangleMesh, MemoryPerTriangleIsBounded) {

@@ -32,6 +32,31 @@ bool isDegenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
   return !(norm(cross(u, v)) > 1e-12);
 }
 
+// The scales the path's arithmetic takes (kLargestCoordinate,
+// kSmallestExtent): the search graph's float weights overflow above about
+// 3e38, products of four lengths in the exact search underflow below about
+// 1e-77 per length (a 5 x 5 terrain scaled by 1e-80 was certified globally
+// shortest with a path 0.3-22% too long), and squared lengths overflow
+// double above 1e154. The limits leave eight orders of magnitude to those,
+// for edges far shorter than the mesh.
+Status checkScale(const Vec3& lowest, const Vec3& highest) {
+  const double largest = std::max({std::fabs(lowest.x), std::fabs(lowest.y), std::fabs(lowest.z),
+                                   std::fabs(highest.x), std::fabs(highest.y), std::fabs(highest.z)});
+  const double extent =
+      std::max({highest.x - lowest.x, highest.y - lowest.y, highest.z - lowest.z});
+  std::ostringstream msg;
+  if (largest > TriangleMesh::kLargestCoordinate) {
+    msg << "the mesh's coordinates reach " << largest << ": beyond "
+        << TriangleMesh::kLargestCoordinate
+        << " the path's arithmetic would overflow; scale the mesh down (other units)";
+  } else if (extent > 0 && extent < TriangleMesh::kSmallestExtent) {
+    msg << "the mesh is only " << extent << " across: below " << TriangleMesh::kSmallestExtent
+        << " the path's arithmetic would underflow; scale the mesh up (other units)";
+  }
+  const std::string text = msg.str();
+  return text.empty() ? Status::success() : Status::error(StatusCode::InvalidMesh, text);
+}
+
 // isDegenerate's answer for the triangles it is certain of without its four
 // square roots and six divisions (every triangle of a usual mesh): twice the
 // area over the squared longest edge, compared squared, far from the 1e-12
@@ -90,7 +115,11 @@ Status TriangleMesh::build(const std::vector<double>& points,
     mesh.inputTriangle_.reserve(numTriangles);
   }
 
-  // Faces: validate indices and coordinates, drop degenerate ones.
+  // Faces: validate indices and coordinates, drop degenerate ones; the box
+  // of the points they use is checked against the scales the arithmetic takes.
+  Vec3 lowest{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+              std::numeric_limits<double>::infinity()};
+  Vec3 highest = -1.0 * lowest;
   for (std::int64_t t = 0; t < numTriangles; ++t) {
     std::array<int, 3> f;
     for (int k = 0; k < 3; ++k) {
@@ -108,6 +137,9 @@ Status TriangleMesh::build(const std::vector<double>& points,
         return fail(msg.str());
       }
       f[k] = static_cast<int>(v);
+      const Vec3& p = mesh.positions_[v];
+      lowest = {std::min(lowest.x, p.x), std::min(lowest.y, p.y), std::min(lowest.z, p.z)};
+      highest = {std::max(highest.x, p.x), std::max(highest.y, p.y), std::max(highest.z, p.z)};
     }
     const Vec3 &a = mesh.positions_[f[0]], &b = mesh.positions_[f[1]], &c = mesh.positions_[f[2]];
     if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0] ||
@@ -123,6 +155,10 @@ Status TriangleMesh::build(const std::vector<double>& points,
       mesh.faces_.push_back(f);
       mesh.inputTriangle_.push_back(static_cast<int>(t));
     }
+  }
+  {
+    const Status scale = checkScale(lowest, highest);
+    if (!scale.ok()) return fail(scale.message);
   }
   if (mesh.droppedFaces_ == numTriangles) {
     return fail("every triangle of the mesh is degenerate (zero area)");

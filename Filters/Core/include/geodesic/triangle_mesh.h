@@ -22,13 +22,19 @@ namespace geodesic {
 class TriangleMesh {
  public:
   static constexpr int kNone = -1;
+  // The scales build() takes: no used point's coordinate beyond
+  // kLargestCoordinate in magnitude, and a box of the used points at least
+  // kSmallestExtent across (or none: every triangle then is degenerate).
+  // Outside, the path's arithmetic overflows or underflows.
+  static constexpr double kLargestCoordinate = 1e30;
+  static constexpr double kSmallestExtent = 1e-30;
 
   // Builds the topology. `points` holds 3 doubles per vertex, `triangles`
   // 3 vertex indices per face. Unreferenced points are allowed (they are
   // isolated vertices). Degenerate faces (zero area or repeated vertices) are
   // dropped and counted in droppedFaces(); the call fails with a message
   // naming the element on out-of-range indices or non-finite coordinates of a
-  // referenced point.
+  // referenced point, and on a mesh outside the scales above.
   //
   // `order` says how the mesh numbers its vertices. AsGiven: vertex i is
   // input point i. Spatial: in Morton order of their positions (vertices close
