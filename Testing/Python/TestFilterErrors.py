@@ -31,17 +31,24 @@ class FilterErrorsTest(unittest.TestCase):
         self.assertEqual(output.GetNumberOfPoints(), 0)
         self.assertEqual(output.GetNumberOfCells(), 0)
 
-    def test_lines_only(self):
-        points = vtkPoints()
-        points.InsertNextPoint(0, 0, 0)
-        points.InsertNextPoint(1, 0, 0)
-        lines = vtkCellArray()
-        lines.InsertNextCell(2)
-        lines.InsertCellPoint(0)
-        lines.InsertCellPoint(1)
+    @staticmethod
+    def polydata(points, cells, lines=False):
+        """Polydata of the points and of the cells as polygons (or lines)."""
+        vtk_points = vtkPoints()
+        for p in points:
+            vtk_points.InsertNextPoint(*p)
+        array = vtkCellArray()
+        for cell in cells:
+            array.InsertNextCell(len(cell))
+            for i in cell:
+                array.InsertCellPoint(i)
         data = vtkPolyData()
-        data.SetPoints(points)
-        data.SetLines(lines)
+        data.SetPoints(vtk_points)
+        (data.SetLines if lines else data.SetPolys)(array)
+        return data
+
+    def test_lines_only(self):
+        data = self.polydata([(0, 0, 0), (1, 0, 0)], [(0, 1)], lines=True)
         geodesic = vtkSurfaceGeodesicPath()
         geodesic.SetInputData(data)
         geodesic.SetStartVertex(0)
@@ -55,18 +62,8 @@ class FilterErrorsTest(unittest.TestCase):
         """A quad whose fourth point does not exist (or is negative): the ear
         cut would read its coordinates; the error names the point instead."""
         for missing in (100000, -100000000):
-            points = vtkPoints()
-            for j in range(3):
-                for i in range(3):
-                    points.InsertNextPoint(i, j, 0)
-            polys = vtkCellArray()
-            for cell in ((0, 1, 4, 3), (1, 2, 5, missing)):
-                polys.InsertNextCell(len(cell))
-                for i in cell:
-                    polys.InsertCellPoint(i)
-            data = vtkPolyData()
-            data.SetPoints(points)
-            data.SetPolys(polys)
+            data = self.polydata([(i, j, 0) for j in range(3) for i in range(3)],
+                                 [(0, 1, 4, 3), (1, 2, 5, missing)])
             geodesic = vtkSurfaceGeodesicPath()
             geodesic.SetInputData(data)
             geodesic.SetStartVertex(0)
