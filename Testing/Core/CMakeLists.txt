@@ -13,6 +13,7 @@ add_executable(geodesic_core_tests
   test_initial_path.cpp
   test_real_meshes.cpp
   test_global.cpp
+  test_global_rounding.cpp
   test_seed_examples.cpp
   test_sleeve_straightener.cpp
   test_solver.cpp
@@ -24,7 +25,8 @@ add_executable(geodesic_core_tests
   test_radix_heap.cpp
 )
 target_link_libraries(geodesic_core_tests PRIVATE SurfaceGeodesics::Core GTest::gtest GTest::gtest_main)
-# test_sleeve_straightener.cpp, test_radix_heap.cpp and test_flip_out.cpp test internal classes of the core.
+# test_sleeve_straightener.cpp, test_radix_heap.cpp, test_flip_out.cpp and test_global_rounding.cpp
+# test internal classes of the core.
 target_include_directories(geodesic_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../Filters/Core/src)
 target_compile_definitions(geodesic_core_tests PRIVATE
   GEODESIC_SHARED_DATA_DIR="${SURFACEGEODESICS_SHARED_DATA_DIR}")

@@ -156,7 +156,20 @@ void ExactGeodesicSearch::emit(int f, const Vec3& p, const SurfacePoint& where, 
     const Vec3& p1 = mesh_.position(ev[1]);
     const double L = distance(p0, p1);
     const Vec2 s = placeAbove(p, p0, p1, L);
-    if (!(s.y > 0)) continue;  // p lies on the edge's line
+    if (!(s.y > 0)) {
+      // p lies on the edge's line: at one of its ends, to rounding (a source
+      // on an edge 1e-17 from a vertex), and the rays beyond this edge leave
+      // from there. Both ends emit as vertices do, at the distances just
+      // offered them, so that the paths beyond are in windows (without them
+      // a local geodesic 4.7% too long was certified).
+      for (int v : ev) {
+        const double d = vertexDistance_[v];
+        if (!(d < kInf)) continue;
+        const double key = d + distance(mesh_.position(v), targetPosition_);
+        if (key < pruneBound_) push(key, -1 - v);
+      }
+      continue;
+    }
     addWindow(e, mesh_.faceAcross(f, k), 0, L, s.x, -s.y, sigma, emitter);
   }
 }

@@ -24,7 +24,13 @@ int crossings(const EdgeDistance& a, const EdgeDistance& b, double l, double r, 
   double candidates[2];
   int count = 0;
   const double scale = std::fabs(c1) + std::fabs(c2) * (std::fabs(l) + std::fabs(r));
-  if (std::fabs(c2) * (std::fabs(l) + std::fabs(r)) <= 1e-12 * scale) {
+  if (delta == 0) {
+    // Equal sigmas: (x - p)^2 + h = (x - q)^2 + k is linear, m x + n = 0.
+    // (Squared, it is a perfect square whose discriminant rounding can make
+    // negative: the crossing was dropped, and the window that wins at the
+    // overlap's middle took all of it, a shorter one's part included.)
+    if (m != 0) candidates[count++] = -n / m;
+  } else if (std::fabs(c2) * (std::fabs(l) + std::fabs(r)) <= 1e-12 * scale) {
     if (c1 != 0) candidates[count++] = -c0 / c1;
   } else {
     const double disc = c1 * c1 - 4 * c2 * c0;
@@ -34,6 +40,11 @@ int crossings(const EdgeDistance& a, const EdgeDistance& b, double l, double r, 
       const double t = -0.5 * (c1 + (c1 >= 0 ? s : -s));
       candidates[count++] = t / c2;
       if (t != 0) candidates[count++] = c0 / t;
+    } else {
+      // No real root, or a double root (or two close ones) that rounding
+      // took below zero: split at the parabola's vertex, where such roots
+      // lie; a split where the distances do not cross only adds a piece.
+      candidates[count++] = -c1 / (2 * c2);
     }
   }
   int inside = 0;
