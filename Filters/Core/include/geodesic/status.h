@@ -10,7 +10,8 @@ enum class StatusCode {
   InvalidMesh,      // empty mesh, bad indices, NaN coordinates, ...
   InvalidEndpoint,  // out-of-range id, NaN coordinate, ...
   Disconnected,     // endpoints on different connected components
-  NotConverged,     // iteration cap reached (the path is still valid)
+  NotConverged,     // cancelled by the caller: no path (an iteration cap reached is not an
+                    // error: the path is given, with locallyShortest false and its reason)
 };
 
 struct Status {
