@@ -153,7 +153,9 @@ TEST(TriangleMesh, ScalesTheArithmeticCannotTakeAreRefused) {
     return m;
   };
   TriangleMesh mesh;
-  for (double s : {1e-80, 1e-31}) {
+  // (At 1e-160 and 1e160 every triangle's area underflows or overflows, so
+  // all are degenerate; the scale is what the error names.)
+  for (double s : {1e-160, 1e-80, 1e-31}) {
     const MeshArrays m = scaled(s, 0);
     const Status status = TriangleMesh::build(m.points, m.triangles, mesh);
     EXPECT_EQ(status.code, StatusCode::InvalidMesh);
@@ -161,7 +163,7 @@ TEST(TriangleMesh, ScalesTheArithmeticCannotTakeAreRefused) {
               std::string::npos) << status.message;
     EXPECT_EQ(mesh.numFaces(), 0);
   }
-  for (auto [s, shift] : {std::pair{1e40, 0.0}, std::pair{1.0, 2e30}}) {
+  for (auto [s, shift] : {std::pair{1e160, 0.0}, std::pair{1e40, 0.0}, std::pair{1.0, 2e30}}) {
     const MeshArrays m = scaled(s, shift);
     const Status status = TriangleMesh::build(m.points, m.triangles, mesh);
     EXPECT_EQ(status.code, StatusCode::InvalidMesh);

@@ -32,14 +32,27 @@ bool isDegenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
   return !(norm(cross(u, v)) > 1e-12);
 }
 
+// The box of the points added to it.
+struct Box {
+  Vec3 lowest{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+              std::numeric_limits<double>::infinity()};
+  Vec3 highest = -1.0 * lowest;
+  void add(const Vec3& p) {
+    lowest = {std::min(lowest.x, p.x), std::min(lowest.y, p.y), std::min(lowest.z, p.z)};
+    highest = {std::max(highest.x, p.x), std::max(highest.y, p.y), std::max(highest.z, p.z)};
+  }
+};
+
 // The scales the path's arithmetic takes (kLargestCoordinate,
-// kSmallestExtent): the search graph's float weights overflow above about
-// 3e38, products of four lengths in the exact search underflow below about
-// 1e-77 per length (a 5 x 5 terrain scaled by 1e-80 was certified globally
-// shortest with a path 0.3-22% too long), and squared lengths overflow
-// double above 1e154. The limits leave eight orders of magnitude to those,
-// for edges far shorter than the mesh.
-Status checkScale(const Vec3& lowest, const Vec3& highest) {
+// kSmallestExtent), for the box of the points the triangles use: the search
+// graph's float weights overflow above about 3e38, products of four lengths
+// in the exact search underflow below about 1e-77 per length (a 5 x 5
+// terrain scaled by 1e-80 was certified globally shortest with a path
+// 0.3-22% too long), and squared lengths overflow double above 1e154. The
+// limits leave eight orders of magnitude to those, for edges far shorter
+// than the mesh.
+Status checkScale(const Box& box) {
+  const Vec3 &lowest = box.lowest, &highest = box.highest;
   const double largest = std::max({std::fabs(lowest.x), std::fabs(lowest.y), std::fabs(lowest.z),
                                    std::fabs(highest.x), std::fabs(highest.y), std::fabs(highest.z)});
   const double extent =
@@ -115,11 +128,7 @@ Status TriangleMesh::build(const std::vector<double>& points,
     mesh.inputTriangle_.reserve(numTriangles);
   }
 
-  // Faces: validate indices and coordinates, drop degenerate ones; the box
-  // of the points they use is checked against the scales the arithmetic takes.
-  Vec3 lowest{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-              std::numeric_limits<double>::infinity()};
-  Vec3 highest = -1.0 * lowest;
+  // Faces: validate indices and coordinates, drop degenerate ones.
   for (std::int64_t t = 0; t < numTriangles; ++t) {
     std::array<int, 3> f;
     for (int k = 0; k < 3; ++k) {
@@ -137,9 +146,6 @@ Status TriangleMesh::build(const std::vector<double>& points,
         return fail(msg.str());
       }
       f[k] = static_cast<int>(v);
-      const Vec3& p = mesh.positions_[v];
-      lowest = {std::min(lowest.x, p.x), std::min(lowest.y, p.y), std::min(lowest.z, p.z)};
-      highest = {std::max(highest.x, p.x), std::max(highest.y, p.y), std::max(highest.z, p.z)};
     }
     const Vec3 &a = mesh.positions_[f[0]], &b = mesh.positions_[f[1]], &c = mesh.positions_[f[2]];
     if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0] ||
@@ -156,12 +162,12 @@ Status TriangleMesh::build(const std::vector<double>& points,
       mesh.inputTriangle_.push_back(static_cast<int>(t));
     }
   }
-  {
-    const Status scale = checkScale(lowest, highest);
-    if (!scale.ok()) return fail(scale.message);
-  }
   if (mesh.droppedFaces_ == numTriangles) {
-    return fail("every triangle of the mesh is degenerate (zero area)");
+    // Beyond the scales every area overflows or underflows: say that first.
+    Box corners;
+    for (std::int64_t v : triangles) corners.add(mesh.positions_[v]);
+    const Status scale = checkScale(corners);
+    return fail(scale.ok() ? "every triangle of the mesh is degenerate (zero area)" : scale.message);
   }
   if (renumber) mesh.placeFacesSpatially(triangles, kept, start);
   const int numFaces = static_cast<int>(mesh.faces_.size());
@@ -275,10 +281,14 @@ Status TriangleMesh::build(const std::vector<double>& points,
   }
   mesh.longestEdge_ = std::sqrt(longest2);
   mesh.component_.resize(nv);
+  Box used;  // the points the kept triangles use: those with an edge
   for (int v = 0; v < nv; ++v) {
     const int r = findRoot(parent, v);
     mesh.component_[v] = (r == v) ? mesh.numComponents_++ : mesh.component_[r];
+    if (mesh.adjacencyOffsets_[v + 1] > mesh.adjacencyOffsets_[v]) used.add(mesh.positions_[v]);
   }
+  const Status scale = checkScale(used);
+  if (!scale.ok()) return fail(scale.message);
   mesh.incidentOffsets_.assign(nv + 1, 0);
   for (const auto& f : mesh.faces_) {
     for (int v : f) ++mesh.incidentOffsets_[v + 1];
