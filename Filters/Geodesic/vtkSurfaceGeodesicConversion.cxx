@@ -80,42 +80,42 @@ bool ConvertSurface(vtkPolyData* input, SurfaceArrays& out, std::string& error)
       AddTriangle(out, ids[0], ids[1], ids[2], cellId);
       continue;
     }
-    // A polygon naming a point that does not exist is not ear cut (its
-    // coordinates cannot be read): fanned, it gets the core's sentence for a
-    // triangle with such a corner, as a triangle or strip would.
-    if (!std::all_of(ids, ids + n, [&](vtkIdType id) { return id >= 0 && id < numPoints; }))
+    // Ear cut handles non-convex polygons; a fan is the fallback for polygons
+    // it rejects (e.g. self-intersecting or degenerate ones) and for those
+    // naming a point that does not exist, whose coordinates cannot be read:
+    // fanned, they get the core's sentence for a triangle with such a corner.
+    const bool pointsExist =
+      std::all_of(ids, ids + n, [&](vtkIdType id) { return id >= 0 && id < numPoints; });
+    bool earCut = false;
+    if (pointsExist)
     {
-      for (vtkIdType k = 1; k + 1 < n; ++k)
+      polygon->GetPointIds()->SetNumberOfIds(n);
+      polygon->GetPoints()->SetNumberOfPoints(n);
+      for (vtkIdType k = 0; k < n; ++k)
       {
-        AddTriangle(out, ids[0], ids[k], ids[k + 1], cellId);
+        polygon->GetPointIds()->SetId(k, ids[k]);
+        polygon->GetPoints()->SetPoint(k, points->GetPoint(ids[k]));
       }
-      continue;
+      localTriangles->Reset();
+      earCut =
+        polygon->Triangulate(localTriangles) && localTriangles->GetNumberOfIds() == 3 * (n - 2);
     }
-    // Ear cut handles non-convex polygons; a fan is only the fallback for
-    // polygons it rejects (e.g. self-intersecting or degenerate ones).
-    polygon->GetPointIds()->SetNumberOfIds(n);
-    polygon->GetPoints()->SetNumberOfPoints(n);
-    for (vtkIdType k = 0; k < n; ++k)
-    {
-      polygon->GetPointIds()->SetId(k, ids[k]);
-      polygon->GetPoints()->SetPoint(k, points->GetPoint(ids[k]));
-    }
-    localTriangles->Reset();
-    if (polygon->Triangulate(localTriangles) && localTriangles->GetNumberOfIds() == 3 * (n - 2))
+    if (earCut)
     {
       for (vtkIdType t = 0; t < localTriangles->GetNumberOfIds(); t += 3)
       {
         AddTriangle(out, ids[localTriangles->GetId(t)], ids[localTriangles->GetId(t + 1)],
           ids[localTriangles->GetId(t + 2)], cellId);
       }
+      continue;
     }
-    else
+    if (pointsExist)
     {
       ++out.FanTriangulated;
-      for (vtkIdType k = 1; k + 1 < n; ++k)
-      {
-        AddTriangle(out, ids[0], ids[k], ids[k + 1], cellId);
-      }
+    }
+    for (vtkIdType k = 1; k + 1 < n; ++k)
+    {
+      AddTriangle(out, ids[0], ids[k], ids[k + 1], cellId);
     }
   }
 

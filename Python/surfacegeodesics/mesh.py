@@ -55,7 +55,7 @@ class GeodesicPath:
         return len(self.points)
 
 
-def _is_vertex_id(value):
+def is_vertex_id(value):
     return isinstance(value, numbers.Integral) and not isinstance(value, bool)
 
 
@@ -114,8 +114,8 @@ class GeodesicMesh:
 
     def path(self, start, end, **options):
         """The geodesic from start to end, each a vertex id or a point (x, y, z)."""
-        start_label = "StartVertex" if _is_vertex_id(start) else "StartPoint"
-        end_label = "EndVertex" if _is_vertex_id(end) else "EndPoint"
+        start_label = "StartVertex" if is_vertex_id(start) else "StartPoint"
+        end_label = "EndVertex" if is_vertex_id(end) else "EndPoint"
         return self.compute([(start_label, start), (end_label, end)],
                             start_label + "/" + end_label, **options)
 
@@ -123,10 +123,10 @@ class GeodesicMesh:
         """The geodesic through waypoints in order: vertex ids, points, or a mix;
         closed_loop returns to the first."""
         items = list(waypoints)
-        if items and all(_is_vertex_id(w) for w in items):
+        if items and all(is_vertex_id(w) for w in items):
             labelled, source = [("WaypointIds[%d]" % i, w) for i, w in enumerate(items)], "WaypointIds"
         else:
-            labelled = [("WaypointIds[%d]" % i if _is_vertex_id(w) else "Waypoints point %d" % i, w)
+            labelled = [("WaypointIds[%d]" % i if is_vertex_id(w) else "Waypoints point %d" % i, w)
                         for i, w in enumerate(items)]
             source = "Waypoints"
         return self.compute(labelled, source, closed_loop=closed_loop, **options)
@@ -187,12 +187,24 @@ class GeodesicMesh:
 
 def _waypoint(label, value):
     """(label, is a coordinate, vertex id, coordinate) for the extension."""
-    if _is_vertex_id(value):
+    if is_vertex_id(value):
         if not -2 ** 63 <= int(value) < 2 ** 63:
             raise ValueError("%s = %d is not a point id of the mesh." % (label, value))
         return (label, False, int(value), (0.0, 0.0, 0.0))
-    coordinate = np.asarray(value, dtype=np.float64).ravel() if not isinstance(value, str) else None
-    if coordinate is None or coordinate.shape != (3,):
+    coordinate = as_point(value)
+    if coordinate is None:
         raise ValueError("%s = %r is neither a vertex id nor a point (x, y, z): give one of them."
                          % (label, value))
-    return (label, True, -1, tuple(float(c) for c in coordinate))
+    return (label, True, -1, coordinate)
+
+
+def as_point(value):
+    """value as a point (x, y, z) of floats (from any sequence or array of 3
+    numbers, a (1, 3) row included), or None when it is not one."""
+    if isinstance(value, (str, bool)):
+        return None
+    try:
+        coordinate = np.asarray(value, dtype=np.float64).ravel()
+    except (TypeError, ValueError):
+        return None
+    return tuple(float(c) for c in coordinate) if coordinate.shape == (3,) else None

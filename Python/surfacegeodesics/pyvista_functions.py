@@ -12,13 +12,12 @@ errors raise ValueError with the filter's sentence. Each call builds the
 topology; for many queries on one mesh keep a vtkSurfaceGeodesicPath or a
 GeodesicMesh.
 """
-import numbers
 import warnings
 
-import numpy as np
 import pyvista
 from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand
 
+from .mesh import as_point, is_vertex_id
 from .vtk_filter import vtkSurfaceGeodesicPath
 
 try:  # PyVista's progress bar for a VTK algorithm (where it lives since 0.32)
@@ -29,18 +28,15 @@ except ImportError:  # pragma: no cover - older layouts
 
 def _vertex_or_point(mesh, value):
     """A vertex id checked like PyVista's geodesic(), or a point as a tuple."""
-    if isinstance(value, numbers.Integral) and not isinstance(value, bool):
+    if is_vertex_id(value):
         if not 0 <= value < mesh.n_points:
             raise IndexError("Invalid point indices.")
         return int(value)
-    try:
-        point = np.asarray(value, dtype=np.float64).ravel() if not isinstance(value, (str, bool)) else None
-    except (TypeError, ValueError):
-        point = None
-    if point is None or point.shape != (3,):
+    point = as_point(value)
+    if point is None:
         raise TypeError("%r is neither a point id (an integer) nor a point (x, y, z): give one of them."
                         % (value,))
-    return tuple(float(c) for c in point)
+    return point
 
 
 def _run(mesh, start_vertex, end_vertex, progress_bar, max_iterations=10000,

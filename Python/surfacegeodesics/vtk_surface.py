@@ -71,15 +71,15 @@ def _polygon_triangles(offsets, connectivity, first_cell, points, out):
             continue
         if n == 3:
             cell_triangles = ids.reshape(1, 3)
-        elif np.all((ids >= 0) & (ids < len(points))):
-            cell_triangles = _ear_cut(ids, points, polygon, local)
         else:
-            # A point that does not exist: no coordinates to ear cut; fanned,
-            # the core rejects it as it does a triangle with that corner.
-            cell_triangles = np.stack([np.full(n - 2, ids[0]), ids[1:-1], ids[2:]], axis=1)
-        if cell_triangles is None:
-            out.fan_triangulated += 1
-            cell_triangles = np.stack([np.full(n - 2, ids[0]), ids[1:-1], ids[2:]], axis=1)
+            # A polygon naming a point that does not exist has no coordinates to ear
+            # cut: fanned, the core rejects it as it does a triangle with that corner.
+            points_exist = bool(np.all((ids >= 0) & (ids < len(points))))
+            cell_triangles = _ear_cut(ids, points, polygon, local) if points_exist else None
+            if cell_triangles is None:
+                if points_exist:
+                    out.fan_triangulated += 1
+                cell_triangles = np.stack([np.full(n - 2, ids[0]), ids[1:-1], ids[2:]], axis=1)
         triangles.append(cell_triangles)
         cells.append(np.full(len(cell_triangles), first_cell + c, dtype=np.int64))
     out.triangles.extend(triangles)

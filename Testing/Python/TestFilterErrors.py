@@ -47,16 +47,21 @@ class FilterErrorsTest(unittest.TestCase):
         (data.SetLines if lines else data.SetPolys)(array)
         return data
 
-    def test_lines_only(self):
-        data = self.polydata([(0, 0, 0), (1, 0, 0)], [(0, 1)], lines=True)
+    def assert_one_error(self, data, start, end, name, text):
+        """The path from vertex start to end on data: an empty output and one
+        error containing text."""
         geodesic = vtkSurfaceGeodesicPath()
         geodesic.SetInputData(data)
-        geodesic.SetStartVertex(0)
-        geodesic.SetEndVertex(1)
-        output, messages = self.run_filter(geodesic, "lines_only")
+        geodesic.SetStartVertex(start)
+        geodesic.SetEndVertex(end)
+        output, messages = self.run_filter(geodesic, name)
         self.assert_empty(output)
         self.assertEqual(len(messages.errors), 1)
-        self.assertIn("has no polygons or triangle strips", messages.errors[0])
+        self.assertIn(text, messages.errors[0])
+
+    def test_lines_only(self):
+        data = self.polydata([(0, 0, 0), (1, 0, 0)], [(0, 1)], lines=True)
+        self.assert_one_error(data, 0, 1, "lines_only", "has no polygons or triangle strips")
 
     def test_polygon_naming_a_missing_point(self):
         """A quad whose fourth point does not exist (or is negative): the ear
@@ -64,14 +69,7 @@ class FilterErrorsTest(unittest.TestCase):
         for missing in (100000, -100000000):
             data = self.polydata([(i, j, 0) for j in range(3) for i in range(3)],
                                  [(0, 1, 4, 3), (1, 2, 5, missing)])
-            geodesic = vtkSurfaceGeodesicPath()
-            geodesic.SetInputData(data)
-            geodesic.SetStartVertex(0)
-            geodesic.SetEndVertex(4)
-            output, messages = self.run_filter(geodesic, "polygon_missing_point")
-            self.assert_empty(output)
-            self.assertEqual(len(messages.errors), 1)
-            self.assertIn(str(missing), messages.errors[0])
+            self.assert_one_error(data, 0, 4, "polygon_missing_point", str(missing))
 
     def test_bad_vertex_then_fixed(self):
         sphere = sphere_source(1.0, 16, 8)

@@ -127,11 +127,13 @@ bool ExactGeodesicSearch::offerVertex(int v, double d, const Origin& origin) {
     const double along = v == targetEnds_[0] ? targetX_ : edgeLength_[targetEdge_] - targetX_;
     offerTarget(d + along, Origin{-1, 0, -2 - v});
   }
-  if (pseudoSource_[v]) {
-    const double key = d + distance(mesh_.position(v), targetPosition_);
-    if (key < pruneBound_) push(key, -1 - v);
-  }
+  if (pseudoSource_[v]) queueEmission(v, d);
   return true;
+}
+
+void ExactGeodesicSearch::queueEmission(int v, double d) {
+  const double key = d + distance(mesh_.position(v), targetPosition_);
+  if (key < pruneBound_) push(key, -1 - v);
 }
 
 void ExactGeodesicSearch::emit(int f, const Vec3& p, const SurfacePoint& where, double sigma,
@@ -163,10 +165,7 @@ void ExactGeodesicSearch::emit(int f, const Vec3& p, const SurfacePoint& where, 
       // offered them, so that the paths beyond are in windows (without them
       // a local geodesic 4.7% too long was certified).
       for (int v : ev) {
-        const double d = vertexDistance_[v];
-        if (!(d < kInf)) continue;
-        const double key = d + distance(mesh_.position(v), targetPosition_);
-        if (key < pruneBound_) push(key, -1 - v);
+        if (vertexDistance_[v] < kInf) queueEmission(v, vertexDistance_[v]);
       }
       continue;
     }

@@ -144,6 +144,9 @@ class ExactGeodesicSearch {
   bool trim(Window& w) const;
   // Record d if it beats the vertex's (or the target's) distance; true if so.
   bool offerVertex(int v, double d, const Origin& origin);
+  // Queues vertex v (at distance d) to emit windows into all its faces, as a
+  // pseudo-source does, unless the bound prunes it.
+  void queueEmission(int v, double d);
   bool offerTarget(double d, const Origin& origin);
   double lowerBoundTo(const Window& w) const;
   // The queue key: the lower bound less a small part (kTieBreak) of its
