@@ -5,12 +5,14 @@ add_library(geodesic_core STATIC
   src/default_endpoints.cpp
   src/edge_path.cpp
   src/landmark_bounds.cpp
+  src/lost_surface.cpp
   src/exact_geodesic.cpp
   src/exact_geodesic_mesh.cpp
   src/exact_geodesic_trace.cpp
   src/window_overlap.cpp
   src/fan_minimizer.cpp
   src/fan_search.cpp
+  src/flat_triangles.cpp
   src/flip_out.cpp
   src/front_end.cpp
   src/geodesic_solver.cpp

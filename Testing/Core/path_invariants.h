@@ -286,5 +286,17 @@ inline bool passesThrough(const GeodesicResult& r, int v) {
   return false;
 }
 
+// True when `r` is refused the global certificate for a piece of the
+// input's surface that the mesh leaves out (a non-manifold edge it cuts, a
+// flat triangle it could not keep: lost_surface.h), and the mesh really has
+// such pieces. The certificate would then hold for the mesh only.
+inline bool leftOutSurfaceExplains(const TriangleMesh& mesh, const GeodesicResult& r) {
+  const std::string& why = r.notGloballyShortestReason;
+  return (why.find("non-manifold edge between") != std::string::npos &&
+          mesh.nonManifoldEdges() > 0) ||
+         (why.find("could not be kept as a connection") != std::string::npos &&
+          !mesh.lostFaces().empty());
+}
+
 }  // namespace testing
 }  // namespace geodesic

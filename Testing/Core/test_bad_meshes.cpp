@@ -182,18 +182,29 @@ TEST(BadMeshes, ZeroAreaFacesAreDroppedNeedlesKept) {
   expectValid(mesh, {a, b}, r);
   EXPECT_NEAR(r.length, std::hypot(0.92, 0.88), 1e-14);
 
-  // A T-junction filled by a zero-area face: dropping it leaves a crack along
-  // the diagonal AC, which the path must go around (through A or C).
+  // A T-junction filled by a zero-area face (0, 4, 2), 4 the middle of the
+  // diagonal 0-2: the flat face joins the two halves along the diagonal, so
+  // it is replaced by its edges (the face across the diagonal is split at
+  // 4) and the path crosses straight, as on the input's surface; dropping
+  // it would leave a crack the path had to go around (through 0 or 2).
   const std::vector<double> points = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0.5, 0.5, 0};
   ASSERT_TRUE(TriangleMesh::build(points, {0, 1, 4, 1, 2, 4, 0, 4, 2, 0, 2, 3}, mesh).ok());
   EXPECT_EQ(mesh.droppedFaces(), 1);
+  EXPECT_EQ(mesh.flatFacesJoined(), 1);
+  EXPECT_TRUE(mesh.lostFaces().empty());
+  EXPECT_EQ(mesh.numFaces(), 4);
+  EXPECT_EQ(mesh.boundaryEdges(), 4);
   GeodesicSolver crack(mesh);
   ASSERT_TRUE(crack.projectToSurface({0.9, 0.1, 0}, a).ok());
   ASSERT_TRUE(crack.projectToSurface({0.1, 0.9, 0}, b).ok());
   r = crack.computePath({a, b});
   expectValid(mesh, {a, b}, r);
-  EXPECT_TRUE(testing::passesThrough(r, 0) || testing::passesThrough(r, 2));
-  EXPECT_NEAR(r.length, 2 * std::hypot(0.9, 0.1), 1e-14);
+  EXPECT_NEAR(r.length, std::hypot(0.8, 0.8), 1e-14);
+  GeodesicOptions global;
+  global.global = true;
+  r = crack.computePath({a, b}, global);
+  EXPECT_TRUE(r.globallyShortest) << r.notGloballyShortestReason;
+  EXPECT_NEAR(r.length, std::hypot(0.8, 0.8), 1e-14);
 
   // Needles (kept down to a relative height of 1e-12) around one vertex.
   for (double height : {1e-6, 1e-11}) {

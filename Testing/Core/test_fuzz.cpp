@@ -261,7 +261,9 @@ std::string checkGlobal(const TriangleMesh& mesh, GeodesicSolver& solver,
                         const GeodesicResult& r, long index) {
   std::ostringstream why;
   why.precision(17);
-  if (!r.globallyShortest) {
+  // Uncertified only for what the mesh leaves out of the input's surface;
+  // the bounds below hold on the mesh either way.
+  if (!r.globallyShortest && !testing::leftOutSurfaceExplains(mesh, r)) {
     why << "not certified: " << r.notGloballyShortestReason;
     return why.str();
   }

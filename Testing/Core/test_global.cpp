@@ -34,6 +34,17 @@ void expectCertified(const TriangleMesh& mesh, const std::vector<SurfacePoint>& 
   EXPECT_TRUE(r.globallyShortest) << r.notGloballyShortestReason;
 }
 
+// Certified, or refused for a non-manifold edge within reach (the mesh cuts
+// it, the input's surface does not): counts the refusals in `refused`.
+void expectCertifiedOrCut(const TriangleMesh& mesh, const std::vector<SurfacePoint>& stops,
+                          const GeodesicResult& r, int& refused) {
+  testing::expectValid(mesh, stops, r, false);
+  if (!r.globallyShortest) {
+    EXPECT_TRUE(testing::leftOutSurfaceExplains(mesh, r)) << r.notGloballyShortestReason;
+    ++refused;
+  }
+}
+
 double aroundAngle(const Vec3& a, const Vec3& c) {
   return std::fabs(std::remainder(std::atan2(a.y, a.x) - std::atan2(c.y, c.x), 2 * M_PI));
 }
@@ -408,7 +419,11 @@ TEST(Global, AwkwardMeshesAsInTheLocalMode) {
         EXPECT_TRUE(global.points.empty());
         continue;
       }
-      expectCertified(b.mesh, stops, global);
+      // The flap (variant 2 on) makes a non-manifold edge: a path that could
+      // cross it is not certified, the others are.
+      int refused = 0;
+      expectCertifiedOrCut(b.mesh, stops, global, refused);
+      if (variant < 2) EXPECT_EQ(refused, 0);
       EXPECT_LE(global.length, local.length * (1 + 1e-12));
       EXPECT_LE(global.length, testing::steinerDistance(b.mesh, stops[0], stops[1], 3) + 1e-12);
     }
@@ -427,7 +442,7 @@ TEST(Global, SharedMeshesWithCutsAndBoundaries) {
     }
     GeodesicSolver solver(mesh);
     Random random(23);
-    int ok = 0;
+    int ok = 0, refused = 0;
     for (int i = 0; i < 200 && ok < 12; ++i) {
       const std::vector<SurfacePoint> stops = {randomFacePoint(mesh, random),
                                                randomFacePoint(mesh, random)};
@@ -435,12 +450,16 @@ TEST(Global, SharedMeshesWithCutsAndBoundaries) {
       if (!local.status.ok()) continue;  // different pieces
       SCOPED_TRACE(::testing::Message() << name << " pair " << i);
       const GeodesicResult global = solver.computePath(stops, globalMode());
-      expectCertified(mesh, stops, global);
+      // Refused only near the beetle's non-manifold edges.
+      expectCertifiedOrCut(mesh, stops, global, refused);
       EXPECT_LE(global.length, local.length * (1 + 1e-12));
       EXPECT_LE(global.length, testing::steinerDistance(mesh, stops[0], stops[1], 2) + 1e-12);
       ++ok;
     }
     EXPECT_EQ(ok, 12);
+    std::printf("[shared] %s: %d of %d pairs not certified for a non-manifold edge within reach\n",
+                name, refused, ok);
+    if (mesh.nonManifoldEdges() == 0) EXPECT_EQ(refused, 0);
   }
 }
 

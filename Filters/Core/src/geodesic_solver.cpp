@@ -9,6 +9,7 @@
 #include "edge_path.h"
 #include "exact_geodesic.h"
 #include "flip_out.h"
+#include "lost_surface.h"
 #include "geodesic/closest_point.h"
 #include "parallel_starts.h"
 #include "path_relaxer.h"
@@ -351,6 +352,15 @@ PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int l
       result.notGloballyShortestReason =
           "leg " + std::to_string(legIndex) +
           ": the traced path is longer than the proven bound by more than rounding";
+    } else {
+      // Proven on the mesh; true of the input's surface unless a piece the
+      // mesh leaves out lies within reach of a shorter path.
+      const std::string leftOut =
+          leftOutSurfaceWithinReach(mesh_, positionOf(mesh_, from), positionOf(mesh_, to), length);
+      if (!leftOut.empty()) {
+        result.certified = false;
+        result.notGloballyShortestReason = "leg " + std::to_string(legIndex) + ": " + leftOut;
+      }
     }
   }
   result.points = leg;

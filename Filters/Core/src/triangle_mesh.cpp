@@ -7,6 +7,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "flat_triangles.h"
 #include "spatial_order.h"
 
 namespace geodesic {
@@ -83,6 +84,13 @@ bool isClearlyNonDegenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
   return area2 > 4e-24 * longest2 * longest2;
 }
 
+// 0 (kept), 1 (a repeated corner) or 2 (flat: distinct corners on a line).
+std::uint8_t classifyFace(const std::vector<Vec3>& positions, const std::array<int, 3>& f) {
+  if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0]) return 1;
+  const Vec3 &a = positions[f[0]], &b = positions[f[1]], &c = positions[f[2]];
+  return !isClearlyNonDegenerate(a, b, c) && isDegenerate(a, b, c) ? 2 : 0;
+}
+
 }  // namespace
 
 Status TriangleMesh::build(const std::vector<double>& points,
@@ -113,22 +121,14 @@ Status TriangleMesh::build(const std::vector<double>& points,
   for (std::int64_t i = 0; i < numPoints; ++i) {
     mesh.positions_[i] = {points[3 * i], points[3 * i + 1], points[3 * i + 2]};
   }
-  // In spatial order the faces are placed once, renumbered and sorted,
-  // rather than gathered in input order and copied again: kept[t] remembers
-  // the validation's verdict in between.
-  const bool renumber = order == VertexOrder::Spatial && mesh.chooseSpatialOrder();
-  mesh.vertexOrder_ = order;
-  std::vector<std::uint8_t> kept;
-  std::vector<int> start;
-  if (renumber) {
-    kept.resize(numTriangles);
-    start.assign(mesh.positions_.size() + 1, 0);
-  } else {
-    mesh.faces_.reserve(numTriangles);
-    mesh.inputTriangle_.reserve(numTriangles);
-  }
-
-  // Faces: validate indices and coordinates, drop degenerate ones.
+  // Faces: validate indices and coordinates, and sort out the degenerate
+  // ones: a face with a repeated corner has no area and joins nothing its
+  // neighbours do not join themselves; a flat face (distinct corners on one
+  // line) joins the faces around it, so it is replaced by its edges
+  // (flat_triangles.h) rather than dropped.
+  enum : std::uint8_t { kKept = 0, kCollapsed = 1, kFlat = 2 };  // classifyFace's verdicts
+  std::vector<std::uint8_t> verdict(static_cast<std::size_t>(numTriangles));
+  std::vector<std::int64_t> flat, collapsed;
   for (std::int64_t t = 0; t < numTriangles; ++t) {
     std::array<int, 3> f;
     for (int k = 0; k < 3; ++k) {
@@ -147,20 +147,12 @@ Status TriangleMesh::build(const std::vector<double>& points,
       }
       f[k] = static_cast<int>(v);
     }
-    const Vec3 &a = mesh.positions_[f[0]], &b = mesh.positions_[f[1]], &c = mesh.positions_[f[2]];
-    if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0] ||
-        (!isClearlyNonDegenerate(a, b, c) && isDegenerate(a, b, c))) {
-      ++mesh.droppedFaces_;
-      continue;
-    }
-    if (renumber) {
-      kept[t] = 1;
-      const auto& to = mesh.meshVertex_;
-      ++start[std::min({to[f[0]], to[f[1]], to[f[2]]}) + 1];
-    } else {
-      mesh.faces_.push_back(f);
-      mesh.inputTriangle_.push_back(static_cast<int>(t));
-    }
+    verdict[t] = classifyFace(mesh.positions_, f);
+    if (verdict[t] != kKept) ++mesh.droppedFaces_;
+    if (verdict[t] == kFlat) flat.push_back(t);
+    // A repeated corner with a second, distinct one: a segment, which joins
+    // its ends only if a kept face has that edge (checked once built).
+    if (verdict[t] == kCollapsed && (f[0] != f[1] || f[1] != f[2])) collapsed.push_back(t);
   }
   if (mesh.droppedFaces_ == numTriangles) {
     // Beyond the scales every area overflows or underflows: say that first.
@@ -169,7 +161,57 @@ Status TriangleMesh::build(const std::vector<double>& points,
     const Status scale = checkScale(corners);
     return fail(scale.ok() ? "every triangle of the mesh is degenerate (zero area)" : scale.message);
   }
-  if (renumber) mesh.placeFacesSpatially(triangles, kept, start);
+  // With flat faces, the faces to build are the repaired list: the split
+  // pieces of their neighbours, each with its input triangle. A piece or a
+  // flat face that is still degenerate is dropped and remembered (lost).
+  const std::vector<std::int64_t>* faceList = &triangles;
+  FlatTriangleRepair repair;
+  if (!flat.empty()) {
+    repair = replaceFlatTriangles(mesh.positions_, triangles, flat);
+    mesh.flatFacesJoined_ = repair.resolved;
+    faceList = &repair.triangles;
+    verdict.resize(repair.origin.size());
+    for (std::size_t t = 0; t < repair.origin.size(); ++t) {
+      const std::int64_t* c = &repair.triangles[3 * t];
+      verdict[t] = classifyFace(mesh.positions_, {static_cast<int>(c[0]), static_cast<int>(c[1]),
+                                                  static_cast<int>(c[2])});
+      if (verdict[t] == kFlat) {
+        mesh.lostFaces_.push_back(
+            {repair.origin[t],
+             {mesh.positions_[c[0]], mesh.positions_[c[1]], mesh.positions_[c[2]]}});
+      }
+    }
+  }
+  const std::int64_t listed = static_cast<std::int64_t>(faceList->size() / 3);
+  const int* origin = repair.origin.empty() ? nullptr : repair.origin.data();
+  if (listed > std::numeric_limits<int>::max() / 4) {
+    return fail("mesh too large for 32-bit indices");
+  }
+
+  // In spatial order the faces are placed once, renumbered and sorted,
+  // rather than gathered in list order and copied again.
+  const bool renumber = order == VertexOrder::Spatial && mesh.chooseSpatialOrder();
+  mesh.vertexOrder_ = order;
+  std::vector<int> start;
+  if (renumber) {
+    start.assign(mesh.positions_.size() + 1, 0);
+    const auto& to = mesh.meshVertex_;
+    for (std::int64_t t = 0; t < listed; ++t) {
+      if (verdict[t] != kKept) continue;
+      const std::int64_t* c = &(*faceList)[3 * t];
+      ++start[std::min({to[c[0]], to[c[1]], to[c[2]]}) + 1];
+    }
+  } else {
+    mesh.faces_.reserve(listed);
+    mesh.inputTriangle_.reserve(listed);
+    for (std::int64_t t = 0; t < listed; ++t) {
+      if (verdict[t] != kKept) continue;
+      const std::int64_t* c = &(*faceList)[3 * t];
+      mesh.faces_.push_back({static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2])});
+      mesh.inputTriangle_.push_back(origin ? origin[t] : static_cast<int>(t));
+    }
+  }
+  if (renumber) mesh.placeFacesSpatially(*faceList, origin, verdict, start);
   const int numFaces = static_cast<int>(mesh.faces_.size());
 
   // Half-edges bucketed by their smaller vertex (counting sort), then matched
@@ -245,6 +287,7 @@ Status TriangleMesh::build(const std::vector<double>& points,
         ++mesh.boundaryEdges_;
       } else {
         ++mesh.nonManifoldEdges_;
+        mesh.nonManifoldEdgeList_.push_back(e);
       }
       mesh.edgeFaces_[e] = {he[0] / 3, count > 1 ? he[1] / 3 : kNone};
       mesh.edgeCut_[e] = count > 2 ? 1 : 0;
@@ -302,6 +345,59 @@ Status TriangleMesh::build(const std::vector<double>& points,
       for (int v : mesh.faces_[f]) mesh.incidentFaces_[fill[v]++] = f;
     }
   }
+  for (std::int64_t t : collapsed) {
+    const std::int64_t* c = &triangles[3 * t];
+    const std::int64_t a = c[0], b = c[0] != c[1] ? c[1] : c[2];
+    if (mesh.findEdge(mesh.meshVertex(a), mesh.meshVertex(b)) == kNone) {
+      mesh.lostFaces_.push_back({t, {mesh.positions_[mesh.meshVertex(a)],
+                                     mesh.positions_[mesh.meshVertex(a)],
+                                     mesh.positions_[mesh.meshVertex(b)]}});
+    }
+  }
+  if (mesh.nonManifoldEdges_ > 0) return mesh.dropDuplicateFaces(points, order);
+  return Status::success();
+}
+
+Status TriangleMesh::dropDuplicateFaces(const std::vector<double>& points, VertexOrder order) {
+  // Faces with the same three vertices, in either orientation: the same
+  // piece of surface, whose copies would make every edge of it non-manifold
+  // (a cut). Only meshes with non-manifold edges can have them.
+  const int nf = numFaces();
+  std::vector<std::array<int, 3>> sorted(nf);
+  for (int f = 0; f < nf; ++f) {
+    sorted[f] = faces_[f];
+    std::sort(sorted[f].begin(), sorted[f].end());
+  }
+  std::vector<int> order_(nf);
+  std::iota(order_.begin(), order_.end(), 0);
+  std::sort(order_.begin(), order_.end(), [&](int a, int b) {
+    return sorted[a] != sorted[b] ? sorted[a] < sorted[b] : inputTriangle_[a] < inputTriangle_[b];
+  });
+  std::vector<std::uint8_t> duplicate(nf, 0);
+  int duplicates = 0;
+  for (int i = 1; i < nf; ++i) {
+    if (sorted[order_[i]] == sorted[order_[i - 1]]) duplicate[order_[i]] = 1, ++duplicates;
+  }
+  if (duplicates == 0) return Status::success();
+  // Built again from the first copy of each face (by input order), in input
+  // ids; what the first build found of the input is kept.
+  std::vector<std::int64_t> unique;
+  std::vector<int> origin;
+  unique.reserve(3 * static_cast<std::size_t>(nf - duplicates));
+  for (int f = 0; f < nf; ++f) {
+    if (duplicate[f]) continue;
+    for (int v : faces_[f]) unique.push_back(inputVertex(v));
+    origin.push_back(inputTriangle_[f]);
+  }
+  TriangleMesh again;
+  const Status status = build(points, unique, again, order);
+  if (!status.ok()) return status;
+  for (int& t : again.inputTriangle_) t = origin[t];
+  again.droppedFaces_ = droppedFaces_ + duplicates;
+  again.duplicateFaces_ = duplicates;
+  again.flatFacesJoined_ = flatFacesJoined_;
+  again.lostFaces_ = std::move(lostFaces_);
+  *this = std::move(again);
   return Status::success();
 }
 
@@ -318,7 +414,7 @@ bool TriangleMesh::chooseSpatialOrder() {
 }
 
 void TriangleMesh::placeFacesSpatially(const std::vector<std::int64_t>& triangles,
-                                       const std::vector<std::uint8_t>& kept,
+                                       const int* origin, const std::vector<std::uint8_t>& verdict,
                                        std::vector<int>& start) {
   // The kept faces by their smallest vertex (a stable counting sort: faces
   // of one vertex keep their input order), their corners renamed.
@@ -326,13 +422,13 @@ void TriangleMesh::placeFacesSpatially(const std::vector<std::int64_t>& triangle
   const int nf = start.back();
   faces_.resize(nf);
   inputTriangle_.resize(nf);
-  for (std::size_t t = 0; t < kept.size(); ++t) {
-    if (!kept[t]) continue;
+  for (std::size_t t = 0; t < verdict.size(); ++t) {
+    if (verdict[t] != 0) continue;  // kept faces only
     const std::array<int, 3> f = {meshVertex_[triangles[3 * t]], meshVertex_[triangles[3 * t + 1]],
                                   meshVertex_[triangles[3 * t + 2]]};
     const int slot = start[std::min({f[0], f[1], f[2]})]++;
     faces_[slot] = f;
-    inputTriangle_[slot] = static_cast<int>(t);
+    inputTriangle_[slot] = origin ? origin[t] : static_cast<int>(t);
   }
   const int nv = numVertices();
   std::vector<Vec3> positions(nv);
@@ -353,7 +449,8 @@ std::size_t TriangleMesh::memoryBytes() const {
           faceEdges_.capacity() + faceAcross_.capacity()) *
              sizeof(int) +
          (edgeVertices_.capacity() + edgeFaces_.capacity()) * sizeof(edgeFaces_[0]) +
-         edgeCut_.capacity() +
+         edgeCut_.capacity() + lostFaces_.capacity() * sizeof(LostFace) +
+         nonManifoldEdgeList_.capacity() * sizeof(int) +
          (adjacencyOffsets_.capacity() + adjacency_.capacity() + adjacencyEdges_.capacity() +
           incidentOffsets_.capacity() + incidentFaces_.capacity() + component_.capacity()) *
              sizeof(int);

@@ -31,8 +31,12 @@ class TriangleMesh {
 
   // Builds the topology. `points` holds 3 doubles per vertex, `triangles`
   // 3 vertex indices per face. Unreferenced points are allowed (they are
-  // isolated vertices). Degenerate faces (zero area or repeated vertices) are
-  // dropped and counted in droppedFaces(); the call fails with a message
+  // isolated vertices). Degenerate faces (zero area or repeated vertices)
+  // are counted in droppedFaces(): a face with a repeated vertex is dropped,
+  // a flat one (three distinct vertices on a line) is replaced by its edges,
+  // the faces across them split at its vertices so that the surface stays
+  // joined there (flatFacesJoined(); flat_triangles.h), and what could not
+  // be kept so is listed in lostFaces(). The call fails with a message
   // naming the element on out-of-range indices or non-finite coordinates of a
   // referenced point, and on a mesh outside the scales above.
   //
@@ -64,6 +68,22 @@ class TriangleMesh {
   // already (inputVertex() is then the identity).
   VertexOrder vertexOrder() const { return vertexOrder_; }
   int droppedFaces() const { return droppedFaces_; }
+  // Input triangles dropped as copies of another (the same three points).
+  int duplicateFaces() const { return duplicateFaces_; }
+  // Flat input triangles replaced by their edges.
+  int flatFacesJoined() const { return flatFacesJoined_; }
+  // Flat triangles of the input (or flat pieces of its faces split at them)
+  // that the mesh could not keep: the surface may be cut open there, so a
+  // path near one cannot be certified globally shortest.
+  struct LostFace {
+    std::int64_t inputTriangle;
+    std::array<Vec3, 3> corners;
+  };
+  const std::vector<LostFace>& lostFaces() const { return lostFaces_; }
+  // The non-manifold edges (three or more faces), cut: a surface path could
+  // cross from one sheet to another inside one, which the mesh does not
+  // follow.
+  const std::vector<int>& nonManifoldEdgeList() const { return nonManifoldEdgeList_; }
   int nonManifoldEdges() const { return nonManifoldEdges_; }
   int boundaryEdges() const { return boundaryEdges_; }
 
@@ -110,14 +130,18 @@ class TriangleMesh {
   std::size_t memoryBytes() const;
 
  private:
-  // VertexOrder::Spatial, in two steps around the faces' validation: the
+  // VertexOrder::Spatial, in two steps after the faces' validation: the
   // Morton order of the input points (false, and nothing changed, when they
-  // are in it already), then the kept faces renamed and sorted by their
+  // are in it already), then the kept faces (verdict 0; `origin`: their
+  // input triangles, null for the identity) renamed and sorted by their
   // smallest vertex, and the positions renumbered (the edges are made after,
   // in the new order).
   bool chooseSpatialOrder();
-  void placeFacesSpatially(const std::vector<std::int64_t>& triangles,
-                           const std::vector<std::uint8_t>& kept, std::vector<int>& start);
+  // On a mesh with non-manifold edges: builds it again without faces that
+  // repeat another's vertices, if there are any.
+  Status dropDuplicateFaces(const std::vector<double>& points, VertexOrder order);
+  void placeFacesSpatially(const std::vector<std::int64_t>& triangles, const int* origin,
+                           const std::vector<std::uint8_t>& verdict, std::vector<int>& start);
 
   std::vector<Vec3> positions_;
   std::vector<std::array<int, 3>> faces_;
@@ -137,6 +161,10 @@ class TriangleMesh {
   int numComponents_ = 0;
   VertexOrder vertexOrder_ = VertexOrder::AsGiven;
   int droppedFaces_ = 0;
+  int flatFacesJoined_ = 0;
+  int duplicateFaces_ = 0;
+  std::vector<LostFace> lostFaces_;
+  std::vector<int> nonManifoldEdgeList_;
   int nonManifoldEdges_ = 0;
   int boundaryEdges_ = 0;
   double longestEdge_ = 0;
