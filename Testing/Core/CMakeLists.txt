@@ -5,6 +5,8 @@ add_executable(geodesic_core_tests
   test_both_starts_at_once.cpp
   test_bad_meshes.cpp
   test_closest_point.cpp
+  test_degenerate_surfaces.cpp
+  degenerate_meshes.cpp
   test_developable.cpp
   test_fan_minimizer.cpp
   test_flip_out.cpp

@@ -66,9 +66,16 @@ Status addVertexWaypoint(const TriangleMesh& mesh, long long id, const std::stri
   }
   const int vertex = mesh.meshVertex(standsFor >= 0 ? standsFor : id);
   if (mesh.vertexFace(vertex) == TriangleMesh::kNone) {
-    return Status::error(StatusCode::InvalidEndpoint,
-                         what + " = " + std::to_string(id) +
-                             " is a point that no polygon uses: pick a point of the surface.");
+    // Its triangles may exist but all be degenerate (the copies of a point
+    // that welding did not merge, each with needles only).
+    const std::string degenerate =
+        mesh.droppedFaces() > 0
+            ? ", or whose polygons are all degenerate (zero area): pick a point of the surface, "
+              "or raise MergeTolerance to weld it to the points it nearly coincides with."
+            : ": pick a point of the surface.";
+    return Status::error(StatusCode::InvalidEndpoint, what + " = " + std::to_string(id) +
+                                                          " is a point that no polygon uses" +
+                                                          degenerate);
   }
   out.push_back(SurfacePoint::atVertex(vertex));
   return Status::success();
