@@ -220,6 +220,23 @@
           points.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MergeTolerance" command="SetMergeTolerance"
+                            number_of_elements="1" default_values="1e-10"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+                                   property="MergeCoincidentPoints" value="1" />
+        </Hints>
+        <Documentation>
+          With Merge Coincident Points, points closer than this fraction of
+          the diagonal of the input's bounding box are welded too. The
+          default, 1e-10, welds copies of a point that differ only by rounding
+          (the poles of UV spheres made by other tools, fans split into copies
+          of their centre), whose triangles would otherwise have no usable
+          shape and cut the surface open. 0 welds exactly equal points only.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="ShowLengthAnnotation" command="SetShowLengthAnnotation"
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
@@ -298,6 +315,7 @@
         <Property name="Global" />
         <Property name="ShowLengthAnnotation" />
         <Property name="MergeCoincidentPoints" />
+        <Property name="MergeTolerance" />
         <Property name="ClosedLoop" />
         <Property name="OutputInitialPath" />
         <Property name="SplitLegs" />

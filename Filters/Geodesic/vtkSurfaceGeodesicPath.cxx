@@ -200,7 +200,7 @@ int vtkSurfaceGeodesicPath::FillOutputPortInformation(int port, vtkInformation* 
 bool vtkSurfaceGeodesicPath::UpdateTopology(vtkDataSet* input)
 {
   std::vector<std::string> warnings;
-  if (this->Internals->Topology.Update(input, this->MergeCoincidentPoints, warnings))
+  if (this->Internals->Topology.Update(input, this->MergeCoincidentPoints, this->MergeTolerance, warnings))
   {
     ++this->TopologyBuildCount;
     for (const std::string& warning : warnings)
@@ -239,7 +239,7 @@ void vtkSurfaceGeodesicPath::UpdateDefaultEndpoints()
   std::vector<std::string> warnings; // RequestData reports them
   if (parallel)
   {
-    topology.Update(input, this->MergeCoincidentPoints, warnings);
+    topology.Update(input, this->MergeCoincidentPoints, this->MergeTolerance, warnings);
   }
   else
   {
@@ -447,6 +447,7 @@ void vtkSurfaceGeodesicPath::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SplitLegs: " << this->SplitLegs << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "MergeCoincidentPoints: " << this->MergeCoincidentPoints << "\n";
+  os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
   os << indent << "ShowLengthAnnotation: " << this->ShowLengthAnnotation << "\n";
   os << indent << "TopologyBuildCount: " << this->TopologyBuildCount << "\n";
   os << indent << "EndpointSource: " << this->EndpointSource << "\n";

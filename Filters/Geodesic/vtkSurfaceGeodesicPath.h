@@ -261,13 +261,30 @@ public:
 
   ///@{
   /**
-   * Weld points with exactly equal coordinates before building the topology,
-   * so that triangle soups (every face corner its own point) become connected
-   * surfaces. Default on; off keeps coincident points apart (seams are cuts).
+   * Weld points with equal coordinates (within MergeTolerance) before
+   * building the topology, so that triangle soups (every face corner its own
+   * point) become connected surfaces. Default on; off keeps coincident points
+   * apart (seams are cuts).
    */
   vtkSetMacro(MergeCoincidentPoints, bool);
   vtkGetMacro(MergeCoincidentPoints, bool);
   vtkBooleanMacro(MergeCoincidentPoints, bool);
+  ///@}
+
+  ///@{
+  /**
+   * With MergeCoincidentPoints, points closer than this fraction of the
+   * diagonal of the input's bounding box are welded too (as
+   * vtkCleanPolyData's Tolerance). The default, 1e-10, welds copies of a
+   * point that differ only by rounding (the poles of UV spheres made by other
+   * tools, one copy per meridian; fans split into copies of their centre),
+   * whose triangles would otherwise be needles with no usable shape that cut
+   * the surface open; distinct points of a real mesh are far apart at this
+   * scale. 0 welds exactly equal points only. Lengths change by at most the
+   * tolerance for each welded point a path passes.
+   */
+  vtkSetClampMacro(MergeTolerance, double, 0.0, 1.0);
+  vtkGetMacro(MergeTolerance, double);
   ///@}
 
   ///@{
@@ -352,6 +369,7 @@ protected:
   bool SplitLegs = false;
   int NumberOfThreads = 0;
   bool MergeCoincidentPoints = true;
+  double MergeTolerance = 1e-10; // geodesic::kDefaultMergeTolerance
   bool ShowLengthAnnotation = true;
   double DefaultStartPoint[3] = { 0.0, 0.0, 0.0 };
   double DefaultEndPoint[3] = { 1.0, 1.0, 1.0 };

@@ -11,11 +11,11 @@
 namespace vtksurfacegeodesics
 {
 
-bool SurfaceTopology::Update(
-  vtkDataSet* input, bool mergeCoincidentPoints, std::vector<std::string>& warnings)
+bool SurfaceTopology::Update(vtkDataSet* input, bool mergeCoincidentPoints, double mergeTolerance,
+  std::vector<std::string>& warnings)
 {
   if (input == this->Input && input->GetMTime() == this->InputMTime &&
-    mergeCoincidentPoints == this->Merge)
+    mergeCoincidentPoints == this->Merge && mergeTolerance == this->Tolerance)
   {
     return false;
   }
@@ -29,6 +29,7 @@ bool SurfaceTopology::Update(
   this->Input = input;
   this->InputMTime = input->GetMTime();
   this->Merge = mergeCoincidentPoints;
+  this->Tolerance = mergeTolerance;
 
   SurfaceArrays arrays;
   if (!ConvertDataSet(input, arrays, this->Error))
@@ -52,9 +53,11 @@ bool SurfaceTopology::Update(
       " polygons could not be ear-cut (self-intersecting or degenerate) and were split into "
       "fans; apply Triangulate upstream for control over the triangulation.");
   }
-  // Welding is computed either way: with it off, the count of coincident
-  // points is what tells a soup apart from a surface that is really slit.
-  geodesic::PointWelding welding = geodesic::weldCoincidentPoints(arrays.Points);
+  // Welding is computed either way: with it off, the count of exactly
+  // coincident points is what tells a soup apart from a surface that is
+  // really slit.
+  geodesic::PointWelding welding = geodesic::weldCoincidentPoints(arrays.Points,
+    mergeCoincidentPoints ? geodesic::absoluteMergeTolerance(arrays.Points, mergeTolerance) : 0.0);
   this->Coincident = welding.weldedPoints;
   if (mergeCoincidentPoints && welding.weldedPoints > 0)
   {

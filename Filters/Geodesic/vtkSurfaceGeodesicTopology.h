@@ -26,10 +26,12 @@ class SurfaceTopology
 {
 public:
   // Rebuilds the topology when `input` (compared by identity and
-  // modification time) or `mergeCoincidentPoints` changed since the last
-  // call; returns true if it did, with the build's warnings appended to
-  // `warnings`. A failed build leaves BuildError() set.
-  bool Update(vtkDataSet* input, bool mergeCoincidentPoints, std::vector<std::string>& warnings);
+  // modification time), `mergeCoincidentPoints` or `mergeTolerance` (relative
+  // to the box's diagonal) changed since the last call; returns true if it
+  // did, with the build's warnings appended to `warnings`. A failed build
+  // leaves BuildError() set.
+  bool Update(vtkDataSet* input, bool mergeCoincidentPoints, double mergeTolerance,
+    std::vector<std::string>& warnings);
 
   // Why the current input has no usable topology ("" when it has one).
   const std::string& BuildError() const { return this->Error; }
@@ -60,8 +62,8 @@ public:
     return this->Welding.representative.empty() ? id : this->Welding.representative[id];
   }
 
-  // Input points that coincide exactly with an earlier point (whether or not
-  // they were welded), and the point count: a soup has most points doubled.
+  // Input points that coincide with an earlier point (within the tolerance
+  // when welding is on, exactly when it is off), and the point count: a soup has most points doubled.
   vtkIdType CoincidentPoints() const { return this->Coincident; }
   vtkIdType NumberOfPoints() const { return this->MeshData.numVertices(); }
 
@@ -82,6 +84,7 @@ private:
   const vtkDataSet* Input = nullptr; // compared, never dereferenced
   vtkMTimeType InputMTime = 0;
   bool Merge = true;
+  double Tolerance = 0;
 };
 
 } // namespace vtksurfacegeodesics

@@ -205,12 +205,13 @@ class Mesh {
 };
 
 // geodesic::weldCoincidentPoints: (representative of each point, welded count).
-std::tuple<nb::object, std::int64_t> weldPoints(PointsIn points) {
+// `tolerance`: relative to the diagonal of the points' box (MergeTolerance).
+std::tuple<nb::object, std::int64_t> weldPoints(PointsIn points, double tolerance) {
   std::vector<double> flat(points.data(), points.data() + points.size());
   geodesic::PointWelding welding;
   {
     nb::gil_scoped_release release;
-    welding = geodesic::weldCoincidentPoints(flat);
+    welding = geodesic::weldCoincidentPoints(flat, geodesic::absoluteMergeTolerance(flat, tolerance));
   }
   return {toNumpy(std::move(welding.representative), 1), welding.weldedPoints};
 }
@@ -234,8 +235,10 @@ NB_MODULE(_core, m) {
   nb::set_leak_warnings(false);
   m.def("no_surface_message", &geodesic::noSurfaceMessage,
         "The filter's error for an input without polygons or strips.");
-  m.def("weld_coincident_points", &weldPoints, nb::arg("points"),
-        "(representative, welded): the smallest index of the points at each point's exact coordinates.");
+  m.def("weld_coincident_points", &weldPoints, nb::arg("points"), nb::arg("tolerance") = 0.0,
+        "(representative, welded): the smallest index of the points welded with each point (within "
+        "`tolerance` times the box's diagonal; 0: exactly equal coordinates).");
+  m.attr("DEFAULT_MERGE_TOLERANCE") = geodesic::kDefaultMergeTolerance;
   m.def("apply_welding", &applyWelding, nb::arg("representative"), nb::arg("triangles"),
         "The triangles with their corners welded to the representatives.");
   nb::class_<Mesh>(m, "Mesh")

@@ -79,9 +79,16 @@ def triangles_from_faces(faces):
 class GeodesicMesh:
     """The topology and solver of one triangle mesh, reused by every query."""
 
-    def __init__(self, points, faces, warn=True, representative=None):
-        """representative (for welded meshes, see vtk_surface.weld): the
-        vertex each point id stands for in vertex-id waypoints."""
+    def __init__(self, points, faces, warn=True, representative=None,
+                 merge_tolerance=_core.DEFAULT_MERGE_TOLERANCE):
+        """merge_tolerance: points closer than this fraction of the diagonal
+        of the points' box are welded first, as the filters' MergeTolerance
+        (the default 1e-10 welds copies that differ by rounding; 0: exactly
+        equal points only; None: no welding); a welded point's id stands for
+        its representative, the smallest id welded with it, which results
+        name. representative (the filters' own welding, see
+        vtk_surface.Welding; merge_tolerance is then not applied): the vertex
+        each point id stands for in vertex-id waypoints."""
         points = np.ascontiguousarray(points, dtype=np.float64)
         if points.ndim != 2 or points.shape[1] != 3:
             raise ValueError("points must be an (N, 3) array of coordinates; got shape %s."
@@ -89,6 +96,11 @@ class GeodesicMesh:
         triangles = triangles_from_faces(faces)
         if len(triangles) == 0:
             raise ValueError(_core.no_surface_message(len(points), 0, 0))
+        if representative is None and merge_tolerance is not None:
+            welded, count = _core.weld_coincident_points(points, float(merge_tolerance))
+            if count > 0:
+                representative = welded
+                triangles = _core.apply_welding(welded, triangles)
         self._mesh = _core.Mesh(points, triangles)
         if representative is not None:
             self._mesh.set_welding(np.ascontiguousarray(representative, dtype=np.int64))

@@ -30,9 +30,9 @@ class _TopologyCache:
         self.welding = None
         self.error = None
 
-    def update(self, polydata, merge, warnings):
+    def update(self, polydata, merge, tolerance, warnings):
         """Rebuilds for a new or modified input; returns True if it did."""
-        key = (polydata.__this__, polydata.GetMTime(), bool(merge))
+        key = (polydata.__this__, polydata.GetMTime(), bool(merge), float(tolerance))
         if key == self.key:
             return False
         self.key, self.mesh, self.triangle_cell, self.welding, self.error = key, None, None, None, None
@@ -51,8 +51,8 @@ class _TopologyCache:
                                 "triangulation." % surface.fan_triangulated)
             # Computed either way: with welding off, the coincident count is
             # what tells a soup apart from a surface that is really slit.
-            self.welding = Welding(surface, merge)
-            self.mesh = GeodesicMesh(surface.points, self.welding.triangles, warn=False,
+            self.welding = Welding(surface, merge, tolerance)
+            self.mesh = GeodesicMesh(surface.points, self.welding.triangles, warn=False, merge_tolerance=None,
                                      representative=self.welding.representative)
             warnings.extend(self.mesh.warnings)
             self.triangle_cell = surface.triangle_cell
@@ -268,7 +268,8 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         """Rebuilds the topology if needed (reporting the build's warnings);
         False when the input has no usable topology."""
         warnings = []
-        if self._cache.update(surface, self._values["MergeCoincidentPoints"], warnings):
+        if self._cache.update(surface, self._values["MergeCoincidentPoints"],
+                              self._values["MergeTolerance"], warnings):
             self._topology_build_count += 1
             for warning in warnings:
                 self._report(vtkCommand.WarningEvent, "Warning", warning)

@@ -19,6 +19,7 @@ PROPERTIES = {
     "SplitLegs": (False, bool, None),
     "NumberOfThreads": (0, int, (0, INT_MAX)),
     "MergeCoincidentPoints": (True, bool, None),
+    "MergeTolerance": (1e-10, float, (0.0, 1.0)),  # geodesic::kDefaultMergeTolerance
     "ShowLengthAnnotation": (True, bool, None),
 }
 

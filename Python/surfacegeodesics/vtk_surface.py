@@ -127,12 +127,15 @@ def convert_surface(polydata):
 
 
 class Welding:
-    """Exact-coincidence welding of a surface's points (geodesic/point_welding.h,
-    as vtkSurfaceGeodesicTopology.cxx applies it): `triangles` for the mesh
-    (welded when `merged`), the input's own corners kept to name them."""
+    """Welding of a surface's points (geodesic/point_welding.h, as
+    vtkSurfaceGeodesicTopology.cxx applies it): within `tolerance` (relative
+    to the box's diagonal) when `merge`, else exact coincidence only, to count
+    it; `triangles` for the mesh (welded when `merged`), the input's own
+    corners kept to name them."""
 
-    def __init__(self, surface, merge):
-        representative, self.coincident = _core.weld_coincident_points(surface.points)
+    def __init__(self, surface, merge, tolerance=0.0):
+        representative, self.coincident = _core.weld_coincident_points(
+            surface.points, float(tolerance) if merge else 0.0)
         self.merged = bool(merge)
         self.input_triangles = surface.triangles
         self.triangles = surface.triangles

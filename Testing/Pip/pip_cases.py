@@ -348,7 +348,7 @@ def run_bad_input(filter_class, name):
 # The C++ class's settable properties (Get<name>), compared for their defaults.
 PROPERTY_NAMES = ("StartVertex", "EndVertex", "StartPoint", "EndPoint", "UseCoordinates",
                   "ClosedLoop", "Global", "MaximumIterations", "ConvergenceTolerance", "OutputInitialPath",
-                  "SplitLegs", "NumberOfThreads", "MergeCoincidentPoints", "ShowLengthAnnotation", "TopologyBuildCount", "EndpointSource")
+                  "SplitLegs", "NumberOfThreads", "MergeCoincidentPoints", "MergeTolerance", "ShowLengthAnnotation", "TopologyBuildCount", "EndpointSource")
 
 
 def defaults(filter_class):

@@ -65,7 +65,7 @@ int RunPairs(vtkDataSet* surface, const PairsFile& pairs, const PairsSettings& s
   }
   vtksurfacegeodesics::SurfaceTopology topology;
   std::vector<std::string> warnings;
-  topology.Update(surface, true, warnings);
+  topology.Update(surface, true, geodesic::kDefaultMergeTolerance, warnings);
   for (const std::string& warning : warnings)
   {
     std::cerr << "geodesic-path: warning: " << warning << "\n";
