@@ -3,7 +3,8 @@
 set(surfacegeodesics_python_tests
   TestFilterPipeline
   TestFilterErrors
-  TestConsistency)
+  TestConsistency
+  TestCopiedPoles)
 # The README's Python example (written with the README).
 if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/TestReadmeExample.py")
   list(APPEND surfacegeodesics_python_tests TestReadmeExample)

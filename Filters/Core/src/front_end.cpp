@@ -36,14 +36,32 @@ Status buildFrontEndMesh(const std::vector<double>& points, const std::vector<st
                              " triangles of the input are degenerate (zero area): there is no "
                              "surface to follow.");
   }
-  if (mesh.droppedFaces() > 0) {
-    warnings.push_back(std::to_string(mesh.droppedFaces()) +
-                       " degenerate triangles (zero area or repeated points) are ignored.");
+  const int degenerate = mesh.droppedFaces() - mesh.duplicateFaces();
+  if (degenerate > 0) {
+    std::string text = std::to_string(degenerate) +
+                       " degenerate triangles (zero area or repeated points) are ignored";
+    if (mesh.flatFacesJoined() > 0) {
+      text += "; " + std::to_string(mesh.flatFacesJoined()) +
+              " of them, flat (three points on a line), are replaced by their edges, so that the "
+              "triangles around them stay joined";
+    }
+    warnings.push_back(text + ".");
+  }
+  if (!mesh.lostFaces().empty()) {
+    warnings.push_back(std::to_string(mesh.lostFaces().size()) +
+                       " flat triangles cannot be kept as connections: a path that could pass "
+                       "where they are is not certified globally shortest (if they join copies of "
+                       "a point, raise MergeTolerance to weld them).");
+  }
+  if (mesh.duplicateFaces() > 0) {
+    warnings.push_back(std::to_string(mesh.duplicateFaces()) +
+                       " triangles repeat the three points of another and are ignored.");
   }
   if (mesh.nonManifoldEdges() > 0) {
     warnings.push_back(std::to_string(mesh.nonManifoldEdges()) +
                        " non-manifold edges are treated as cuts: the path may run along them, "
-                       "not across.");
+                       "not across, and a path that could cross one is not certified globally "
+                       "shortest.");
   }
   return Status::success();
 }
