@@ -25,6 +25,8 @@
 #include "edge_path.h"
 #include "flip_out.h"
 #include "geodesic/geodesic_solver.h"
+#include "geodesic/point_welding.h"
+#include "input_surface_bounds.h"
 #include "path_invariants.h"
 #include "path_relaxer.h"
 #include "steiner_graph.h"
@@ -197,6 +199,22 @@ void mutate(MeshArrays& m, Random& rng, std::ostream& what) {
       what << " twice(" << f << ")";
       break;
     }
+    case 9: {  // near copies: a's fan split into copies moved by a few ulps of the mesh
+      int copies = 0;
+      double size = 0;
+      for (double x : m.points) size = std::max(size, std::isfinite(x) ? std::fabs(x) : 0.0);
+      for (int g = 0; g < m.numFaces(); ++g) {
+        for (int j = 0; j < 3; ++j) {
+          if (corner(m, g, j) != a || rng.uniform() < 0.5) continue;
+          const double u = 8 * std::numeric_limits<double>::epsilon() * std::max(size, 1e-300);
+          corner(m, g, j) = addPoint(m, m.point(a) + Vec3(rng.uniform(-u, u), rng.uniform(-u, u),
+                                                          rng.uniform(-u, u)));
+          ++copies;
+        }
+      }
+      what << " nearcopies(" << a << "," << copies << ")";
+      break;
+    }
     default: {
       const double amount = rng.uniform(0.01, 0.4) * h;
       m = testing::perturbed(m, amount, static_cast<unsigned>(rng.uniform() * 4294967295.0));
@@ -294,10 +312,43 @@ std::string checkGlobal(const TriangleMesh& mesh, GeodesicSolver& solver,
   return why.str();
 }
 
+// No leg between two vertices is longer than the shortest path along the
+// input's own edges (input_surface_bounds.h: unwelded, every triangle's
+// edges, zero-length ones included), unless the mesh left a piece of the
+// input out (lostFaces: a wire or a flat triangle it could not keep).
+std::string checkInputEdgeBound(const MeshArrays& input, const TriangleMesh& mesh,
+                                const std::vector<SurfacePoint>& stops,
+                                const GeodesicOptions& options, const GeodesicResult& r,
+                                int& checked) {
+  if (!r.status.ok() || !mesh.lostFaces().empty()) return "";
+  std::vector<SurfacePoint> ring = stops;
+  if (options.closedLoop) ring.push_back(stops.front());
+  if (r.legStarts.size() + 1 != ring.size()) return "";  // stops merged: legs unknown
+  for (std::size_t i = 0; i + 1 < ring.size(); ++i) {
+    if (ring[i].kind != SurfacePoint::Kind::Vertex || ring[i + 1].kind != SurfacePoint::Kind::Vertex)
+      continue;
+    const std::size_t first = r.legStarts[i];
+    const std::size_t last = i + 1 < r.legStarts.size() ? r.legStarts[i + 1] : r.points.size() - 1;
+    double leg = 0;
+    for (std::size_t k = first; k < last; ++k) leg += distance(r.points[k].position, r.points[k + 1].position);
+    const double edges =
+        testing::edgeGraphDistances(input.points, input.triangles, ring[i].id)[ring[i + 1].id];
+    ++checked;
+    if (leg > edges * (1 + 1e-9) + 1e-9 * mesh.longestEdge()) {
+      std::ostringstream why;
+      why.precision(17);
+      why << "leg " << i << " " << leg << " longer than the input's edge path " << edges;
+      return why.str();
+    }
+  }
+  return "";
+}
+
 struct Outcome {
   std::string failure;  // empty: every check passed
   bool converged = true;
   int flipOutsShortened = 0;  // 0 or 1: checkFlipOut's path was shortened
+  int edgeBoundLegs = 0;      // legs checked against the input's edge path
 };
 
 // The flips of the starts (flip_out.h), which the solver uses only on long
@@ -357,8 +408,17 @@ Outcome runCase(unsigned master, long index, bool verbose) {
     out.failure = why + "\n  case: " + what.str();
     return out;
   };
+  // Half the cases welded as the front ends do (the default MergeTolerance):
+  // near copies then join; the input's own arrays stay for the bound below.
+  std::vector<std::int64_t> triangles = arrays.triangles;
+  if (rng.uniform() < 0.5) {
+    const PointWelding welding = weldCoincidentPoints(
+        arrays.points, absoluteMergeTolerance(arrays.points, kDefaultMergeTolerance));
+    applyWelding(welding, triangles);
+    what << " welded(" << welding.weldedPoints << ")";
+  }
   TriangleMesh mesh;
-  const Status built = TriangleMesh::build(arrays.points, arrays.triangles, mesh);
+  const Status built = TriangleMesh::build(arrays.points, triangles, mesh);
   if (!built.ok()) {
     // Only possible refusal here: every face deleted or degenerate.
     if (built.code != StatusCode::InvalidMesh || built.message.empty())
@@ -401,6 +461,8 @@ Outcome runCase(unsigned master, long index, bool verbose) {
   }
   const std::string broken = testing::checkResult(mesh, stops, options.closedLoop, r);
   if (!broken.empty()) return fail(broken);
+  const std::string longer = checkInputEdgeBound(arrays, mesh, stops, options, r, out.edgeBoundLegs);
+  if (!longer.empty()) return fail(longer);
   // Its random vertices are drawn after the query's.
   const std::string flipBroken = checkFlipOut(mesh, rng, out.flipOutsShortened);
   if (!flipBroken.empty()) return fail(flipBroken);
@@ -466,7 +528,7 @@ TEST(Fuzz, RandomMeshesAndEndPointsKeepEveryInvariant) {
   const unsigned master = static_cast<unsigned>(envOr("GEODESIC_FUZZ_SEED", 20240607));
   const long only = envOr("GEODESIC_FUZZ_CASE", -1);
   const long cases = only >= 0 ? 1 : envOr("GEODESIC_FUZZ_CASES", 10000);
-  int failures = 0, unconverged = 0, flipOutsShortened = 0;
+  int failures = 0, unconverged = 0, flipOutsShortened = 0, edgeBoundLegs = 0;
   double slowest = 0;
   long slowestCase = -1;
   const auto begin = std::chrono::steady_clock::now();
@@ -481,6 +543,7 @@ TEST(Fuzz, RandomMeshesAndEndPointsKeepEveryInvariant) {
       slowestCase = index;
     }
     flipOutsShortened += o.flipOutsShortened;
+    edgeBoundLegs += o.edgeBoundLegs;
     if (!o.converged) {
       ++unconverged;
       ADD_FAILURE() << "case " << index << " (GEODESIC_FUZZ_SEED=" << master
@@ -495,7 +558,8 @@ TEST(Fuzz, RandomMeshesAndEndPointsKeepEveryInvariant) {
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   std::printf("[fuzz] %ld cases, seed %u, %.2f s; slowest case %ld took %.3f s; %d start paths "
-              "shortened by flips\n", cases, master, total, slowestCase, slowest, flipOutsShortened);
+              "shortened by flips; %d legs no longer than the input's edge path\n", cases, master,
+              total, slowestCase, slowest, flipOutsShortened, edgeBoundLegs);
   // A case that takes this long is a hang in the making, not a slow machine.
   EXPECT_LT(slowest, 5.0) << "case " << slowestCase;
   EXPECT_EQ(unconverged, 0);
