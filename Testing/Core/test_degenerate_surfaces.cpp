@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <string>
 
 #include "degenerate_meshes.h"
@@ -199,6 +200,48 @@ TEST(DegenerateSurfaces, WeldingWithinATolerance) {
   // sides 4, 3 and 2 (and some 1e-12): the diagonal sqrt(29).
   EXPECT_NEAR(absoluteMergeTolerance(points, 1e-10), 1e-10 * std::sqrt(29.0), 1e-20);
   EXPECT_EQ(absoluteMergeTolerance(points, 0), 0);
+}
+
+// Against all pairs: points with copies up to 1.5 tolerances away, many of
+// them next to the borders of the grid's columns (multiples of 64
+// tolerances), where a pair lies in two columns.
+TEST(DegenerateSurfaces, WeldingWithinAToleranceFindsEveryPair) {
+  const double tolerance = 1e-3;
+  testing::Random random(8);
+  std::vector<double> points;
+  for (int base = 0; base < 400; ++base) {
+    double x[3];
+    for (double& c : x) {
+      c = random.uniform(-2, 2);
+      // Half the points on a column border in x or y (z has none).
+      if (&c != &x[2] && random.uniform() < 0.5) c = std::round(c / (64 * tolerance)) * 64 * tolerance;
+    }
+    const int copies = static_cast<int>(random.uniform() * 4);
+    for (int k = 0; k <= copies; ++k) {
+      for (double c : x) points.push_back(c + (k ? random.uniform(-0.87, 0.87) * tolerance : 0));
+    }
+  }
+  const std::size_t n = points.size() / 3;
+  std::vector<std::int64_t> parent(n);
+  for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<std::int64_t>(i);
+  std::function<std::int64_t(std::int64_t)> root = [&](std::int64_t v) {
+    return parent[v] == v ? v : parent[v] = root(parent[v]);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      const Vec3 a(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
+      const Vec3 b(points[3 * j], points[3 * j + 1], points[3 * j + 2]);
+      if (norm2(a - b) > tolerance * tolerance) continue;
+      const std::int64_t ra = root(i), rb = root(j);
+      if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+    }
+  }
+  std::int64_t welded = 0;
+  for (std::size_t i = 0; i < n; ++i) welded += root(i) != static_cast<std::int64_t>(i);
+  const PointWelding w = weldCoincidentPoints(points, tolerance);
+  EXPECT_GT(welded, 300);
+  EXPECT_EQ(w.weldedPoints, welded);
+  for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(w.representative[i], root(i)) << i;
 }
 
 }  // namespace

@@ -46,66 +46,76 @@ std::int64_t findRoot(std::vector<std::int64_t>& parent, std::int64_t v) {
   return v;
 }
 
-// Within a tolerance: every point goes into a cell of a grid of side twice
-// the tolerance (a hash table of the occupied cells, each a list of its
-// points). Two points within the tolerance lie in the same cell or in
-// neighbouring ones, and along each axis only in the neighbour on the side
-// of the cell's middle the point lies on: 8 cells per point. Pairs within
-// the tolerance are joined in a union-find whose root is the smallest
-// index of its set.
+// Within a tolerance: the points sorted by the column of a grid in x and y
+// (cells of side 64 tolerances) and, in each column, by z. Two points within
+// the tolerance are then either in one column, a run in which the first
+// reaches the second by scanning forward while z grows by at most the
+// tolerance, or in neighbouring columns, and then one of them lies within
+// the tolerance of the border of its column toward the other (a few percent
+// of the points): it looks the other column's run up by binary search. The
+// sort keeps points close in space close in memory (a hash of cells, 2-3
+// times slower on an ordered mesh of 2M points, does not). Pairs within the
+// tolerance are joined in a union-find whose root is the smallest index of
+// its set.
 void weldWithin(const std::vector<double>& points, double tolerance, PointWelding& welding) {
   const std::int64_t n = static_cast<std::int64_t>(welding.representative.size());
-  const double side = 2 * tolerance;
-  using Cell = std::array<std::int64_t, 3>;
-  auto cellOf = [&](std::int64_t i) {
-    const double* x = &points[3 * i];
-    return Cell{static_cast<std::int64_t>(std::floor(x[0] / side)),
-                static_cast<std::int64_t>(std::floor(x[1] / side)),
-                static_cast<std::int64_t>(std::floor(x[2] / side))};
+  const double side = 64 * tolerance;
+  struct Entry {
+    std::int64_t column[2];
+    double z;
+    std::int64_t index;
   };
-  auto hashOf = [](const Cell& c) {
-    std::uint64_t h = static_cast<std::uint64_t>(c[0]) * 0x9E3779B97F4A7C15ull;
-    h ^= static_cast<std::uint64_t>(c[1]) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
-    h ^= static_cast<std::uint64_t>(c[2]) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
-    return h ^ (h >> 29);
+  auto before = [](const Entry& a, const Entry& b) {
+    if (a.column[0] != b.column[0]) return a.column[0] < b.column[0];
+    if (a.column[1] != b.column[1]) return a.column[1] < b.column[1];
+    return a.z != b.z ? a.z < b.z : a.index < b.index;
   };
-  std::size_t slots = 16;
-  while (slots < 2 * static_cast<std::size_t>(n)) slots *= 2;
-  std::vector<std::int64_t> head(slots, -1);  // first point of the slot's cell
-  std::vector<std::int64_t> next(static_cast<std::size_t>(n), -1);
-  std::vector<Cell> cell(static_cast<std::size_t>(n));
-  // The slot of cell c: its own, or the empty one where it would go.
-  auto slotOf = [&](const Cell& c) {
-    std::size_t s = hashOf(c) & (slots - 1);
-    while (head[s] >= 0 && cell[head[s]] != c) s = (s + 1) & (slots - 1);
-    return s;
-  };
-  std::vector<std::int64_t> parent(static_cast<std::size_t>(n));
-  std::iota(parent.begin(), parent.end(), std::int64_t{0});
-  const double tolerance2 = tolerance * tolerance;
+  std::vector<Entry> sorted;
+  sorted.reserve(static_cast<std::size_t>(n));
   for (std::int64_t i = 0; i < n; ++i) {
     const double* x = &points[3 * i];
     if (!isFinitePoint(x)) continue;
-    cell[i] = cellOf(i);
-    // The neighbours toward the side of the cell's middle x lies on.
-    int toward[3];
-    for (int k = 0; k < 3; ++k) toward[k] = x[k] / side - static_cast<double>(cell[i][k]) < 0.5 ? -1 : 1;
-    for (int corner = 0; corner < 8; ++corner) {
-      const Cell c = {cell[i][0] + ((corner & 1) ? toward[0] : 0),
-                      cell[i][1] + ((corner & 2) ? toward[1] : 0),
-                      cell[i][2] + ((corner & 4) ? toward[2] : 0)};
-      const std::size_t s = slotOf(c);
-      for (std::int64_t j = head[s]; j >= 0; j = next[j]) {
-        const double* y = &points[3 * j];
-        const double dx = x[0] - y[0], dy = x[1] - y[1], dz = x[2] - y[2];
-        if (dx * dx + dy * dy + dz * dz > tolerance2) continue;
-        const std::int64_t ri = findRoot(parent, i), rj = findRoot(parent, j);
-        if (ri != rj) parent[std::max(ri, rj)] = std::min(ri, rj);
-      }
+    sorted.push_back({{static_cast<std::int64_t>(std::floor(x[0] / side)),
+                       static_cast<std::int64_t>(std::floor(x[1] / side))},
+                      x[2], i});
+  }
+  std::sort(sorted.begin(), sorted.end(), before);
+  std::vector<std::int64_t> parent(static_cast<std::size_t>(n));
+  std::iota(parent.begin(), parent.end(), std::int64_t{0});
+  const double tolerance2 = tolerance * tolerance;
+  auto join = [&](const Entry& a, const Entry& b) {
+    const double* x = &points[3 * a.index];
+    const double* y = &points[3 * b.index];
+    const double dx = x[0] - y[0], dy = x[1] - y[1], dz = x[2] - y[2];
+    if (dx * dx + dy * dy + dz * dz > tolerance2) return;
+    const std::int64_t ra = findRoot(parent, a.index), rb = findRoot(parent, b.index);
+    if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+  };
+  // Scans the run of `column` from z - tolerance to z + tolerance, starting
+  // at `from`.
+  auto scan = [&](const Entry& e, std::size_t from, const std::int64_t column[2]) {
+    for (std::size_t k = from; k < sorted.size() && sorted[k].column[0] == column[0] &&
+                               sorted[k].column[1] == column[1] && sorted[k].z <= e.z + tolerance;
+         ++k) {
+      join(e, sorted[k]);
     }
-    const std::size_t own = slotOf(cell[i]);
-    next[i] = head[own];
-    head[own] = i;
+  };
+  for (std::size_t k = 0; k < sorted.size(); ++k) {
+    const Entry& e = sorted[k];
+    scan(e, k + 1, e.column);
+    const double* x = &points[3 * e.index];
+    const bool nearX = x[0] >= (static_cast<double>(e.column[0]) + 1) * side - tolerance;
+    const bool nearLowY = x[1] < static_cast<double>(e.column[1]) * side + tolerance;
+    const bool nearHighY = x[1] >= (static_cast<double>(e.column[1]) + 1) * side - tolerance;
+    // The neighbouring columns after this one in the order: (0, +1) and
+    // (+1, -1 .. +1); the others look this one up.
+    const int offsets[4][2] = {{0, 1}, {1, -1}, {1, 0}, {1, 1}};
+    for (const auto& o : offsets) {
+      if ((o[0] == 1 && !nearX) || (o[1] == 1 && !nearHighY) || (o[1] == -1 && !nearLowY)) continue;
+      const Entry probe = {{e.column[0] + o[0], e.column[1] + o[1]}, e.z - tolerance, -1};
+      const auto first = std::lower_bound(sorted.begin(), sorted.end(), probe, before);
+      scan(e, static_cast<std::size_t>(first - sorted.begin()), probe.column);
+    }
   }
   for (std::int64_t i = 0; i < n; ++i) welding.representative[i] = findRoot(parent, i);
 }
@@ -117,14 +127,14 @@ PointWelding weldCoincidentPoints(const std::vector<double>& points, double tole
   PointWelding welding;
   welding.representative.resize(static_cast<std::size_t>(n));
   std::iota(welding.representative.begin(), welding.representative.end(), std::int64_t{0});
-  // Cells beyond 2^62 do not fit the grid's integers; where a coordinate is
+  // Columns beyond 2^62 do not fit the grid's integers; where a coordinate is
   // that many tolerances large, the tolerance is below its rounding step,
   // and only exactly coincident points are within it.
   double largest = 0;
   for (double x : points) {
     if (std::isfinite(x)) largest = std::max(largest, std::fabs(x));
   }
-  if (tolerance > 0 && std::isfinite(tolerance) && largest / (2 * tolerance) < 4e18) {
+  if (tolerance > 0 && std::isfinite(tolerance) && largest / (64 * tolerance) < 4e18) {
     weldWithin(points, tolerance, welding);
   } else {
     weldExactly(points, welding);

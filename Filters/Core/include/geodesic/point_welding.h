@@ -37,8 +37,8 @@ struct PointWelding {
 // Welds the points of `points` (3 doubles per point) that lie within
 // `tolerance` (absolute, in the mesh's units) of each other, and with it
 // every chain of such points. 0: exact coincidence only (bit for bit up to
-// the sign of zero), in O(n log n); above 0, a grid of cells of twice the
-// tolerance, in O(n) expected.
+// the sign of zero); above 0, by columns of a grid in x and y (sorted by z
+// in each); both O(n log n).
 PointWelding weldCoincidentPoints(const std::vector<double>& points, double tolerance = 0);
 
 // `relative` times the diagonal of the box of the finite points of `points`:
