@@ -315,11 +315,12 @@ std::string checkGlobal(const TriangleMesh& mesh, GeodesicSolver& solver,
 // No leg between two vertices is longer than the shortest path along the
 // input's own edges (input_surface_bounds.h: unwelded, every triangle's
 // edges, zero-length ones included), unless the mesh left a piece of the
-// input out (lostFaces: a wire or a flat triangle it could not keep).
+// input out (lostFaces: a wire or a flat triangle it could not keep); and
+// a certified one is no longer than the Steiner bound on those triangles.
 std::string checkInputEdgeBound(const MeshArrays& input, const TriangleMesh& mesh,
                                 const std::vector<SurfacePoint>& stops,
                                 const GeodesicOptions& options, const GeodesicResult& r,
-                                int& checked) {
+                                long index, int& checked) {
   if (!r.status.ok() || !mesh.lostFaces().empty()) return "";
   std::vector<SurfacePoint> ring = stops;
   if (options.closedLoop) ring.push_back(stops.front());
@@ -339,6 +340,20 @@ std::string checkInputEdgeBound(const MeshArrays& input, const TriangleMesh& mes
       why.precision(17);
       why << "leg " << i << " " << leg << " longer than the input's edge path " << edges;
       return why.str();
+    }
+    // Certified: no longer than a path over the input's own triangles (this
+    // Steiner graph, quadratic per face and kept in maps, costs as much as
+    // the rest of the case: on every 32nd).
+    if (r.globallyShortest && index % 32 == 0) {
+      const double steiner = testing::steinerGraphDistances(input.points, input.triangles,
+                                                            ring[i].id, 2)[ring[i + 1].id];
+      if (leg > steiner * (1 + 1e-9) + 1e-9 * mesh.longestEdge()) {
+        std::ostringstream why;
+        why.precision(17);
+        why << "leg " << i << " certified " << leg << " longer than the Steiner bound on the "
+            << "input's triangles " << steiner;
+        return why.str();
+      }
     }
   }
   return "";
@@ -461,7 +476,8 @@ Outcome runCase(unsigned master, long index, bool verbose) {
   }
   const std::string broken = testing::checkResult(mesh, stops, options.closedLoop, r);
   if (!broken.empty()) return fail(broken);
-  const std::string longer = checkInputEdgeBound(arrays, mesh, stops, options, r, out.edgeBoundLegs);
+  const std::string longer = checkInputEdgeBound(arrays, mesh, stops, options, r, index,
+                                                 out.edgeBoundLegs);
   if (!longer.empty()) return fail(longer);
   // Its random vertices are drawn after the query's.
   const std::string flipBroken = checkFlipOut(mesh, rng, out.flipOutsShortened);
