@@ -61,9 +61,30 @@ inline std::string checkResult(const TriangleMesh& mesh, const std::vector<Surfa
     if (r.status.message.empty()) return "failed status without a message";
     return "";
   }
+  // A waypoint at the same surface point as the one before it adds no leg
+  // (GeodesicSolver::pathStops); all one point: the path is that point.
+  std::vector<SurfacePoint> distinct;
+  for (const SurfacePoint& w : waypoints) {
+    if (distinct.empty() || distance(positionOf(mesh, distinct.back()), positionOf(mesh, w)) > 0 ||
+        !shareFace(mesh, distinct.back(), w)) {
+      distinct.push_back(w);
+    }
+  }
+  if (closedLoop && distinct.size() > 1 &&
+      distance(positionOf(mesh, distinct.back()), positionOf(mesh, distinct.front())) <= 0 &&
+      shareFace(mesh, distinct.back(), distinct.front())) {
+    distinct.pop_back();
+  }
+  if (distinct.size() == 1) {
+    if (closedLoop) return "a closed loop through one point did not fail";
+    if (r.points.size() != 1 || r.legStarts != std::vector<int>{0} || r.length != 0) {
+      return "a path from a point to itself is not that one point";
+    }
+    return "";
+  }
   if (r.points.size() < 2) return "fewer than two path points";
   std::vector<Vec3> stops;
-  for (const SurfacePoint& w : waypoints) stops.push_back(positionOf(mesh, w));
+  for (const SurfacePoint& w : distinct) stops.push_back(positionOf(mesh, w));
   if (closedLoop) stops.push_back(stops.front());
   const std::size_t numLegs = stops.size() - 1;
   if (r.legStarts.size() != numLegs) {

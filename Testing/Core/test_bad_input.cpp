@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "geodesic/batch_paths.h"
 #include "geodesic/geodesic_solver.h"
 #include "robustness_helpers.h"
 
@@ -150,7 +151,10 @@ TEST(BadInput, BadBarycentricWeightsAndEdgeParameters) {
   expectValid(mesh, {SurfacePoint::atVertex(8), nearly}, r);
 }
 
-TEST(BadInput, StartEqualsEnd) {
+// start == end (PyVista's loops over all pairs of a point set reach the
+// diagonal): the path is that one point, of length 0, certified; a waypoint
+// repeated right after itself adds no leg.
+TEST(BadInput, StartEqualsEndIsOnePoint) {
   const MeshArrays square = unitSquare(2);
   TriangleMesh mesh;
   ASSERT_TRUE(TriangleMesh::build(square.points, square.triangles, mesh).ok());
@@ -165,11 +169,35 @@ TEST(BadInput, StartEqualsEnd) {
   const SurfacePoint asVertex = SurfacePoint::atVertex(v);
   const SurfacePoint asFace = SurfacePoint::inFace(f, w[0], w[1], w[2]);
   const SurfacePoint asEdge = SurfacePoint::onEdge(e, t);
-  for (const auto& pair : std::vector<std::pair<SurfacePoint, SurfacePoint>>{
-           {asVertex, asVertex}, {asVertex, asFace}, {asFace, asEdge}, {asEdge, asVertex}}) {
-    const std::string message =
-        refusal(solver, {pair.first, pair.second}, StatusCode::InvalidEndpoint);
-    EXPECT_TRUE(contains(message, "points 0 and 1 are the same surface point")) << message;
+  auto expectOnePoint = [&](const std::vector<SurfacePoint>& waypoints, const Vec3& where,
+                            const GeodesicOptions& options) {
+    const GeodesicResult r = solver.computePath(waypoints, options);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    ASSERT_EQ(r.points.size(), 1u);
+    EXPECT_EQ(distance(r.points[0].position, where), 0.0);
+    EXPECT_EQ(r.legStarts, std::vector<int>{0});
+    EXPECT_EQ(r.length, 0.0);
+    EXPECT_EQ(r.initialLength, 0.0);
+    EXPECT_EQ(r.iterations, 0);
+    EXPECT_EQ(r.locallyShortest, options.relax) << r.notShortestReason;
+    EXPECT_EQ(r.globallyShortest, options.global && options.relax) << r.notGloballyShortestReason;
+    // The batch (the filters' path) gives the same.
+    const GeodesicResult batch = computePaths(mesh, {{waypoints, options}}).front();
+    ASSERT_TRUE(batch.status.ok()) << batch.status.message;
+    ASSERT_EQ(batch.points.size(), 1u);
+    EXPECT_EQ(distance(batch.points[0].position, where), 0.0);
+    EXPECT_EQ(batch.globallyShortest, r.globallyShortest);
+  };
+  GeodesicOptions global, local, edges;
+  global.global = true;  // the filters' default
+  local.global = false;
+  edges.relax = false;
+  for (const GeodesicOptions& options : {global, local, edges}) {
+    for (const auto& pair : std::vector<std::pair<SurfacePoint, SurfacePoint>>{
+             {asVertex, asVertex}, {asVertex, asFace}, {asFace, asEdge}, {asEdge, asVertex}}) {
+      expectOnePoint({pair.first, pair.second}, mesh.position(v), options);
+    }
+    expectOnePoint({asVertex, asFace, asEdge, asVertex}, mesh.position(v), options);
   }
   // A point on an interior edge given from either face is one point.
   const int interior = mesh.findEdge(0, 4);
@@ -182,19 +210,40 @@ TEST(BadInput, StartEqualsEnd) {
     b[mesh.cornerOf(g, 4)] = 0.5;
     sides[k] = SurfacePoint::inFace(g, b[0], b[1], b[2]);
   }
-  refusal(solver, {sides[0], sides[1]}, StatusCode::InvalidEndpoint);
-  refusal(solver, {sides[0], SurfacePoint::onEdge(interior, 0.5)}, StatusCode::InvalidEndpoint);
-  // Waypoints: a repeated waypoint, and a loop through a single point.
+  const Vec3 middle = positionOf(mesh, SurfacePoint::onEdge(interior, 0.5));
+  expectOnePoint({sides[0], sides[1]}, middle, global);
+  expectOnePoint({sides[0], SurfacePoint::onEdge(interior, 0.5)}, middle, global);
+  // Waypoints: a repeated waypoint is skipped, the path is that of the others.
   const SurfacePoint other = SurfacePoint::atVertex(8);
-  EXPECT_TRUE(contains(refusal(solver, {asVertex, other, other}, StatusCode::InvalidEndpoint),
-                       "points 1 and 2 are the same"));
+  const GeodesicResult once = solver.computePath({asVertex, other}, global);
+  for (const std::vector<SurfacePoint>& repeated :
+       {std::vector<SurfacePoint>{asVertex, other, other},
+        std::vector<SurfacePoint>{asVertex, asFace, other, SurfacePoint::atVertex(8)}}) {
+    const GeodesicResult r = solver.computePath(repeated, global);
+    expectValid(mesh, {asVertex, other}, r);
+    EXPECT_EQ(r.legStarts, std::vector<int>{0});
+    ASSERT_EQ(r.points.size(), once.points.size());
+    EXPECT_EQ(r.length, once.length);
+    EXPECT_EQ(r.globallyShortest, once.globallyShortest);
+    EXPECT_EQ(r.notGloballyShortestReason, once.notGloballyShortestReason);
+  }
+  EXPECT_TRUE(once.globallyShortest) << once.notGloballyShortestReason;
+  // A loop through a single point is refused; a loop through two distinct
+  // points goes there and back, whether or not the first is repeated last.
   GeodesicOptions loop;
   loop.closedLoop = true;
-  refusal(solver, {asVertex, asFace}, StatusCode::InvalidEndpoint, loop);
-  // A loop through two distinct points goes there and back.
-  const GeodesicResult r = solver.computePath({asVertex, other}, loop);
-  expectValid(mesh, {asVertex, other}, r, true);
-  EXPECT_NEAR(r.length, 2 * std::sqrt(0.5), 1e-15);
+  const std::string message = refusal(solver, {asVertex, asFace}, StatusCode::InvalidEndpoint, loop);
+  EXPECT_TRUE(contains(message, "a closed loop needs at least two distinct points; all 2 "
+                                "waypoints are the same surface point")) << message;
+  refusal(solver, {asVertex}, StatusCode::InvalidEndpoint, loop);
+  for (const std::vector<SurfacePoint>& waypoints :
+       {std::vector<SurfacePoint>{asVertex, other}, std::vector<SurfacePoint>{asVertex, other, asFace},
+        std::vector<SurfacePoint>{asVertex, asVertex, other, other}}) {
+    const GeodesicResult r = solver.computePath(waypoints, loop);
+    expectValid(mesh, {asVertex, other}, r, true);
+    EXPECT_EQ(r.legStarts.size(), 2u);
+    EXPECT_NEAR(r.length, 2 * std::sqrt(0.5), 1e-15);
+  }
 }
 
 TEST(BadInput, EndPointsOnDifferentComponents) {
@@ -303,7 +352,9 @@ TEST(BadInput, FarProjectedCoordinatesFindTheClosestPoint) {
   }
 }
 
-TEST(BadInput, ClosedLoopNamesTheClosingLeg) {
+// A loop whose last waypoint is its first again closes there once: the
+// closing leg would be from that point to itself.
+TEST(BadInput, ClosedLoopThatRepeatsItsFirstPointClosesOnce) {
   const MeshArrays square = unitSquare(2);
   TriangleMesh mesh;
   ASSERT_TRUE(TriangleMesh::build(square.points, square.triangles, mesh).ok());
@@ -314,11 +365,15 @@ TEST(BadInput, ClosedLoopNamesTheClosingLeg) {
   const int f = mesh.vertexFace(0);
   std::array<double, 3> w{{0, 0, 0}};
   w[mesh.cornerOf(f, 0)] = 1;
-  const std::string message = refusal(solver,
-                                      {SurfacePoint::atVertex(0), SurfacePoint::atVertex(8),
-                                       SurfacePoint::inFace(f, w[0], w[1], w[2])},
-                                      StatusCode::InvalidEndpoint, loop);
-  EXPECT_TRUE(contains(message, "points 2 and 0 are the same")) << message;
+  const GeodesicResult repeated = solver.computePath(
+      {SurfacePoint::atVertex(0), SurfacePoint::atVertex(8), SurfacePoint::inFace(f, w[0], w[1], w[2])},
+      loop);
+  expectValid(mesh, {SurfacePoint::atVertex(0), SurfacePoint::atVertex(8)}, repeated, true);
+  const GeodesicResult once =
+      solver.computePath({SurfacePoint::atVertex(0), SurfacePoint::atVertex(8)}, loop);
+  EXPECT_EQ(repeated.legStarts, once.legStarts);
+  EXPECT_EQ(repeated.length, once.length);
+  EXPECT_NEAR(repeated.length, 2 * std::sqrt(2.0), 1e-15);
 }
 
 // Options out of their range: no relaxation pass (the edge path, straightened

@@ -125,17 +125,21 @@ TEST(Batch, BadQueriesGetTheirOwnErrors) {
       {{a, b}, {}},
       {{a, SurfacePoint::atVertex(100000)}, {}},             // out of range
       {{a}, {}},                                             // one point
-      {{b, b}, {}},                                          // the same point twice
+      {{b, b}, {}},                                          // the same point twice: that point
       {{a, SurfacePoint::atVertex(first)}, {}},              // other component
       {{b, a, SurfacePoint::atVertex(first), b}, {}},        // a bad middle leg
       {{SurfacePoint::inFace(0, 0.5, 0.5, 0.5), a}, {}},     // weights do not sum to 1
       {{b, a}, globalOptions(true)},
   };
-  EXPECT_EQ(expectBatchMatchesOneAtATime(mesh, queries), 2);
+  EXPECT_EQ(expectBatchMatchesOneAtATime(mesh, queries), 3);
   const std::vector<GeodesicResult> results = computePaths(mesh, queries, {});
   EXPECT_TRUE(results[0].status.ok());
   EXPECT_TRUE(results[7].status.ok());
-  for (int q = 1; q <= 6; ++q) EXPECT_FALSE(results[q].status.ok()) << "query " << q;
+  ASSERT_TRUE(results[3].status.ok()) << results[3].status.message;
+  EXPECT_EQ(results[3].points.size(), 1u);
+  EXPECT_TRUE(results[3].locallyShortest);
+  EXPECT_EQ(results[3].length, 0.0);
+  for (int q : {1, 2, 4, 5, 6}) EXPECT_FALSE(results[q].status.ok()) << "query " << q;
   EXPECT_EQ(results[4].status.code, StatusCode::Disconnected);
   EXPECT_NE(results[5].status.message.find("leg 1"), std::string::npos) << results[5].status.message;
 }

@@ -403,18 +403,28 @@ Outcome runCase(unsigned master, long index, bool verbose) {
   const std::string flipBroken = checkFlipOut(mesh, rng, out.flipOutsShortened);
   if (!flipBroken.empty()) return fail(flipBroken);
 
-  // Which refusals the input explains.
-  bool unused = false, same = false, apart = false;
-  std::vector<SurfacePoint> ring = stops;
-  if (options.closedLoop) ring.push_back(stops.front());
+  // Which refusals the input explains. A waypoint at the same surface point
+  // as the one before it adds no leg (GeodesicSolver::pathStops): the ring
+  // is of the others. Coincident points are the same point only within a
+  // common face (the copies of an unwelded point are not).
+  auto same = [&](const SurfacePoint& a, const SurfacePoint& b) {
+    return distance(positionOf(mesh, a), positionOf(mesh, b)) == 0 && shareFace(mesh, a, b);
+  };
+  bool unused = false, apart = false;
+  std::vector<SurfacePoint> ring;
   for (const SurfacePoint& p : stops) {
     unused |= p.kind == SurfacePoint::Kind::Vertex && mesh.vertexFace(p.id) == TriangleMesh::kNone;
+    if (unused) continue;
+    const SurfacePoint stop = simplify(mesh, p);
+    if (ring.empty() || !same(ring.back(), stop)) ring.push_back(stop);
   }
+  if (options.closedLoop && ring.size() > 1 && same(ring.back(), ring.front())) ring.pop_back();
+  // All one point: a loop through it is refused, a path is that point.
+  const bool onePoint = !unused && ring.size() == 1;
+  if (options.closedLoop && !ring.empty()) ring.push_back(ring.front());
   for (std::size_t i = 0; !unused && i + 1 < ring.size(); ++i) {
-    const SurfacePoint a = simplify(mesh, ring[i]), b = simplify(mesh, ring[i + 1]);
-    // Coincident points are the same point only within a common face (the
-    // copies of an unwelded point are not).
-    same |= distance(positionOf(mesh, a), positionOf(mesh, b)) == 0 && shareFace(mesh, a, b);
+    const SurfacePoint& a = ring[i];
+    const SurfacePoint& b = ring[i + 1];
     const int va = a.kind == SurfacePoint::Kind::Vertex
                        ? a.id
                        : (a.kind == SurfacePoint::Kind::Edge ? mesh.edgeVertices(a.id)[0]
@@ -426,14 +436,16 @@ Outcome runCase(unsigned master, long index, bool verbose) {
     apart |= mesh.component(va) != mesh.component(vb);
   }
   if (!r.status.ok()) {
-    const bool explained = (r.status.code == StatusCode::InvalidEndpoint && (unused || same)) ||
+    const bool explained =
+        (r.status.code == StatusCode::InvalidEndpoint && (unused || (onePoint && options.closedLoop))) ||
                            (r.status.code == StatusCode::Disconnected && apart && !unused);
     if (!explained) return fail("unexplained refusal: " + r.status.message);
     return out;
   }
   if (unused) return fail("a point off the surface was accepted");
-  if (same) return fail("a leg from a point to itself was accepted");
+  if (onePoint && options.closedLoop) return fail("a closed loop through one point was accepted");
   if (apart) return fail("a path joined two components");
+  if (onePoint) return out;  // checkResult found the one point, of length 0
   const int legs = static_cast<int>(ring.size()) - 1;
   // Two relaxations per leg (two starts), and in the global mode the polish
   // of a path the exact search found.

@@ -460,7 +460,14 @@ TEST(Global, RefusalsAreThoseOfTheLocalMode) {
   EXPECT_TRUE(testing::contains(
       testing::refusal(solver, {inSquare, apart}, StatusCode::Disconnected, globalMode()),
       "different connected components"));
-  testing::refusal(solver, {inSquare, inSquare}, StatusCode::InvalidEndpoint, globalMode());
+  GeodesicOptions loop = globalMode();
+  loop.closedLoop = true;
+  testing::refusal(solver, {inSquare, inSquare}, StatusCode::InvalidEndpoint, loop);
+  // Not a refusal: a point to itself is that point, certified.
+  const GeodesicResult same = solver.computePath({inSquare, inSquare}, globalMode());
+  ASSERT_TRUE(same.status.ok()) << same.status.message;
+  EXPECT_EQ(same.points.size(), 1u);
+  EXPECT_TRUE(same.globallyShortest);
   testing::refusal(solver, {inSquare, SurfacePoint::atVertex(99)}, StatusCode::InvalidEndpoint,
                    globalMode());
 }

@@ -213,8 +213,6 @@ TEST(Solver, BadEndPointsAreRefusedWithAReason) {
             std::string::npos);
   EXPECT_NE(messageOf({SurfacePoint::atVertex(-1), SurfacePoint::atVertex(1)}).find("out of range"),
             std::string::npos);
-  EXPECT_NE(messageOf({SurfacePoint::atVertex(1), SurfacePoint::atVertex(1)}).find("same surface point"),
-            std::string::npos);
   EXPECT_NE(messageOf({SurfacePoint::atVertex(1)}).find("at least two"), std::string::npos);
   SurfacePoint p;
   const double nan = std::numeric_limits<double>::quiet_NaN();

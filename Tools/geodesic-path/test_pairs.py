@@ -127,12 +127,14 @@ class Pairs(unittest.TestCase):
         self.assertEqual(stdout, "")
         with open(output) as f:
             table = rows(f.read())
-        self.assertEqual([r["status"] for r in table], ["ok", "error", "error", "ok"])
+        self.assertEqual([r["status"] for r in table], ["ok", "error", "ok", "ok"])
         self.assertEqual([int(r["line"]) for r in table], [2, 3, 5, 6])
         self.assertIn("5000000 is not a point id", table[1]["message"])
-        self.assertIn("same surface point", table[2]["message"])
         self.assertEqual(table[1]["length"], "")
         self.check_row(table[0], filter_alone(TERRAIN, 8085, 3630))
+        # A vertex to itself is that one point, of length 0, certified.
+        self.check_row(table[2], filter_alone(TERRAIN, 7, 7))
+        self.assertEqual((float(table[2]["length"]), int(table[2]["points"])), (0.0, 1))
         self.check_row(table[3], filter_alone(TERRAIN, 5450, 8205))
 
     def test_malformed_files_exit_2_with_the_line(self):

@@ -47,6 +47,13 @@ double typicalEdgeLength(const TriangleMesh& mesh) {
   std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
   return lengths[lengths.size() / 2];
 }
+
+// Coincident positions are one point only within a common face: the two
+// copies of a duplicated (unwelded) point lie on different sides of a seam,
+// and the path between them goes around.
+bool sameSurfacePoint(const TriangleMesh& mesh, const SurfacePoint& a, const SurfacePoint& b) {
+  return distance(positionOf(mesh, a), positionOf(mesh, b)) <= 0 && shareFace(mesh, a, b);
+}
 }  // namespace
 
 struct GeodesicSolver::Workspace {
@@ -163,9 +170,27 @@ Status GeodesicSolver::pathStops(const std::vector<SurfacePoint>& waypoints,
       stops.clear();
       return s;
     }
-    stops.push_back(simplify(mesh_, waypoints[i]));
+    // A waypoint repeated (as PyVista's loops over all pairs of a point set
+    // give start == end) adds no leg: a path between one point and itself
+    // is that point.
+    const SurfacePoint stop = simplify(mesh_, waypoints[i]);
+    if (stops.empty() || !sameSurfacePoint(mesh_, stops.back(), stop)) stops.push_back(stop);
   }
-  if (options.closedLoop) stops.push_back(stops.front());
+  if (options.closedLoop) {
+    if (stops.size() > 1 && sameSurfacePoint(mesh_, stops.back(), stops.front())) stops.pop_back();
+    if (stops.size() < 2) {
+      stops.clear();
+      return Status::error(StatusCode::InvalidEndpoint,
+                           "a closed loop needs at least two distinct points; all " +
+                               std::to_string(waypoints.size()) +
+                               " waypoints are the same surface point");
+    }
+    stops.push_back(stops.front());
+  } else if (stops.size() == 1) {
+    // Every waypoint is one point: one leg from it to itself, which
+    // computeLeg returns as that single point.
+    stops.push_back(stops.front());
+  }
   return Status::success();
 }
 
@@ -184,18 +209,15 @@ PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int l
   };
   const SurfacePoint& from = stops[legIndex];
   const SurfacePoint& to = stops[legIndex + 1];
-  const std::size_t numWaypoints = options.closedLoop ? stops.size() - 1 : stops.size();
   // Progress within the leg: in the global mode its relaxation takes the
   // first fifth and the exact search the rest.
   const double relaxShare = options.global && options.relax ? 0.2 : 1.0;
-  // Coincident positions are one point only within a common face: the two
-  // copies of a duplicated (unwelded) point lie on different sides of a seam.
-  if (distance(positionOf(mesh_, from), positionOf(mesh_, to)) <= 0 &&
-      shareFace(mesh_, from, to)) {
-    std::ostringstream msg;
-    msg << "points " << legIndex << " and " << (legIndex + 1) % numWaypoints
-        << " are the same surface point: the path between them is empty; pick distinct points";
-    return fail(Status::error(StatusCode::InvalidEndpoint, msg.str()));
+  // A leg from a point to itself (pathStops gives one only when every
+  // waypoint is that point) is the point: length 0, shortest by any measure,
+  // so certified as a relaxed path would be.
+  if (sameSurfacePoint(mesh_, from, to)) {
+    result.points.assign(1, from);
+    return result;
   }
   std::vector<SurfacePoint>& leg = work_->leg;
   std::vector<SurfacePoint>& other = work_->otherLeg;

@@ -160,15 +160,18 @@ class GeodesicSolver {
   const TriangleMesh& mesh() const { return mesh_; }
 
   // Path through the waypoints in order (at least two; with closedLoop, at
-  // least two distinct points and the path returns to the first).
+  // least two distinct points and the path returns to the first). A waypoint
+  // that is the same surface point as the one before it is skipped; when all
+  // are one point, the path is that single point (length 0, certified).
   GeodesicResult computePath(const std::vector<SurfacePoint>& waypoints,
                              const GeodesicOptions& options = {});
 
   // computePath in its three steps, for running the legs of a path on several
   // solvers (batch_paths.h); computePath is exactly these steps in order.
   // pathStops validates the waypoints and returns the stops: the waypoints
-  // simplified, with the first again at the end of a closed loop; leg i runs
-  // from stops[i] to stops[i + 1].
+  // simplified, consecutive repeats dropped, with the first again at the end
+  // of a closed loop; leg i runs from stops[i] to stops[i + 1]. Waypoints
+  // that are all one point give two equal stops, a leg of that one point.
   Status pathStops(const std::vector<SurfacePoint>& waypoints, const GeodesicOptions& options,
                    std::vector<SurfacePoint>& stops) const;
   // Leg `legIndex` of the stops. `progress` (may be empty; options.progress
