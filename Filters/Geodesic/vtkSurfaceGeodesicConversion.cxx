@@ -244,6 +244,10 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopolo
   parametric->SetName("ParametricCoordinates");
   parametric->SetNumberOfComponents(3);
   parametric->SetNumberOfTuples(n);
+  // PyVista's name (its geodesic() adds it): scripts index the input with it.
+  vtkNew<vtkIdTypeArray> originalIds;
+  originalIds->SetName("vtkOriginalPointIds");
+  originalIds->SetNumberOfTuples(n);
 
   const geodesic::PathElements elements = geodesic::describePath(result, mesh);
   for (vtkIdType i = 0; i < n; ++i)
@@ -272,6 +276,7 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopolo
     elementId->SetValue(i, id);
     elementVertices->SetTypedTuple(i, vertices);
     parametric->SetTypedTuple(i, elements.weights[i].data());
+    originalIds->SetValue(i, type == 0 ? id : -1);
   }
 
   // One polyline, or one per leg; consecutive legs share their waypoint.
@@ -307,6 +312,7 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopolo
   pd->AddArray(elementId);
   pd->AddArray(elementVertices);
   pd->AddArray(parametric);
+  pd->AddArray(originalIds);
   pd->SetActiveScalars("ArcLength");
 
   auto addField = [output](vtkDataArray* array, const char* name, double value) {
@@ -320,6 +326,16 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopolo
   addField(vtkNew<vtkIntArray>(), "Iterations", result.iterations);
   addField(vtkNew<vtkIntArray>(), "LocallyShortest", result.locallyShortest ? 1 : 0);
   addField(vtkNew<vtkIntArray>(), "GloballyShortest", result.globallyShortest ? 1 : 0);
+}
+
+void EmptyOutput(vtkPolyData* output)
+{
+  output->Initialize();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  output->SetPoints(points);
+  vtkNew<vtkCellArray> lines;
+  output->SetLines(lines);
 }
 
 void BuildWaypointMarkers(

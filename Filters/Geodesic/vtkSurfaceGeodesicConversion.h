@@ -54,12 +54,17 @@ vtkSmartPointer<vtkPolyData> OuterSurface(vtkDataSet* input);
 
 // Fills `output` with the path: double-precision points, one vtkPolyLine (or
 // one per leg with splitLegs; legs share their waypoint), the point arrays
-// ArcLength, ElementType, ElementId, ElementVertices, ParametricCoordinates
-// and the field data GeodesicLength, InitialPathLength, Iterations,
+// ArcLength, ElementType, ElementId, ElementVertices, ParametricCoordinates,
+// vtkOriginalPointIds (the point id of a vertex, -1 elsewhere) and the field data GeodesicLength, InitialPathLength, Iterations,
 // LocallyShortest (see vtkSurfaceGeodesicPath.h). Ids are the input's:
 // `topology` maps mesh faces to input cells and their corners.
 void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopology& topology,
   bool splitLegs, vtkPolyData* output);
+
+// Empties `output` as vtkDijkstraGraphGeodesicPath leaves it when there is
+// no path: an empty vtkPoints (not null: code written for VTK's filters
+// reads GetPoints()->GetNumberOfPoints()) and an empty line cell array.
+void EmptyOutput(vtkPolyData* output);
 
 // Fills `output` with one vertex cell per waypoint of the path (its first
 // point, the start of every further leg and, for an open path, its last

@@ -296,8 +296,8 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkTable* annotation = vtkTable::GetData(outputVector, 1);
   vtkPolyData* markers = vtkPolyData::GetData(outputVector, 2);
-  output->Initialize();
-  markers->Initialize();
+  vtksurfacegeodesics::EmptyOutput(output);
+  vtksurfacegeodesics::EmptyOutput(markers);
   vtksurfacegeodesics::SetAnnotationText(annotation, "");
   this->EndpointSource = 0;
   vtkInternals& internals = *this->Internals;
@@ -307,7 +307,7 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   auto fail = [&](const std::string& message) {
     const std::string text = message + internals.Topology.SoupHint();
     vtkErrorMacro(<< text);
-    output->Initialize();
+    vtksurfacegeodesics::EmptyOutput(output);
     if (this->ShowLengthAnnotation)
     {
       vtksurfacegeodesics::SetAnnotationText(annotation, "No geodesic path: " + text);
@@ -393,7 +393,7 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   {
     // Cancelled (AbortExecuteOn() during the run): an empty output, as VTK's
     // filters leave it; not an error.
-    output->Initialize();
+    vtksurfacegeodesics::EmptyOutput(output);
     return 1;
   }
   if (result.status.code == geodesic::StatusCode::NotConverged)

@@ -46,7 +46,9 @@
  *     area), GetDefaultStartPoint() and GetDefaultEndPoint().
  * Coordinates (1, 2, 4) are projected to the closest point of the surface
  * (on a face or an edge; they are not snapped to the nearest vertex). At
- * least two waypoints are needed.
+ * least two waypoints are needed; one that is the same surface point as the
+ * one before it is skipped, and when all are one point (StartVertex ==
+ * EndVertex) the path is that point: one point, GeodesicLength 0, certified.
  *
  * Output: one vtkPolyLine (one per leg with SplitLegs), double-precision
  * points, and
@@ -56,7 +58,8 @@
  *    face or of a face containing the edge), `ElementVertices` (3 point ids
  *    of that vertex, edge or triangle, -1 when unused) and
  *    `ParametricCoordinates` (the weights of `ElementVertices`: the point is
- *    sum_i w_i x(ElementVertices_i));
+ *    sum_i w_i x(ElementVertices_i)) and `vtkOriginalPointIds` (the point id
+ *    where the path point is a vertex, -1 elsewhere; PyVista's name);
  *  - field data `GeodesicLength`, `InitialPathLength` (the initial shortest
  *    edge path), `Iterations` (relaxation passes), `LocallyShortest` (1
  *    when every interior path vertex passed the locally-shortest test) and
@@ -101,8 +104,9 @@
  *
  * On bad input (no surface, an id out of range, a non-finite coordinate,
  * waypoints on different connected components, ...) the filter reports the
- * problem with vtkErrorMacro and produces an empty but valid output; the
- * pipeline keeps running.
+ * problem with vtkErrorMacro and produces an empty but valid output (an
+ * empty vtkPoints and empty line cells, as vtkDijkstraGraphGeodesicPath
+ * leaves it, never null points); the pipeline keeps running.
  */
 #ifndef vtkSurfaceGeodesicPath_h
 #define vtkSurfaceGeodesicPath_h

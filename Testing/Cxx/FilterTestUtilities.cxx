@@ -124,6 +124,9 @@ void CheckPathInvariants(vtkPolyData* path, vtkPolyData* surface, int expectedCe
   vtkDataArray* id = pd->GetArray("ElementId");
   vtkDataArray* vertices = pd->GetArray("ElementVertices");
   vtkDataArray* weights = pd->GetArray("ParametricCoordinates");
+  vtkIdTypeArray* original = vtkIdTypeArray::SafeDownCast(pd->GetArray("vtkOriginalPointIds"));
+  ASSERT_NE(original, nullptr) << "vtkOriginalPointIds missing or not a vtkIdTypeArray";
+  EXPECT_EQ(original->GetNumberOfTuples(), n);
   ASSERT_NE(arc, nullptr);
   ASSERT_NE(type, nullptr);
   ASSERT_NE(id, nullptr);
@@ -189,9 +192,17 @@ void CheckPathInvariants(vtkPolyData* path, vtkPolyData* surface, int expectedCe
     if (t == 0)
     {
       EXPECT_EQ(element, static_cast<vtkIdType>(vertices->GetComponent(i, 0)));
+      // PyVista's convention: the input point of a vertex, exactly there.
+      EXPECT_EQ(original->GetValue(i), element) << "point " << i;
+      double p[3];
+      surface->GetPoint(element, p);
+      EXPECT_EQ(p[0], x[0]);
+      EXPECT_EQ(p[1], x[1]);
+      EXPECT_EQ(p[2], x[2]);
     }
     else
     {
+      EXPECT_EQ(original->GetValue(i), -1) << "point " << i;
       ASSERT_TRUE(element >= 0 && element < surface->GetNumberOfCells()) << "point " << i;
       // The element's cell holds the vertices of the edge or triangle.
       vtkIdList* cellPoints = surface->GetCell(element)->GetPointIds();
@@ -265,4 +276,12 @@ void ExpectEmpty(const FilterRun& run)
   ASSERT_NE(run.Output, nullptr);
   EXPECT_EQ(run.Output->GetNumberOfPoints(), 0);
   EXPECT_EQ(run.Output->GetNumberOfCells(), 0);
+  // As vtkDijkstraGraphGeodesicPath leaves it: code written like VTK's own
+  // test of that class reads GetPoints()->GetNumberOfPoints().
+  ASSERT_NE(run.Output->GetPoints(), nullptr);
+  EXPECT_EQ(run.Output->GetPoints()->GetNumberOfPoints(), 0);
+  ASSERT_NE(run.Output->GetLines(), nullptr);
+  EXPECT_EQ(run.Output->GetLines()->GetNumberOfCells(), 0);
+  EXPECT_EQ(run.Output->GetPointData()->GetNumberOfArrays(), 0);
+  EXPECT_EQ(run.Output->GetFieldData()->GetNumberOfArrays(), 0);
 }

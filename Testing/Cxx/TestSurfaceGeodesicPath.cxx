@@ -10,7 +10,9 @@
 #include "FilterTestUtilities.h"
 
 #include "vtkAppendPolyData.h"
+#include "vtkCell.h"
 #include "vtkCellArray.h"
+#include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkIdList.h"
 #include "vtkMath.h"
@@ -315,6 +317,70 @@ TEST(SurfaceGeodesicPath, ClosedLoopReturnsToTheFirstWaypoint)
   const double length = FieldValue(path, "GeodesicLength");
   EXPECT_LE(length, 2 * kPi + 1e-9);
   EXPECT_GT(length, 0.99 * 2 * kPi);
+}
+
+// start == end, as a loop over all pairs of a point set reaches it: one
+// point (a one-point polyline, as vtkDijkstraGraphGeodesicPath gives), of
+// length 0, certified, without an error or a warning; a waypoint repeated
+// right after itself is skipped.
+TEST(SurfaceGeodesicPath, StartEqualsEndIsOnePointAndRepeatsAreSkipped)
+{
+  vtkSmartPointer<vtkPolyData> surface = MakeSphere(1.0, 16, 8);
+  vtkNew<vtkSurfaceGeodesicPath> filter;
+  filter->SetInputData(surface);
+  filter->SetStartVertex(5);
+  filter->SetEndVertex(5);
+  FilterRun run;
+  Execute(filter, run, "start_equals_end");
+  EXPECT_TRUE(run.Filter->Errors.empty());
+  EXPECT_TRUE(run.Filter->Warnings.empty());
+  vtkPolyData* path = run.Output;
+  ASSERT_EQ(path->GetNumberOfPoints(), 1);
+  ASSERT_EQ(path->GetNumberOfCells(), 1);
+  EXPECT_EQ(path->GetCellType(0), VTK_POLY_LINE);
+  EXPECT_EQ(path->GetCell(0)->GetNumberOfPoints(), 1);
+  double x[3], expected[3];
+  path->GetPoint(0, x);
+  surface->GetPoint(5, expected);
+  for (int j = 0; j < 3; ++j)
+  {
+    EXPECT_EQ(x[j], expected[j]);
+  }
+  EXPECT_EQ(FieldValue(path, "GeodesicLength"), 0.0);
+  EXPECT_EQ(FieldValue(path, "LocallyShortest"), 1.0);
+  EXPECT_EQ(FieldValue(path, "GloballyShortest"), 1.0);
+  vtkPointData* pd = path->GetPointData();
+  EXPECT_EQ(pd->GetArray("ArcLength")->GetTuple1(0), 0.0);
+  EXPECT_EQ(pd->GetArray("ElementType")->GetTuple1(0), 0.0);
+  EXPECT_EQ(pd->GetArray("vtkOriginalPointIds")->GetTuple1(0), 5.0);
+  EXPECT_EQ(filter->GetWaypointMarkersOutput()->GetNumberOfPoints(), 1);
+
+  // The same point given twice as coordinates.
+  filter->UseCoordinatesOn();
+  filter->SetStartPoint(expected);
+  filter->SetEndPoint(expected);
+  filter->Update();
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 1);
+  EXPECT_EQ(FieldValue(filter->GetOutput(), "GeodesicLength"), 0.0);
+
+  // Repeated waypoint ids: the path of the distinct ones, leg for leg.
+  filter->UseCoordinatesOff();
+  filter->SplitLegsOn();
+  filter->SetStartVertex(3);
+  filter->SetEndVertex(40);
+  filter->Update();
+  vtkNew<vtkPolyData> once;
+  once->DeepCopy(filter->GetOutput());
+  for (vtkIdType id : { 3, 3, 40, 40, 40 })
+  {
+    filter->AddWaypointId(id);
+  }
+  filter->Update();
+  vtkPolyData* repeated = filter->GetOutput();
+  CheckPathInvariants(repeated, surface);
+  ASSERT_EQ(repeated->GetNumberOfPoints(), once->GetNumberOfPoints());
+  EXPECT_EQ(FieldValue(repeated, "GeodesicLength"), FieldValue(once, "GeodesicLength"));
+  EXPECT_EQ(FieldValue(repeated, "GloballyShortest"), 1.0);
 }
 
 // Meshes shipped in Data/ (written by Tools/generate_data.py): the

@@ -214,3 +214,38 @@ TEST(SurfaceGeodesicPathErrors, NonFiniteSurfacePoint)
   ExpectEmpty(run);
   EXPECT_TRUE(run.Filter->ErrorContains("The input surface is not a valid triangle mesh"));
 }
+
+// Written like VTK's own test of vtkDijkstraGraphGeodesicPath, which reads
+// GetOutput()->GetPoints()->GetNumberOfPoints() after an update: a failed
+// update after a good one leaves empty points and lines on the path and the
+// markers outputs, not null points and not the previous path.
+TEST(SurfaceGeodesicPathErrors, FailedUpdateLeavesEmptyPointsAsVtkDijkstraDoes)
+{
+  vtkSmartPointer<vtkPolyData> sphere = MakeSphere(1.0, 16, 8);
+  vtkNew<vtkSurfaceGeodesicPath> filter;
+  filter->SetInputData(sphere);
+  filter->SetStartVertex(0);
+  filter->SetEndVertex(1);
+  filter->Update();
+  ASSERT_GT(filter->GetOutput()->GetPoints()->GetNumberOfPoints(), 1);
+  filter->SetEndVertex(sphere->GetNumberOfPoints());
+  FilterRun run;
+  Execute(filter, run, "after_good_update");
+  ExpectEmpty(run);
+  EXPECT_EQ(run.Filter->Errors.size(), 1u);
+  EXPECT_EQ(filter->GetOutput()->GetPoints()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(filter->GetOutput()->GetPoints()->GetDataType(), VTK_DOUBLE);
+  vtkPolyData* markers = filter->GetWaypointMarkersOutput();
+  ASSERT_NE(markers->GetPoints(), nullptr);
+  EXPECT_EQ(markers->GetPoints()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(markers->GetNumberOfCells(), 0);
+  // A closed loop through one point is an error too.
+  filter->AddWaypointId(4);
+  filter->AddWaypointId(4);
+  filter->ClosedLoopOn();
+  FilterRun loop;
+  Execute(filter, loop, "loop_one_point");
+  ExpectEmpty(loop);
+  EXPECT_TRUE(loop.Filter->ErrorContains(
+    "a closed loop needs at least two distinct points; all 2 waypoints are the same surface point"));
+}
