@@ -28,8 +28,9 @@
         exactly coincident points are welded (Merge Coincident Points), vertex
         and line cells are ignored. The
         first output (Path) is one polyline with the point arrays ArcLength, ElementType (0
-        vertex, 1 edge, 2 face), ElementId, ElementVertices and
-        ParametricCoordinates, and the field data GeodesicLength,
+        vertex, 1 edge, 2 face), ElementId, ElementVertices,
+        ParametricCoordinates and vtkOriginalPointIds (the point id where the
+        path is at a vertex, -1 elsewhere), and the field data GeodesicLength,
         InitialPathLength, Iterations, LocallyShortest and GloballyShortest;
         the second (Length Annotation) is the length as text for the view, the
         third (Endpoints) the waypoints as points. The mesh topology

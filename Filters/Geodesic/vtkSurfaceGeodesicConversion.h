@@ -55,8 +55,9 @@ vtkSmartPointer<vtkPolyData> OuterSurface(vtkDataSet* input);
 // Fills `output` with the path: double-precision points, one vtkPolyLine (or
 // one per leg with splitLegs; legs share their waypoint), the point arrays
 // ArcLength, ElementType, ElementId, ElementVertices, ParametricCoordinates,
-// vtkOriginalPointIds (the point id of a vertex, -1 elsewhere) and the field data GeodesicLength, InitialPathLength, Iterations,
-// LocallyShortest (see vtkSurfaceGeodesicPath.h). Ids are the input's:
+// vtkOriginalPointIds (the point id of a vertex, -1 elsewhere) and the field
+// data GeodesicLength, InitialPathLength, Iterations, LocallyShortest,
+// GloballyShortest (see vtkSurfaceGeodesicPath.h). Ids are the input's:
 // `topology` maps mesh faces to input cells and their corners.
 void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopology& topology,
   bool splitLegs, vtkPolyData* output);

@@ -29,7 +29,8 @@ class GeodesicPath:
     an edge or face point the row of `faces` of the face (or of a face
     containing the edge). element_vertices: 3 vertex ids (-1 unused), weights:
     their weights (point = sum of weights times vertex positions).
-    leg_starts: index of the first point of each leg. globally_shortest:
+    leg_starts: index of the first point of each leg (a path from a point to
+    itself is that one point, of length 0). globally_shortest:
     the global mode certified every leg as the shortest path between its
     ends. warnings: why the relaxation stopped early, why the global mode
     could not certify the path, if so (the filter's warnings).
@@ -54,8 +55,19 @@ class GeodesicPath:
     def __len__(self):
         return len(self.points)
 
+    @property
+    def original_point_ids(self):
+        """The vertex id where a path point is a vertex, -1 elsewhere (the
+        filters' vtkOriginalPointIds array, PyVista's name)."""
+        return np.where(self.element_type == 0, self.element_id, -1)
+
 
 def is_vertex_id(value):
+    """Whether value is a vertex id: an integer, Python's or numpy's of any
+    kind, a 0-d integer array (np.array(5), what indexing some arrays gives)
+    included; not a bool."""
+    if isinstance(value, np.ndarray):
+        return value.ndim == 0 and np.issubdtype(value.dtype, np.integer)
     return isinstance(value, numbers.Integral) and not isinstance(value, bool)
 
 
@@ -113,15 +125,17 @@ class GeodesicMesh:
         return None if start < 0 else (start, end)
 
     def path(self, start, end, **options):
-        """The geodesic from start to end, each a vertex id or a point (x, y, z)."""
+        """The geodesic from start to end, each a vertex id or a point (x, y, z);
+        start == end gives that one point (length 0)."""
         start_label = "StartVertex" if is_vertex_id(start) else "StartPoint"
         end_label = "EndVertex" if is_vertex_id(end) else "EndPoint"
         return self.compute([(start_label, start), (end_label, end)],
                             start_label + "/" + end_label, **options)
 
     def path_through(self, waypoints, closed_loop=False, **options):
-        """The geodesic through waypoints in order: vertex ids, points, or a mix;
-        closed_loop returns to the first."""
+        """The geodesic through waypoints in order: vertex ids, points, or a mix
+        (a waypoint equal to the one before it is skipped); closed_loop
+        returns to the first."""
         items = list(waypoints)
         if items and all(is_vertex_id(w) for w in items):
             labelled, source = [("WaypointIds[%d]" % i, w) for i, w in enumerate(items)], "WaypointIds"

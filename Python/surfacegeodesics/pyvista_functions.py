@@ -7,10 +7,13 @@ so that switching is a one-line change:
 
 Start and end are vertex ids (IndexError when out of range, as PyVista
 raises) or points (x, y, z), projected to the surface. The result is ordered
-from start to end and carries the filter's point and field arrays. Other
-errors raise ValueError with the filter's sentence. Each call builds the
-topology; for many queries on one mesh keep a vtkSurfaceGeodesicPath or a
-GeodesicMesh.
+from start to end (keep_order=False: from end to start, as PyVista's) and
+carries the filter's point and field arrays, vtkOriginalPointIds among them
+(the input point id where a path point is a vertex; -1 where it crosses a
+face or an edge, which PyVista's edge paths never do). start == end gives a
+one-point path of length 0. Other errors raise ValueError with the filter's
+sentence. Each call builds the topology; for many queries on one mesh keep a
+vtkSurfaceGeodesicPath or a GeodesicMesh.
 """
 import warnings
 
@@ -39,11 +42,16 @@ def _vertex_or_point(mesh, value):
     return point
 
 
-def _run(mesh, start_vertex, end_vertex, progress_bar, max_iterations=10000,
-         convergence_tolerance=0.0, initial_path=False):
+def _run(mesh, start_vertex, end_vertex, progress_bar, use_scalar_weights=False,
+         max_iterations=10000, convergence_tolerance=0.0, initial_path=False):
     if not isinstance(mesh, pyvista.PolyData):
         raise TypeError("geodesic_path needs a pyvista.PolyData surface; got %s (use "
                         "extract_surface() first)." % type(mesh).__name__)
+    if use_scalar_weights:
+        raise ValueError("use_scalar_weights=True is not supported: surfacegeodesics computes "
+                         "the geodesic of the surface's own metric, not paths weighted by point "
+                         "scalars (PyVista's mesh.geodesic(..., use_scalar_weights=True) does that "
+                         "along edges).")
     start = _vertex_or_point(mesh, start_vertex)
     end = _vertex_or_point(mesh, end_vertex)
     algorithm = vtkSurfaceGeodesicPath()
@@ -76,26 +84,46 @@ def _run(mesh, start_vertex, end_vertex, progress_bar, max_iterations=10000,
     return pyvista.wrap(algorithm.GetOutput())
 
 
+def _reverse(path):
+    """path from its end to its start, in place: the points and every point
+    array reversed, ArcLength measured from the new first point (exactly 0
+    there and GeodesicLength at the last)."""
+    if path.n_points < 2:
+        return
+    path.points[:] = path.points[::-1].copy()
+    for name in path.point_data.keys():
+        values = path.point_data[name]
+        values[:] = values[::-1].copy()
+    arc = path.point_data["ArcLength"]
+    arc[:] = path.field_data["GeodesicLength"][0] - arc
+
+
 def geodesic_path(mesh, start_vertex, end_vertex, inplace=False, keep_order=True,
-                  progress_bar=False, **options):
+                  use_scalar_weights=False, progress_bar=False, **options):
     """The geodesic between two vertex ids (or points) of a PolyData surface,
     as a PolyData polyline with the point arrays ArcLength, ElementType,
-    ElementId, ElementVertices, ParametricCoordinates and the field data
-    GeodesicLength, InitialPathLength, Iterations, LocallyShortest.
+    ElementId, ElementVertices, ParametricCoordinates, vtkOriginalPointIds
+    and the field data GeodesicLength, InitialPathLength, Iterations,
+    LocallyShortest, GloballyShortest.
 
-    keep_order is accepted for PyVista's signature: the path always runs
-    from start to end. inplace replaces mesh by the path, as PyVista does.
+    PyVista's arguments: keep_order (default True) runs the path from start
+    to end; False from end to start, as PyVista's vtkDijkstraGraphGeodesicPath
+    returns it. inplace replaces mesh by the path. use_scalar_weights=True
+    raises ValueError (weighted paths are not supported).
     options: max_iterations, convergence_tolerance, initial_path (the
     shortest edge path instead)."""
-    del keep_order  # always ordered from start to end
-    path = _run(mesh, start_vertex, end_vertex, progress_bar, **options)
+    path = _run(mesh, start_vertex, end_vertex, progress_bar, use_scalar_weights, **options)
+    if not keep_order:
+        _reverse(path)
     if inplace:
         mesh.copy_from(path, deep=False)
         return mesh
     return path
 
 
-def geodesic_distance(mesh, start_vertex, end_vertex, progress_bar=False, **options):
-    """Length of the geodesic between two vertex ids (or points)."""
-    path = _run(mesh, start_vertex, end_vertex, progress_bar, **options)
+def geodesic_distance(mesh, start_vertex, end_vertex, use_scalar_weights=False, progress_bar=False,
+                      **options):
+    """Length of the geodesic between two vertex ids (or points); 0.0 when
+    they are the same point. use_scalar_weights as in geodesic_path."""
+    path = _run(mesh, start_vertex, end_vertex, progress_bar, use_scalar_weights, **options)
     return float(path.field_data["GeodesicLength"][0])

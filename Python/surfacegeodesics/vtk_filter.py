@@ -2,8 +2,9 @@
 headers, so the C++ module cannot be built against it). It has the C++
 class's properties, defaults, ports, output and error behaviour (see
 Filters/Geodesic/vtkSurfaceGeodesicPath.h): errors go to the ErrorEvent (or
-VTK's output window) and leave an empty output; the topology is built once
-per input and reused while only endpoints or options change.
+VTK's output window) and leave an empty output (an empty vtkPoints and
+empty line cells, as vtkDijkstraGraphGeodesicPath leaves it); the topology
+is built once per input and reused while only endpoints or options change.
 
 Not mirrored: the MPI gather of the C++ filter (pip VTK has no MPI
 controller), PrintSelf."""
@@ -15,7 +16,7 @@ from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
 
 from .mesh import GeodesicMesh
 from .vtk_annotation import length_annotation, set_annotation_text, waypoint_markers
-from .vtk_surface import Welding, convert_dataset, path_polydata
+from .vtk_surface import Welding, convert_dataset, empty_output, path_polydata
 from .vtk_properties import define_properties
 
 
@@ -113,6 +114,9 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
 
     def GetAnnotationOutput(self):
         return self.GetOutputDataObject(1)
+
+    def GetWaypointMarkersOutput(self):
+        return self.GetOutputDataObject(2)
 
     def SetInputData(self, *args):
         port, data = (0, args[0]) if len(args) == 1 else args
@@ -224,7 +228,7 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         message += self._cache.soup_hint()
         self.last_error = message
         self._report(vtkCommand.ErrorEvent, "ERROR", message)
-        output.Initialize()
+        empty_output(output)
         if self._values["ShowLengthAnnotation"] and self._annotation is not None:
             set_annotation_text(self._annotation, "No geodesic path: " + message)
         return 1
@@ -282,8 +286,8 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         output = vtkPolyData.GetData(out_info, 0)
         self._annotation = vtkTable.GetData(out_info, 1)
         markers = vtkPolyData.GetData(out_info, 2)
-        output.Initialize()
-        markers.Initialize()
+        empty_output(output)
+        empty_output(markers)
         set_annotation_text(self._annotation, "")
         self._endpoint_source = 0
         self.last_error = None
@@ -307,11 +311,11 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
             if getattr(error, "cancelled", False) and self.GetAbortExecute():
                 # AbortExecuteOn() during the run: an empty output, as VTK's
                 # filters leave it; not an error (as in the C++ filter).
-                output.Initialize()
+                empty_output(output)
                 return 1
             return self._fail(output, str(error))
         if self.GetAbortExecute():
-            output.Initialize()
+            empty_output(output)
             return 1
         for warning in path.warnings:
             self._report(vtkCommand.WarningEvent, "Warning", warning)

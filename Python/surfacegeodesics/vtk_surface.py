@@ -211,9 +211,21 @@ def _field(array, name, value):
     return array
 
 
+def empty_output(output):
+    """Empties a vtkPolyData output as vtkDijkstraGraphGeodesicPath leaves it
+    when there is no path (EmptyOutput in the C++ filter): an empty
+    vtkPoints, not None, and an empty line cell array."""
+    output.Initialize()
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    output.SetPoints(points)
+    output.SetLines(vtkCellArray())
+
+
 def path_polydata(path, triangle_cell, split_legs, welding=None):
     """The filter's output for a surfacegeodesics.GeodesicPath: the polyline,
-    its point arrays and field data (see vtkSurfaceGeodesicPath.h). With
+    its point arrays (vtkOriginalPointIds included) and field data (see
+    vtkSurfaceGeodesicPath.h). With
     `welding`, edge and face points name their cell's own corner ids."""
     n = len(path.points)
     points = vtkPoints()
@@ -254,6 +266,8 @@ def path_polydata(path, triangle_cell, split_legs, welding=None):
                        "ElementVertices"))
     pd.AddArray(_named(numpy_to_vtk(path.weights, deep=True, array_type=VTK_DOUBLE),
                        "ParametricCoordinates"))
+    pd.AddArray(_named(numpy_to_vtk(path.original_point_ids.astype(np.int64), deep=True,
+                                    array_type=VTK_ID_TYPE), "vtkOriginalPointIds"))
     pd.SetActiveScalars("ArcLength")
 
     fd = output.GetFieldData()

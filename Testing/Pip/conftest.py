@@ -73,7 +73,8 @@ def assert_same_output(actual, expected, name, any_corner_order=False):
     assert list(actual["cell_sizes"]) == list(expected["cell_sizes"]), name
     for key in ("GeodesicLength", "InitialPathLength"):
         assert abs(actual[key][0] - expected[key][0]) <= 1e-12 * max(1.0, expected[key][0]), (name, key)
-    for key in ("Iterations", "LocallyShortest", "ElementType", "ElementId", "ElementVertices"):
+    for key in ("Iterations", "LocallyShortest", "ElementType", "ElementId", "ElementVertices",
+                "vtkOriginalPointIds"):
         np.testing.assert_array_equal(actual[key], expected[key], err_msg="%s %s" % (name, key))
     for key in ("points", "ArcLength", "ParametricCoordinates"):
         np.testing.assert_allclose(actual[key], expected[key], rtol=0, atol=1e-12, err_msg="%s %s" % (name, key))

@@ -22,7 +22,8 @@ sys.path.insert(0, os.path.join(ROOT, "Testing", "Baselines"))
 import baseline_cases  # noqa: E402
 
 DATA_DIR = os.path.join(ROOT, "Data")
-POINT_ARRAYS = ("ArcLength", "ElementType", "ElementId", "ElementVertices", "ParametricCoordinates")
+POINT_ARRAYS = ("ArcLength", "ElementType", "ElementId", "ElementVertices", "ParametricCoordinates",
+                "vtkOriginalPointIds")
 FIELD_ARRAYS = ("GeodesicLength", "InitialPathLength", "Iterations", "LocallyShortest", "GloballyShortest")
 
 
@@ -193,6 +194,11 @@ def comparison_cases():
     cases.append({"name": "spot_soup_ids", "mesh": "spot_soup", "start_vertex": 0, "end_vertex": SPOT_END})
     cases.append({"name": "spot_soup_loop", "mesh": "spot_soup", "closed_loop": True, "split_legs": True,
                   "waypoints": [[0.3, -0.3, 0.0], [0.0, 0.2, 0.9], [-0.3, -0.4, 0.4]]})
+    # start == end: one point; repeated waypoints: skipped.
+    cases.append({"name": "grid_quads_start_equals_end", "mesh": "grid_quads", "start_vertex": 4,
+                  "end_vertex": 4})
+    cases.append({"name": "sphere_repeated_waypoint_ids", "mesh": "sphere.vtp",
+                  "waypoint_ids": [0, 0, 20, 20, 20, 5], "split_legs": True})
     # The Length Annotation switched off (empty text), the Endpoints of an open path.
     cases.append({"name": "sphere_without_annotation", "mesh": "sphere.vtp", "start_vertex": 0,
                   "end_vertex": 20, "show_length_annotation": False})
@@ -312,7 +318,9 @@ BAD_INPUTS = {
     # coordinates and crashed), the core's sentence for the triangle.
     "quad_point_out_of_range": (_quad_naming(100000), lambda f: (f.SetStartVertex(0), f.SetEndVertex(4))),
     "quad_negative_point": (_quad_naming(-100000000), lambda f: (f.SetStartVertex(0), f.SetEndVertex(4))),
-    "same_point_twice": (grid_quads, lambda f: (f.SetStartVertex(4), f.SetEndVertex(4))),
+    # start == end is a one-point path (a comparison case); a loop needs two distinct points.
+    "loop_through_one_point": (grid_quads, lambda f: (f.AddWaypointId(4), f.AddWaypointId(4),
+                                                      f.ClosedLoopOn())),
     "all_degenerate": (_degenerate, lambda f: (f.SetStartVertex(0), f.SetEndVertex(2))),
     "empty_waypoints_input": (grid_quads, lambda f: f.SetWaypointsData(_no_points())),
     "aborted": (grid_quads, lambda f: (f.SetStartVertex(0), f.SetEndVertex(116), _abort_on_progress(f))),
@@ -334,15 +342,20 @@ BAD_INPUTS = {
 
 
 def run_bad_input(filter_class, name):
-    """(errors, warnings, number of output points, Length Annotation text) of a BAD_INPUTS case."""
+    """(errors, warnings, the output's points, Length Annotation text) of a
+    BAD_INPUTS case; the points as [whether GetPoints() is not None, their
+    number, the number of line cells]."""
     make_surface, settings = BAD_INPUTS[name]
     geodesic = filter_class()
     messages = Messages(geodesic)
     geodesic.SetInputData(make_surface())
     settings(geodesic)
     geodesic.Update()
-    return (messages.errors, messages.warnings, geodesic.GetOutput().GetNumberOfPoints(),
-            extra_outputs(geodesic)["annotation"])
+    output = geodesic.GetOutput()
+    points = output.GetPoints()
+    described = [points is not None, points.GetNumberOfPoints() if points else 0,
+                 output.GetLines().GetNumberOfCells() if output.GetLines() else 0]
+    return messages.errors, messages.warnings, described, extra_outputs(geodesic)["annotation"]
 
 
 # The C++ class's settable properties (Get<name>), compared for their defaults.

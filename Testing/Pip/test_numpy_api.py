@@ -32,7 +32,7 @@ def as_filter_arrays(path):
             "GloballyShortest": [int(path.globally_shortest)],
             "ArcLength": path.arc_length, "ElementType": path.element_type,
             "ElementId": path.element_id, "ElementVertices": path.element_vertices,
-            "ParametricCoordinates": path.weights}
+            "ParametricCoordinates": path.weights, "vtkOriginalPointIds": path.original_point_ids}
 
 
 @pytest.mark.parametrize("name", ["sphere_vertices", "terrain_picked", "torus_closed_loop",
@@ -98,8 +98,9 @@ SQUARE = (np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0], [5, 5, 5]], floa
     (lambda m: m.path((0, math.nan, 0), 3), "StartPoint = (0, nan, 0) is not a finite coordinate: "
                                             "give a real point."),
     (lambda m: m.path_through([2]), "WaypointIds gives 1 waypoint; a path needs at least two."),
-    (lambda m: m.path(1, 1), "Cannot compute a path through StartVertex/EndVertex: points 0 and 1 are "
-                             "the same surface point"),
+    (lambda m: m.path_through([1, 1], closed_loop=True),
+     "Cannot compute a path through WaypointIds: a closed loop needs at least two distinct points; "
+     "all 2 waypoints are the same surface point"),
     (lambda m: m.path_through([0, (1, 1, 0), "x"]), "Waypoints point 2 = 'x' is neither a vertex id "
                                                     "nor a point"),
 ])
@@ -175,3 +176,49 @@ def test_one_mesh_from_several_threads():
         t.join()
     assert failures == []
     assert [got[i] for i in range(len(pairs))] == [{length} for length in expected]
+
+
+def test_start_equals_end_and_repeated_waypoints():
+    mesh = GeodesicMesh(*SQUARE)
+    for start, end in ((1, 1), (1, (1.0, 0.0, 0.0)), ((0.5, 0.5, 0.0), (0.5, 0.5, 0.0))):
+        path = mesh.path(start, end)
+        assert len(path) == 1 and path.length == 0.0 and mesh.distance(start, end) == 0.0
+        assert path.locally_shortest and path.globally_shortest
+        assert list(path.leg_starts) == [0] and list(path.arc_length) == [0.0]
+    assert list(mesh.path(1, 1).original_point_ids) == [1]
+    assert list(mesh.path((0.5, 0.5, 0.0), (0.5, 0.5, 0.0)).original_point_ids) == [-1]
+    # A waypoint equal to the one before it is skipped: the path of the others.
+    once = mesh.path_through([0, 3, 2])
+    for repeated in ([0, 0, 3, 2, 2], [0, (0.0, 0.0, 0.0), 3, 3, (0.0, 1.0, 0.0)]):
+        path = mesh.path_through(repeated)
+        np.testing.assert_array_equal(path.points, once.points)
+        assert list(path.leg_starts) == list(once.leg_starts) and path.length == once.length
+
+
+@pytest.mark.parametrize("make_id", [np.int8, np.uint8, np.int16, np.uint32, np.int64, np.uint64,
+                                     np.array, lambda v: np.array(v, dtype=np.int16)],
+                         ids=["int8", "uint8", "int16", "uint32", "int64", "uint64", "0-d", "0-d int16"])
+def test_numpy_integers_are_vertex_ids(make_id):
+    mesh = GeodesicMesh(*SQUARE)
+    expected = mesh.path(0, 3)
+    path = mesh.path(make_id(0), make_id(3))
+    np.testing.assert_array_equal(path.points, expected.points)
+    assert list(path.original_point_ids[[0, -1]]) == [0, 3]
+    assert mesh.distance(make_id(0), 3) == expected.length
+    np.testing.assert_array_equal(mesh.path_through([make_id(0), make_id(3)]).points, expected.points)
+    np.testing.assert_array_equal(mesh.path_through([make_id(0), (1.0, 1.0, 0.0)]).points, expected.points)
+    with pytest.raises(ValueError, match="^EndVertex = 7 is not a point id of the input"):
+        mesh.path(make_id(0), make_id(7))
+    # Not ids: bools, and arrays that are not 0-d integers.
+    for not_an_id in (np.bool_(True), np.array(True), np.array([3]), np.array(3.0)):
+        with pytest.raises(ValueError, match="is neither a vertex id nor a point"):
+            mesh.path(0, not_an_id)
+
+
+def test_original_point_ids():
+    mesh, _ = mesh_of("sphere_vertices")
+    path = mesh.path(100, 700)
+    vertex = path.element_type == 0
+    np.testing.assert_array_equal(path.original_point_ids[vertex], path.element_id[vertex])
+    np.testing.assert_array_equal(path.original_point_ids[~vertex], -1)
+    assert not vertex.all() and path.original_point_ids[0] == 100

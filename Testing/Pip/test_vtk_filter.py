@@ -54,6 +54,9 @@ def test_same_errors_and_warnings(name, cxx_reference):
     assert warnings == expected["warnings"]
     assert points == expected["points"]
     assert annotation == expected["annotation"]
+    if errors or name == "aborted":
+        # As vtkDijkstraGraphGeodesicPath leaves it: empty points and lines, not None.
+        assert points == [True, 0, 0]
 
 
 @pytest.mark.parametrize("name", sorted(pip_cases.DEFAULT_INPUTS))

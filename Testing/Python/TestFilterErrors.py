@@ -7,6 +7,8 @@ import unittest
 from surfacegeodesics import vtkSurfaceGeodesicPath
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkFiltersCore import vtkAppendPolyData
+from vtkmodules.vtkFiltersModeling import vtkDijkstraGraphGeodesicPath
 
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
@@ -28,8 +30,14 @@ class FilterErrorsTest(unittest.TestCase):
         return geodesic.GetOutput(), messages
 
     def assert_empty(self, output):
+        """Empty as vtkDijkstraGraphGeodesicPath leaves it: points and lines
+        that exist and are empty (scripts read GetPoints().GetNumberOfPoints())."""
         self.assertEqual(output.GetNumberOfPoints(), 0)
         self.assertEqual(output.GetNumberOfCells(), 0)
+        self.assertIsNotNone(output.GetPoints())
+        self.assertEqual(output.GetPoints().GetNumberOfPoints(), 0)
+        self.assertIsNotNone(output.GetLines())
+        self.assertEqual(output.GetLines().GetNumberOfCells(), 0)
 
     @staticmethod
     def polydata(points, cells, lines=False):
@@ -58,6 +66,38 @@ class FilterErrorsTest(unittest.TestCase):
         self.assert_empty(output)
         self.assertEqual(len(messages.errors), 1)
         self.assertIn(text, messages.errors[0])
+
+    def test_failure_output_is_empty_like_vtk_dijkstra(self):
+        """Two separate spheres, a path from one to the other, after a good
+        update: our output and vtkDijkstraGraphGeodesicPath's on the same
+        failure are alike (existing, empty points and lines)."""
+        two = vtkAppendPolyData()
+        for centre in (0, 3):
+            source = sphere_source(1.0, 16, 8)
+            source.SetCenter(centre, 0, 0)
+            source.Update()
+            two.AddInputData(source.GetOutput())
+        two.Update()
+        last = two.GetOutput().GetNumberOfPoints() - 1
+        geodesic = vtkSurfaceGeodesicPath()
+        geodesic.SetInputConnection(two.GetOutputPort())
+        geodesic.SetStartVertex(0)
+        geodesic.SetEndVertex(1)
+        geodesic.Update()
+        self.assertGreater(geodesic.GetOutput().GetPoints().GetNumberOfPoints(), 1)
+        geodesic.SetEndVertex(last)
+        output, messages = self.run_filter(geodesic, "disconnected_after_good")
+        self.assert_empty(output)
+        self.assertIn("different connected components", messages.errors[0])
+        dijkstra = vtkDijkstraGraphGeodesicPath()
+        dijkstra.SetInputConnection(two.GetOutputPort())
+        dijkstra.SetStartVertex(0)
+        dijkstra.SetEndVertex(last)
+        dijkstra.Update()
+        self.assert_empty(dijkstra.GetOutput())
+        markers = geodesic.GetWaypointMarkersOutput()
+        self.assertIsNotNone(markers.GetPoints())
+        self.assertEqual(markers.GetNumberOfPoints(), 0)
 
     def test_lines_only(self):
         data = self.polydata([(0, 0, 0), (1, 0, 0)], [(0, 1)], lines=True)

@@ -196,6 +196,8 @@ def vtk_polydata(points, faces):
 
 def vtk_polyline_length(polydata):
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    if polydata.GetPoints() is None:
+    # A failed update leaves empty points (None before the filters followed
+    # vtkDijkstraGraphGeodesicPath): no length.
+    if polydata.GetPoints() is None or polydata.GetNumberOfPoints() == 0:
         return float("nan")
     return polyline_length(vtk_to_numpy(polydata.GetPoints().GetData()))
