@@ -1,8 +1,8 @@
 """The README's Python examples as written, in this virtual environment:
-"Use it from Python" (Testing/Python/readme_example.py) prints the same
-length here, with pip vtk, as with the Debian build's C++ filter, and every
-python block of the "pip / PyVista" section runs and prints what the README
-says it prints."""
+"Use it from Python" (Testing/Python/readme_example.py) prints what the
+README says it prints, here with pip vtk and with the Debian build's C++
+filter, and every python block of the "pip / PyVista" section runs and
+prints what the README says it prints."""
 import os
 import re
 import subprocess
@@ -33,14 +33,17 @@ def section(title):
     return matching[0]
 
 
-def test_use_it_from_python_gives_the_same_length_with_pip_vtk(tmp_path):
+def test_use_it_from_python_prints_what_the_readme_says_with_pip_vtk(tmp_path):
     with open(EXAMPLE) as f:
         example = f.read()
+    printed = re.findall(r"```python\n(.*?)```\n+It prints `([^`]*)`", section("Use it from Python"), re.S)
+    assert printed and printed[0][0] == example, "the README shows readme_example.py and what it prints"
     ours = run(sys.executable, example, str(tmp_path))
     env = dict(os.environ, PYTHONPATH=build_site_packages())
     env.pop("SURFACEGEODESICS_IMPLEMENTATION", None)
     theirs = run(SYSTEM_PYTHON, example, str(tmp_path), env=env)
-    assert ours == theirs and float(ours) > 0
+    assert ours.strip() == printed[0][1]
+    assert theirs.strip() == printed[0][1]
     assert os.path.exists(os.path.join(str(tmp_path), "path.vtp"))
 
 

@@ -1,8 +1,10 @@
 """The README's "Use it from Python" example runs as written and gives the right path.
 
 readme_example.py is the example; this test checks that README.md shows it
-verbatim, runs it in a fresh directory with this interpreter, and checks what
-it printed and the path.vtp it wrote.
+verbatim, runs it in a fresh directory with this interpreter (and with
+Debian's pvpython, which the README also names), and checks that it printed
+what the README says it prints and the path.vtp it wrote. The pip
+installations check the same printed value (Testing/Pip/test_readme.py).
 """
 import math
 import os
@@ -19,6 +21,17 @@ from geodesic_test_utils import field, output_path
 HERE = os.path.dirname(os.path.abspath(__file__))
 EXAMPLE = os.path.join(HERE, "readme_example.py")
 README = os.path.join(HERE, "..", "..", "README.md")
+
+
+PVPYTHON = "/usr/bin/pvpython"
+
+
+def readme_printed():
+    """The value after the example: "It prints `...`"."""
+    with open(README, encoding="utf-8") as f:
+        section = f.read().split("## Use it from Python", 1)[1]
+    found = re.search(r"```python\n.*?```\n+It prints `([^`]*)`", section, re.S)
+    return found.group(1) if found else None
 
 
 class ReadmeExample(unittest.TestCase):
@@ -42,6 +55,8 @@ class ReadmeExample(unittest.TestCase):
         result = subprocess.run([sys.executable, EXAMPLE], cwd=workdir, capture_output=True,
                                 text=True, timeout=120)
         self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertIsNotNone(readme_printed(), "no 'It prints `...`' after the example")
+        self.assertEqual(result.stdout.strip(), readme_printed())
         printed = float(result.stdout.strip())
         # A quarter of a great circle of radius 0.5 is pi/4; the geodesic on
         # the inscribed 64 x 32 polyhedron is a little shorter.
@@ -55,12 +70,22 @@ class ReadmeExample(unittest.TestCase):
         self.assertGreater(path.GetNumberOfPoints(), 2)
         self.assertEqual(path.GetNumberOfCells(), 1)
         self.assertEqual(path.GetCellType(0), VTK_POLY_LINE)
-        self.assertEqual(field(path, "GeodesicLength"), printed)
+        length = field(path, "GeodesicLength")
+        self.assertEqual("%.12f" % length, result.stdout.strip())
         start, end = path.GetPoint(0), path.GetPoint(path.GetNumberOfPoints() - 1)
         self.assertLess(math.dist(start, (0.5, 0.0, 0.0)), 0.005)
         self.assertLess(math.dist(end, (0.0, 0.0, 0.5)), 0.005)
         arc = path.GetPointData().GetArray("ArcLength")
-        self.assertAlmostEqual(arc.GetValue(path.GetNumberOfPoints() - 1), printed, delta=1e-12)
+        self.assertAlmostEqual(arc.GetValue(path.GetNumberOfPoints() - 1), length, delta=1e-12)
+
+    @unittest.skipUnless(os.path.exists(PVPYTHON), "no pvpython")
+    def test_example_prints_the_same_in_pvpython(self):
+        workdir = output_path("readme_example_pvpython")
+        os.makedirs(workdir, exist_ok=True)
+        result = subprocess.run([PVPYTHON, "--force-offscreen-rendering", EXAMPLE], cwd=workdir,
+                                capture_output=True, text=True, timeout=300)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(result.stdout.strip().splitlines()[-1], readme_printed())
 
 
 if __name__ == "__main__":

@@ -14,4 +14,5 @@ writer.SetInputConnection(path.GetOutputPort())
 writer.SetFileName("path.vtp")
 writer.SetDataModeToBinary()  # inline data: Debian 12's VTK 9.2 misreads appended data
 writer.Write()
-print(path.GetOutput().GetFieldData().GetArray("GeodesicLength").GetValue(0))
+length = path.GetOutput().GetFieldData().GetArray("GeodesicLength").GetValue(0)
+print(f"{length:.12f}")  # 12 digits: the same with every VTK build tested
