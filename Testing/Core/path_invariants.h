@@ -319,5 +319,12 @@ inline bool leftOutSurfaceExplains(const TriangleMesh& mesh, const GeodesicResul
           !mesh.lostFaces().empty());
 }
 
+// True when `r` is not called locally shortest because it passes a
+// non-manifold edge (lost_surface.h), and the mesh has some.
+inline bool passesCutEdgeExplains(const TriangleMesh& mesh, const GeodesicResult& r) {
+  return mesh.nonManifoldEdges() > 0 &&
+         r.notShortestReason.find("which the mesh treats as a cut") != std::string::npos;
+}
+
 }  // namespace testing
 }  // namespace geodesic

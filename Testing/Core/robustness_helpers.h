@@ -39,7 +39,9 @@ inline void expectValid(const TriangleMesh& mesh, const std::vector<SurfacePoint
                         const GeodesicResult& r, bool closedLoop = false) {
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_EQ(checkResult(mesh, stops, closedLoop, r), "");
-  EXPECT_TRUE(r.locallyShortest) << r.notShortestReason;
+  // Locally shortest on the mesh, and claimed so unless the path passes an
+  // edge the mesh cuts (where it might be shortened over the input's surface).
+  EXPECT_TRUE(r.locallyShortest || passesCutEdgeExplains(mesh, r)) << r.notShortestReason;
   EXPECT_EQ(checkLocallyShortest(mesh, r), "");
 }
 

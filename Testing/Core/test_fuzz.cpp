@@ -536,7 +536,8 @@ Outcome runCase(unsigned master, long index, bool verbose) {
     const std::string notShortest = testing::checkLocallyShortest(mesh, r);
     if (!notShortest.empty()) return fail("claimed locally shortest, but " + notShortest);
   }
-  out.converged = r.locallyShortest || !options.relax || options.maxIterations < 1000 ||
+  out.converged = r.locallyShortest || testing::passesCutEdgeExplains(mesh, r) ||
+                  !options.relax || options.maxIterations < 1000 ||
                   options.lengthTolerance > 0;
   if (options.global && options.relax) {
     const std::string broken = checkGlobal(mesh, solver, ring, options, r, index);

@@ -385,6 +385,15 @@ PathLeg GeodesicSolver::computeLeg(const std::vector<SurfacePoint>& stops, int l
       }
     }
   }
+  // Locally shortest on the mesh; for the input's surface only if the leg
+  // passes no edge the mesh cuts.
+  if (options.relax && result.converged) {
+    const std::string cut = legPassesCutEdge(mesh_, leg);
+    if (!cut.empty()) {
+      result.converged = false;
+      result.notShortestReason = cut;
+    }
+  }
   result.points = leg;
   return result;
 }

@@ -26,7 +26,38 @@ double distanceToFlatTriangle(const Vec3& p, const std::array<Vec3, 3>& c) {
   return std::max(0.0, nearest - height);
 }
 
+bool isNonManifold(const TriangleMesh& mesh, int e) {
+  return mesh.isCutEdge(e) && mesh.edgeFaces(e)[1] != TriangleMesh::kNone;
+}
+
+std::string cutEdgeNamed(const TriangleMesh& mesh, int e) {
+  return "the non-manifold edge between input points " +
+         std::to_string(mesh.inputVertex(mesh.edgeVertices(e)[0])) + " and " +
+         std::to_string(mesh.inputVertex(mesh.edgeVertices(e)[1]));
+}
+
 }  // namespace
+
+std::string legPassesCutEdge(const TriangleMesh& mesh, const std::vector<SurfacePoint>& leg) {
+  if (mesh.nonManifoldEdges() == 0) return "";
+  for (std::size_t i = 1; i + 1 < leg.size(); ++i) {
+    int cut = TriangleMesh::kNone;
+    if (leg[i].kind == SurfacePoint::Kind::Edge && isNonManifold(mesh, leg[i].id)) {
+      cut = leg[i].id;
+    } else if (leg[i].kind == SurfacePoint::Kind::Vertex) {
+      const int v = leg[i].id;
+      for (int k = mesh.neighborBegin(v); k < mesh.neighborEnd(v) && cut == TriangleMesh::kNone; ++k) {
+        if (isNonManifold(mesh, mesh.neighborEdge(k))) cut = mesh.neighborEdge(k);
+      }
+    }
+    if (cut != TriangleMesh::kNone) {
+      return "it passes " + cutEdgeNamed(mesh, cut) +
+             ", which the mesh treats as a cut: over the input's surface it might be shortened "
+             "across that edge";
+    }
+  }
+  return "";
+}
 
 std::string leftOutSurfaceWithinReach(const TriangleMesh& mesh, const Vec3& from, const Vec3& to,
                                       double length) {
@@ -43,9 +74,7 @@ std::string leftOutSurfaceWithinReach(const TriangleMesh& mesh, const Vec3& from
     const Vec3& a = mesh.position(mesh.edgeVertices(e)[0]);
     const Vec3& b = mesh.position(mesh.edgeVertices(e)[1]);
     if (distanceToSegment(from, a, b) + distanceToSegment(to, a, b) <= reach) {
-      return "the non-manifold edge between input points " +
-             std::to_string(mesh.inputVertex(mesh.edgeVertices(e)[0])) + " and " +
-             std::to_string(mesh.inputVertex(mesh.edgeVertices(e)[1])) +
+      return cutEdgeNamed(mesh, e) +
              " is treated as a cut, and a shorter path could cross it from one sheet to another";
     }
   }

@@ -10,7 +10,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "geodesic/surface_point.h"
 #include "geodesic/triangle_mesh.h"
 #include "geodesic/vec3.h"
 
@@ -21,5 +23,12 @@ namespace geodesic {
 // beyond the ellipsoid, also with a margin for rounding).
 std::string leftOutSurfaceWithinReach(const TriangleMesh& mesh, const Vec3& from, const Vec3& to,
                                       double length);
+
+// Why a leg that passes a non-manifold edge (an interior point on one, or
+// at one of its ends) cannot be called locally shortest for the input's
+// surface ("" when it passes none): the mesh cuts the edge, so the leg may
+// bend there from one sheet to another where, over the input's surface, it
+// could slide across the edge and be shortened.
+std::string legPassesCutEdge(const TriangleMesh& mesh, const std::vector<SurfacePoint>& leg);
 
 }  // namespace geodesic
