@@ -19,6 +19,7 @@ add_library(geodesic_core STATIC
   src/parallel_starts.cpp
   src/path_relaxer.cpp
   src/point_welding.cpp
+  src/polygon_triangulation.cpp
   src/search_graph.cpp
   src/sleeve_straightener.cpp
   src/spatial_order.cpp

@@ -1,6 +1,5 @@
 #include "vtkSurfaceGeodesicConversion.h"
 
-#include <algorithm>
 
 #include "vtkSurfaceGeodesicTopology.h"
 
@@ -11,18 +10,17 @@
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
-#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkPolygon.h"
 #include "vtkCellData.h"
 #include "vtkSmartPointer.h"
 
 #include "geodesic/front_end.h"
+#include "geodesic/polygon_triangulation.h"
 
 namespace vtksurfacegeodesics
 {
@@ -61,64 +59,46 @@ bool ConvertSurface(vtkPolyData* input, SurfaceArrays& out, std::string& error)
   out.Triangles.reserve(3 * static_cast<std::size_t>(numPolys + numStrips));
 
   // Cell ids of vtkPolyData: verts, then lines, then polys, then strips.
-  vtkIdType cellId = out.NumberOfVerts + out.NumberOfLines;
-  vtkNew<vtkPolygon> polygon;
-  vtkNew<vtkIdList> localTriangles;
-  auto polys = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
-  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell(), ++cellId)
+  // The polygons are triangulated by the core (not vtkPolygon's ear cut,
+  // whose triangles differ between VTK versions), as in the pip package.
+  const vtkIdType firstPoly = out.NumberOfVerts + out.NumberOfLines;
+  if (numPolys > 0)
   {
-    vtkIdType n;
-    const vtkIdType* ids;
-    polys->GetCurrentCell(n, ids);
-    if (n < 3)
+    std::vector<std::int64_t> offsets, connectivity;
+    const std::int64_t* offsetData;
+    const std::int64_t* connectivityData;
+    vtkCellArray* polys = input->GetPolys();
+    // 64-bit storage is read in place (its long long and std::int64_t are
+    // the same integers under two names); 32-bit storage is widened.
+    static_assert(sizeof(vtkTypeInt64) == sizeof(std::int64_t), "64-bit cell array storage");
+    if (polys->IsStorage64Bit())
     {
-      ++out.SkippedCells;
-      continue;
+      offsetData = reinterpret_cast<const std::int64_t*>(polys->GetOffsetsArray64()->GetPointer(0));
+      connectivityData =
+        reinterpret_cast<const std::int64_t*>(polys->GetConnectivityArray64()->GetPointer(0));
     }
-    if (n == 3)
+    else
     {
-      AddTriangle(out, ids[0], ids[1], ids[2], cellId);
-      continue;
+      const auto* o = polys->GetOffsetsArray32()->GetPointer(0);
+      const auto* c = polys->GetConnectivityArray32()->GetPointer(0);
+      offsets.assign(o, o + numPolys + 1);
+      connectivity.assign(c, c + polys->GetNumberOfConnectivityIds());
+      offsetData = offsets.data();
+      connectivityData = connectivity.data();
     }
-    // Ear cut handles non-convex polygons; a fan is the fallback for polygons
-    // it rejects (e.g. self-intersecting or degenerate ones) and for those
-    // naming a point that does not exist, whose coordinates cannot be read:
-    // fanned, they get the core's sentence for a triangle with such a corner.
-    const bool pointsExist =
-      std::all_of(ids, ids + n, [&](vtkIdType id) { return id >= 0 && id < numPoints; });
-    bool earCut = false;
-    if (pointsExist)
+    geodesic::PolygonTriangles triangulated = geodesic::triangulatePolygons(out.Points.data(),
+      numPoints, offsetData, static_cast<std::size_t>(numPolys), connectivityData);
+    out.Triangles = std::move(triangulated.triangles);
+    out.TriangleCell.reserve(triangulated.polygon.size());
+    for (const std::int64_t polygon : triangulated.polygon)
     {
-      polygon->GetPointIds()->SetNumberOfIds(n);
-      polygon->GetPoints()->SetNumberOfPoints(n);
-      for (vtkIdType k = 0; k < n; ++k)
-      {
-        polygon->GetPointIds()->SetId(k, ids[k]);
-        polygon->GetPoints()->SetPoint(k, points->GetPoint(ids[k]));
-      }
-      localTriangles->Reset();
-      earCut =
-        polygon->Triangulate(localTriangles) && localTriangles->GetNumberOfIds() == 3 * (n - 2);
+      out.TriangleCell.push_back(firstPoly + polygon);
     }
-    if (earCut)
-    {
-      for (vtkIdType t = 0; t < localTriangles->GetNumberOfIds(); t += 3)
-      {
-        AddTriangle(out, ids[localTriangles->GetId(t)], ids[localTriangles->GetId(t + 1)],
-          ids[localTriangles->GetId(t + 2)], cellId);
-      }
-      continue;
-    }
-    if (pointsExist)
-    {
-      ++out.FanTriangulated;
-    }
-    for (vtkIdType k = 1; k + 1 < n; ++k)
-    {
-      AddTriangle(out, ids[0], ids[k], ids[k + 1], cellId);
-    }
+    out.FanTriangulated = triangulated.fanned;
+    out.SkippedCells = triangulated.skipped;
   }
 
+  vtkIdType cellId = firstPoly + numPolys;
   auto strips = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
   for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell(), ++cellId)
   {

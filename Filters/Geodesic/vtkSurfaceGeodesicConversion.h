@@ -30,11 +30,12 @@ struct SurfaceArrays
   std::vector<vtkIdType> TriangleCell; // input cell id of each triangle
   vtkIdType NumberOfVerts = 0;         // ignored vertex cells
   vtkIdType NumberOfLines = 0;         // ignored line cells
-  vtkIdType FanTriangulated = 0;       // polygons the ear cut rejected (fan used)
+  vtkIdType FanTriangulated = 0;       // polygons ear clipping refused (fan used)
   vtkIdType SkippedCells = 0;          // polygons / strips with fewer than 3 points
 };
 
-// Triangulates the polygons (ear cut via vtkPolygon, fan as fallback) and
+// Triangulates the polygons (geodesic/polygon_triangulation.h: ear clipping,
+// fan as fallback, the same triangles with every VTK) and
 // triangle strips of `input`. Cell ids follow vtkPolyData's numbering
 // (verts, lines, polys, strips). Returns false with `error` set when the
 // input has no polygon or strip to build a surface from.

@@ -25,6 +25,7 @@
 #include "geodesic/front_end.h"
 #include "geodesic/geodesic_solver.h"
 #include "geodesic/point_welding.h"
+#include "geodesic/polygon_triangulation.h"
 
 namespace nb = nanobind;
 
@@ -224,6 +225,27 @@ nb::object applyWelding(IdsIn representative, TrianglesIn triangles) {
   return toNumpy(std::move(flat), 3);
 }
 
+// geodesic::triangulatePolygons on a VTK cell array (offsets, connectivity):
+// (triangles, polygon of each triangle, fanned, skipped), the C++ filter's triangles.
+std::tuple<nb::object, nb::object, std::int64_t, std::int64_t> triangulatePolygons(
+    PointsIn points, IdsIn offsets, IdsIn connectivity) {
+  // The core trusts its cell array: one that would read past its
+  // connectivity is refused here.
+  const std::int64_t* o = offsets.data();
+  bool valid = offsets.size() > 0 && o[0] >= 0 && o[offsets.size() - 1] <= static_cast<std::int64_t>(connectivity.size());
+  for (std::size_t p = 1; valid && p < offsets.size(); ++p) valid = o[p] >= o[p - 1];
+  if (!valid) {
+    throw nb::value_error("The cell array's offsets do not index its connectivity: they must rise from 0 to at most its length.");
+  }
+  geodesic::PolygonTriangles out;
+  {
+    nb::gil_scoped_release release;
+    out = geodesic::triangulatePolygons(points.data(), static_cast<std::int64_t>(points.shape(0)),
+                                        offsets.data(), offsets.size() - 1, connectivity.data());
+  }
+  return {toNumpy(std::move(out.triangles), 3), toNumpy(std::move(out.polygon), 1), out.fanned, out.skipped};
+}
+
 }  // namespace
 
 NB_MODULE(_core, m) {
@@ -238,6 +260,9 @@ NB_MODULE(_core, m) {
         "(representative, welded): the smallest index of the points at each point's exact coordinates.");
   m.def("apply_welding", &applyWelding, nb::arg("representative"), nb::arg("triangles"),
         "The triangles with their corners welded to the representatives.");
+  m.def("triangulate_polygons", &triangulatePolygons, nb::arg("points"), nb::arg("offsets"),
+        nb::arg("connectivity"),
+        "(triangles, polygon, fanned, skipped): the polygons of a cell array ear-clipped (fanned if refused).");
   nb::class_<Mesh>(m, "Mesh")
       .def(nb::init<PointsIn, TrianglesIn>(), nb::arg("points"), nb::arg("triangles"))
       .def_prop_ro("num_vertices", &Mesh::numVertices)

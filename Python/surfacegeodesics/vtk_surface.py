@@ -7,9 +7,8 @@ import dataclasses
 
 import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonCore import (VTK_DOUBLE, VTK_ID_TYPE, vtkDoubleArray, vtkIdList,
-                                      vtkIntArray, vtkPoints)
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPointSet, vtkPolyData, vtkPolygon
+from vtkmodules.vtkCommonCore import VTK_DOUBLE, VTK_ID_TYPE, vtkDoubleArray, vtkIntArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPointSet, vtkPolyData
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 
 from . import _core
@@ -22,7 +21,7 @@ class SurfaceArrays:
     triangle_cell: np.ndarray   # (M,) input cell id of each triangle
     n_verts: int = 0            # ignored vertex cells
     n_lines: int = 0            # ignored line cells
-    fan_triangulated: int = 0   # polygons the ear cut rejected (fan used)
+    fan_triangulated: int = 0   # polygons ear clipping refused (fan used)
     skipped_cells: int = 0      # polygons / strips with fewer than 3 points
 
 
@@ -33,57 +32,16 @@ def _cells(cell_array):
     return offsets, connectivity
 
 
-def _ear_cut_local_ids(polygon, local):
-    """vtkPolygon's ear cut into local ids: Triangulate(vtkIdList) up to VTK
-    9.3, which the C++ filter calls; TriangulateLocalIds(0, vtkIdList) in
-    later versions, whose wrapping no longer has that overload."""
-    if hasattr(polygon, "TriangulateLocalIds"):
-        return polygon.TriangulateLocalIds(0, local)
-    return polygon.Triangulate(local)
-
-
-def _ear_cut(ids, points, polygon, local):
-    """Triangles of one polygon by vtkPolygon's ear cut, or None if it refuses."""
-    n = len(ids)
-    polygon.GetPointIds().SetNumberOfIds(n)
-    polygon.GetPoints().SetNumberOfPoints(n)
-    for k, point_id in enumerate(ids):
-        polygon.GetPointIds().SetId(k, int(point_id))
-        polygon.GetPoints().SetPoint(k, tuple(points[point_id]))
-    local.Reset()
-    if _ear_cut_local_ids(polygon, local) and local.GetNumberOfIds() == 3 * (n - 2):
-        return ids[[local.GetId(t) for t in range(local.GetNumberOfIds())]].reshape(-1, 3)
-    return None
-
-
 def _polygon_triangles(offsets, connectivity, first_cell, points, out):
-    sizes = np.diff(offsets)
-    triangles, cells = [], []
-    if np.all(sizes == 3):  # the common case, without a Python loop
-        out.triangles.append(connectivity.reshape(-1, 3))
-        out.triangle_cell.append(first_cell + np.arange(len(sizes), dtype=np.int64))
-        return
-    polygon, local = vtkPolygon(), vtkIdList()
-    for c, n in enumerate(sizes):
-        ids = connectivity[offsets[c]:offsets[c + 1]]
-        if n < 3:
-            out.skipped_cells += 1
-            continue
-        if n == 3:
-            cell_triangles = ids.reshape(1, 3)
-        else:
-            # A polygon naming a point that does not exist has no coordinates to ear
-            # cut: fanned, the core rejects it as it does a triangle with that corner.
-            points_exist = bool(np.all((ids >= 0) & (ids < len(points))))
-            cell_triangles = _ear_cut(ids, points, polygon, local) if points_exist else None
-            if cell_triangles is None:
-                if points_exist:
-                    out.fan_triangulated += 1
-                cell_triangles = np.stack([np.full(n - 2, ids[0]), ids[1:-1], ids[2:]], axis=1)
-        triangles.append(cell_triangles)
-        cells.append(np.full(len(cell_triangles), first_cell + c, dtype=np.int64))
-    out.triangles.extend(triangles)
-    out.triangle_cell.extend(cells)
+    # The core's triangulation (geodesic/polygon_triangulation.h), the C++
+    # filter's: vtkPolygon's ear cut gives other triangles in VTK 9.4+ than in 9.2.
+    triangles, polygon, fanned, skipped = _core.triangulate_polygons(
+        points, np.ascontiguousarray(offsets), np.ascontiguousarray(connectivity))
+    out.fan_triangulated += fanned
+    out.skipped_cells += skipped
+    if len(triangles):
+        out.triangles.append(triangles)
+        out.triangle_cell.append(first_cell + polygon)
 
 
 def _strip_triangles(offsets, connectivity, first_cell, out):

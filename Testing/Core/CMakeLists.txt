@@ -22,6 +22,7 @@ add_executable(geodesic_core_tests
   test_mesh_generators.cpp
   test_meshes.cpp
   test_point_welding.cpp
+  test_polygon_triangulation.cpp
   test_radix_heap.cpp
 )
 target_link_libraries(geodesic_core_tests PRIVATE SurfaceGeodesics::Core GTest::gtest GTest::gtest_main)
