@@ -48,9 +48,7 @@ bool SurfaceTopology::Update(
   }
   if (arrays.FanTriangulated > 0)
   {
-    warnings.push_back(std::to_string(arrays.FanTriangulated) +
-      " polygons could not be ear-cut (self-intersecting or degenerate) and were split into "
-      "fans; apply Triangulate upstream for control over the triangulation.");
+    warnings.push_back(geodesic::fannedPolygonsWarning(arrays.FanTriangulated));
   }
   // Welding is computed either way: with it off, the count of coincident
   // points is what tells a soup apart from a surface that is really slit.

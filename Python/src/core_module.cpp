@@ -256,6 +256,8 @@ NB_MODULE(_core, m) {
   nb::set_leak_warnings(false);
   m.def("no_surface_message", &geodesic::noSurfaceMessage,
         "The filter's error for an input without polygons or strips.");
+  m.def("fanned_polygons_warning", &geodesic::fannedPolygonsWarning,
+        "The filter's warning for polygons ear clipping refused (fanned).");
   m.def("weld_coincident_points", &weldPoints, nb::arg("points"),
         "(representative, welded): the smallest index of the points at each point's exact coordinates.");
   m.def("apply_welding", &applyWelding, nb::arg("representative"), nb::arg("triangles"),

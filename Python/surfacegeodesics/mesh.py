@@ -1,6 +1,6 @@
 """The numpy API: a triangle mesh built once, geodesic paths queried many times.
 
-    mesh = GeodesicMesh(points, faces)          # (N, 3) and (M, 3), or a flat cell array
+    mesh = GeodesicMesh(points, faces)          # (N, 3) and (M, 3), or a flat cell array of polygons
     path = mesh.path(0, 500)                    # vertex ids ...
     path = mesh.path((0.5, 0, 0), (0, 0, 0.5))  # ... or points, projected to the surface
     path.length, path.points, path.arc_length, path.locally_shortest
@@ -27,8 +27,8 @@ class GeodesicPath:
 
     element_type: 0 vertex, 1 edge, 2 face. element_id: the vertex id, or for
     an edge or face point the row of `faces` of the face (or of a face
-    containing the edge). element_vertices: 3 vertex ids (-1 unused), weights:
-    their weights (point = sum of weights times vertex positions).
+    containing the edge; its cell when `faces` is a flat cell array).
+    element_vertices: 3 vertex ids (-1 unused), weights: their weights (point = sum of weights times vertex positions).
     leg_starts: index of the first point of each leg. globally_shortest:
     the global mode certified every leg as the shortest path between its
     ends. warnings: why the relaxation stopped early, why the global mode
@@ -59,21 +59,37 @@ def is_vertex_id(value):
     return isinstance(value, numbers.Integral) and not isinstance(value, bool)
 
 
-def triangles_from_faces(faces):
-    """(M, 3) vertex ids from an (M, 3) array or a flat VTK cell array of triangles."""
+def triangles_from_faces(faces, points):
+    """((M, 3) vertex ids, the face of each triangle or None when faces are
+    its rows) from an (M, 3) array or a flat VTK cell array ([n, id, ...],
+    PyVista's faces), whose polygons are triangulated as the filters do
+    (the core's ear clipping, geodesic/polygon_triangulation.h); also the
+    count of polygons fanned because ear clipping refused them."""
     faces = np.asarray(faces)
     if faces.size and not np.issubdtype(faces.dtype, np.integer):
         raise ValueError("faces must hold integer vertex ids; got dtype %s." % faces.dtype)
     if faces.ndim == 2 and faces.shape[1] == 3:
-        return np.ascontiguousarray(faces, dtype=np.int64)
-    if faces.ndim == 1:
-        flat = faces.astype(np.int64, copy=False)
-        if flat.size % 4 == 0 and np.all(flat[::4] == 3):
-            return np.ascontiguousarray(flat.reshape(-1, 4)[:, 1:])
-        raise ValueError("faces as a flat cell array must hold only triangles ([3, a, b, c, 3, ...]): "
-                         "triangulate the mesh first.")
-    raise ValueError("faces must be an (M, 3) array of vertex ids or a flat cell array; got shape %s."
-                     % (faces.shape,))
+        return np.ascontiguousarray(faces, dtype=np.int64), None, 0
+    if faces.ndim != 1:
+        raise ValueError("faces must be an (M, 3) array of vertex ids or a flat cell array; got shape %s."
+                         % (faces.shape,))
+    flat = faces.astype(np.int64, copy=False)
+    if flat.size % 4 == 0 and np.all(flat[::4] == 3):
+        return np.ascontiguousarray(flat.reshape(-1, 4)[:, 1:]), None, 0
+    starts, position = [], 0
+    while position < flat.size:
+        size = int(flat[position])
+        if size < 3 or position + 1 + size > flat.size:
+            raise ValueError("faces as a flat cell array must be [n, n ids, n, n ids, ...] with n >= 3; "
+                             "the cell at index %d is not." % position)
+        starts.append(position)
+        position += 1 + size
+    starts = np.array(starts, dtype=np.int64)
+    sizes = flat[starts]
+    offsets = np.concatenate([[0], np.cumsum(sizes)])
+    connectivity = np.delete(flat, starts)
+    triangles, face, fanned, _ = _core.triangulate_polygons(points, offsets, connectivity)
+    return triangles, face, fanned
 
 
 class GeodesicMesh:
@@ -86,14 +102,14 @@ class GeodesicMesh:
         if points.ndim != 2 or points.shape[1] != 3:
             raise ValueError("points must be an (N, 3) array of coordinates; got shape %s."
                              % (points.shape,))
-        triangles = triangles_from_faces(faces)
+        triangles, self._face_of_triangle, fanned = triangles_from_faces(faces, points)
         if len(triangles) == 0:
             raise ValueError(_core.no_surface_message(len(points), 0, 0))
         self._mesh = _core.Mesh(points, triangles)
         if representative is not None:
             self._mesh.set_welding(np.ascontiguousarray(representative, dtype=np.int64))
         # Dropped degenerate triangles, non-manifold edges (warn=False: only kept here).
-        self.warnings = list(self._mesh.warnings)
+        self.warnings = ([_core.fanned_polygons_warning(fanned)] if fanned else []) + list(self._mesh.warnings)
         for warning in self.warnings if warn else ():
             warnings.warn(warning, stacklevel=2)
 
@@ -172,9 +188,15 @@ class GeodesicMesh:
             error = ValueError(result["error"])
             error.cancelled = True
             raise error
+        element_id = result["element"]
+        if self._face_of_triangle is not None and len(element_id):
+            # Edge and face points name the polygon (cell) of their triangle.
+            on_face = result["element_type"] != 0
+            element_id = np.where(on_face, self._face_of_triangle[np.where(on_face, element_id, 0)],
+                                  element_id)
         return GeodesicPath(
             points=result["points"], element_type=result["element_type"],
-            element_id=result["element"], element_vertices=result["element_vertices"],
+            element_id=element_id, element_vertices=result["element_vertices"],
             weights=result["weights"], arc_length=result["arc_length"],
             leg_starts=result["leg_starts"], length=result["length"],
             initial_length=result["initial_length"], iterations=result["iterations"],

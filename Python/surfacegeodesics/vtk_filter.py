@@ -13,6 +13,7 @@ from vtkmodules.vtkCommonCore import (VTK_DOUBLE, vtkCommand, vtkIdList, vtkObje
 from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkDataSet, vtkPointSet, vtkPolyData, vtkTable
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
 
+from . import _core
 from .mesh import GeodesicMesh
 from .vtk_annotation import length_annotation, set_annotation_text, waypoint_markers
 from .vtk_surface import Welding, convert_dataset, path_polydata
@@ -46,9 +47,7 @@ class _TopologyCache:
                 warnings.append("%d polygons or strips with fewer than 3 points are ignored."
                                 % surface.skipped_cells)
             if surface.fan_triangulated > 0:
-                warnings.append("%d polygons could not be ear-cut (self-intersecting or degenerate) and "
-                                "were split into fans; apply Triangulate upstream for control over the "
-                                "triangulation." % surface.fan_triangulated)
+                warnings.append(_core.fanned_polygons_warning(surface.fan_triangulated))
             # Computed either way: with welding off, the coincident count is
             # what tells a soup apart from a surface that is really slit.
             self.welding = Welding(surface, merge)

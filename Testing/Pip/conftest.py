@@ -53,22 +53,10 @@ def cxx_reference(tmp_path_factory):
     return Reference(out)
 
 
-def _by_vertex(arrays):
-    """ElementVertices and ParametricCoordinates with each row sorted by vertex id."""
-    order = np.argsort(arrays["ElementVertices"], axis=1)
-    return (np.take_along_axis(arrays["ElementVertices"], order, axis=1),
-            np.take_along_axis(arrays["ParametricCoordinates"], order, axis=1))
-
-
-def assert_same_output(actual, expected, name, any_corner_order=False):
+def assert_same_output(actual, expected, name):
     """Same point count and cells, lengths and coordinates within 1e-12, same
-    elements. any_corner_order: a triangle's corners may come in another
-    rotation (polygons ear-cut by another VTK version: VTK 9.2 and 9.7 cut
-    into the same triangles but list their corners differently)."""
-    if any_corner_order:
-        actual, expected = dict(actual), dict(expected)
-        actual["ElementVertices"], actual["ParametricCoordinates"] = _by_vertex(actual)
-        expected["ElementVertices"], expected["ParametricCoordinates"] = _by_vertex(expected)
+    elements (polygons included: both filters triangulate them with the
+    core, not with VTK's ear cut, whose corner order depends on its version)."""
     assert len(actual["points"]) == len(expected["points"]), name
     assert list(actual["cell_sizes"]) == list(expected["cell_sizes"]), name
     for key in ("GeodesicLength", "InitialPathLength"):

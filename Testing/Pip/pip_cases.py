@@ -115,7 +115,55 @@ def spot_soup():
     return _soup(points, connectivity.reshape(-1, 3))
 
 
+MIRROR_NX, MIRROR_NY = 7, 6  # vertex columns (x = -3 .. 3) and rows (y = 0 .. 5)
+
+
+def mirror_polygons_cells():
+    """(points, polygons) of a surface mirror-symmetric across x = 0: quads,
+    hexagons (two quads merged) and pentagons (a quad and half a quad, with a
+    corner straight in the plane), non-planar on a bump at the centre, so
+    that every polygon's triangles matter. A path between the two ends of the
+    mirror line goes round the bump by one side or the other at the same
+    length: which one depends on the triangles alone."""
+    nx, ny = MIRROR_NX, MIRROR_NY
+    x, y = np.meshgrid(np.arange(nx) - (nx - 1) / 2.0, np.arange(ny, dtype=float))
+    z = 1.2 * np.exp(-(x ** 2 + (y - 2.5) ** 2) / 1.5) + 0.05 * y * np.cos(x)
+    points = np.stack([x.ravel(), y.ravel(), z.ravel()], axis=1)
+
+    def v(i, j):
+        return j * nx + i
+
+    def quad(i, j):
+        return [v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j + 1)]
+
+    left = []  # cells of columns 0-2 (x < 0)
+    for j in range(ny - 1):
+        kind = ("quads", "hexagons", "pentagons", "quads", "pentagons")[j]
+        if kind == "quads":
+            left += [quad(i, j) for i in range(3)]
+        elif kind == "hexagons":
+            left.append([v(0, j), v(1, j), v(2, j), v(2, j + 1), v(1, j + 1), v(0, j + 1)])
+        else:  # quad 1 cut along (1, j)-(2, j + 1), each half merged with its neighbour
+            left.append([v(0, j), v(1, j), v(2, j + 1), v(1, j + 1), v(0, j + 1)])
+            left.append([v(1, j), v(2, j), v(3, j), v(3, j + 1), v(2, j + 1)])
+    # The hexagon row's middle hexagon, its own mirror image.
+    middle = [[v(2, 1), v(3, 1), v(4, 1), v(4, 2), v(3, 2), v(2, 2)]]
+
+    def mirrored(cell):  # x -> -x, corners reversed to keep the winding
+        return [(c // nx) * nx + (nx - 1 - c % nx) for c in reversed(cell)]
+
+    right = [mirrored(cell) for cell in left]
+    return points, left + middle + right
+
+
+def mirror_polygons():
+    points, polygons = mirror_polygons_cells()
+    return _polydata(points, polys=polygons)
+
+
 GRIDS = {"grid_quads": grid_quads, "grid_strips": grid_strips, "grid_mixed": grid_mixed}
+# The mirror-symmetric polygon surface, with its own cases (mirror_cases).
+POLYGON_MESHES = {"mirror_polygons": mirror_polygons}
 SOUPS = {"cube_soup": cube_soup, "spot_soup": spot_soup}
 
 
@@ -154,8 +202,23 @@ def _grid_of_lines():
 
 # Datasets other than polydata: the filter follows their outer surface.
 DATASETS = {"image_block": image_block, "tet_block": tet_block}
-# Grids with polygons of more than 3 points, which vtkPolygon ear-cuts.
-POLYGON_GRIDS = ("grid_quads", "grid_mixed", "image_block")
+
+
+def mirror_cases():
+    """Paths on mirror_polygons: between the two ends of the mirror line (round
+    the bump by one side), between mirror-image corners, from coordinates,
+    and a loop through waypoints on both sides."""
+    top = MIRROR_NX * MIRROR_NY - 1
+    middle = (MIRROR_NX - 1) // 2
+    return [{"name": "mirror_polygons_axis", "mesh": "mirror_polygons", "start_vertex": middle,
+             "end_vertex": top - middle},
+            {"name": "mirror_polygons_corners", "mesh": "mirror_polygons", "start_vertex": 0, "end_vertex": top},
+            {"name": "mirror_polygons_local", "mesh": "mirror_polygons", "start_vertex": middle,
+             "end_vertex": top - middle, "global": False},
+            {"name": "mirror_polygons_points", "mesh": "mirror_polygons", "start_point": [0.0, 0.1, 0.3],
+             "end_point": [0.0, 4.9, 0.6]},
+            {"name": "mirror_polygons_loop", "mesh": "mirror_polygons", "closed_loop": True,
+             "waypoint_ids": [middle, 2 * MIRROR_NX + 1, top - middle, 3 * MIRROR_NX - 2]}]
 
 
 def comparison_cases():
@@ -184,6 +247,7 @@ def comparison_cases():
         cases.append({"name": grid + "_picked_loop", "mesh": grid, "closed_loop": True,
                       "waypoints": [[-0.7, -0.6, 0.5], [0.8, -0.1, 0.3], [0.1, 0.7, -0.4]],
                       "split_legs": True})
+    cases += mirror_cases()
     # Triangle soups, welded (MergeCoincidentPoints, the default): vertex ids
     # that are duplicates, coordinates, waypoints across many faces.
     cases.append({"name": "cube_soup_ids", "mesh": "cube_soup", "start_vertex": 0, "end_vertex": 35})
@@ -205,7 +269,7 @@ def comparison_cases():
 
 
 def surface(case):
-    made = dict(GRIDS, **SOUPS, **DATASETS)
+    made = dict(GRIDS, **POLYGON_MESHES, **SOUPS, **DATASETS)
     if case["mesh"] in made:
         return made[case["mesh"]]()
     return baseline_cases.read_polydata(baseline_cases.mesh_file(case))

@@ -81,8 +81,14 @@ def test_flat_cell_array_faces():
     path = GeodesicMesh(points, flat).path(0, 3)
     two_d = GeodesicMesh(points, flat.reshape(-1, 4)[:, 1:]).path(0, 3)
     assert path.length == two_d.length and path.length > 0
-    with pytest.raises(ValueError, match="must hold only triangles"):
-        GeodesicMesh(points, [4, 0, 1, 3, 2])
+    # A quad is triangulated as the filters do (here along 1-2, the fan of
+    # its first ear): the same path, its edge points named by cell 0.
+    quad = GeodesicMesh(points, [4, 0, 1, 3, 2]).path(0, 3)
+    assert quad.points.tolist() == path.points.tolist()
+    assert quad.element_id.tolist() == [0, 0, 3]
+    with pytest.raises(ValueError, match=r"must be \[n, n ids, n, n ids, ...\] with n >= 3; the cell at "
+                                         r"index 5 is not"):
+        GeodesicMesh(points, [4, 0, 1, 3, 2, 2, 0, 1])
 
 
 SQUARE = (np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0], [5, 5, 5]], float),
@@ -175,3 +181,31 @@ def test_one_mesh_from_several_threads():
         t.join()
     assert failures == []
     assert [got[i] for i in range(len(pairs))] == [{length} for length in expected]
+
+
+@pytest.mark.parametrize("name", [case["name"] for case in pip_cases.mirror_cases()])
+def test_polygons_give_the_cxx_filters_path(name, cxx_reference):
+    # The mirror-symmetric polygon mesh as PyVista's faces (a flat cell
+    # array of quads, pentagons and hexagons): triangulated by the core as
+    # both filters do, the numpy API gives the C++ filter's path point for
+    # point, its edge and face points named by their polygon (test_vtk_filter
+    # compares the pip filter the same way, with each pip VTK).
+    case = CASES[name]
+    points, polygons = pip_cases.mirror_polygons_cells()
+    mesh = GeodesicMesh(points, np.concatenate([[len(cell)] + cell for cell in polygons]))
+    assert mesh.warnings == []
+    options = dict(global_=case.get("global", True))
+    if "start_vertex" in case:
+        path = mesh.path(case["start_vertex"], case["end_vertex"], **options)
+    elif "start_point" in case:
+        path = mesh.path(case["start_point"], case["end_point"], **options)
+    else:
+        path = mesh.path_through(case["waypoint_ids"], closed_loop=case["closed_loop"], **options)
+    expected = cxx_reference.arrays(name)
+    assert_same_output(as_filter_arrays(path), expected, name)
+    if name == "mirror_polygons_axis":
+        # The path goes round the bump by one side: its mirror image, as long,
+        # is another path, which a front end with other triangles could give.
+        mirrored = path.points * [-1, 1, 1]
+        assert np.max(np.abs(mirrored - expected["points"])) > 0.5
+        assert abs(np.mean(path.points[:, 0])) > 0.2

@@ -26,8 +26,7 @@ def test_the_package_uses_the_python_filter_with_pip_vtk():
 def test_same_output_as_the_cxx_filter(name, cxx_reference):
     geodesic, output = pip_cases.run(vtkSurfaceGeodesicPath, CASES[name])
     actual = pip_cases.output_arrays(output)
-    assert_same_output(actual, cxx_reference.arrays(name), name,
-                       any_corner_order=CASES[name]["mesh"] in pip_cases.POLYGON_GRIDS)
+    assert_same_output(actual, cxx_reference.arrays(name), name)
     assert output.GetPointData().GetScalars().GetName() == "ArcLength"
     assert geodesic.GetTopologyBuildCount() == 1
     # The Length Annotation (port 1) and Endpoints (port 2) outputs.

@@ -14,6 +14,12 @@ std::string noSurfaceMessage(long long numPoints, long long numPolygons, long lo
          " strips): connect a surface mesh, or a dataset of 2D or 3D cells (its outer surface is used).";
 }
 
+std::string fannedPolygonsWarning(long long count) {
+  return std::to_string(count) +
+         " polygons could not be ear-cut (self-intersecting or degenerate) and were split into fans; apply "
+         "Triangulate upstream for control over the triangulation.";
+}
+
 Status buildFrontEndMesh(const std::vector<double>& points, const std::vector<std::int64_t>& triangles,
                          TriangleMesh& mesh, std::vector<std::string>& warnings) {
   const std::size_t numTriangles = triangles.size() / 3;

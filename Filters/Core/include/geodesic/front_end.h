@@ -21,6 +21,10 @@ namespace geodesic {
 // The error for a surface without polygons or strips (counts of the input).
 std::string noSurfaceMessage(long long numPoints, long long numPolygons, long long numStrips);
 
+// The warning for `count` polygons that ear clipping refused and that were
+// fanned (geodesic/polygon_triangulation.h).
+std::string fannedPolygonsWarning(long long count);
+
 // Builds `mesh` from flat arrays (3 doubles per point, 3 ids per triangle),
 // its vertices in spatial order (TriangleMesh::VertexOrder::Spatial: the ids
 // below are the input's, translated here), and appends the warnings a front end reports (degenerate triangles
