@@ -12,6 +12,7 @@ set(private_sources
   vtkSurfaceGeodesicConversion.cxx
   vtkSurfaceGeodesicEndpoints.cxx
   vtkSurfaceGeodesicGather.cxx
+  vtkSurfaceGeodesicOutputReuse.cxx
   vtkSurfaceGeodesicTopology.cxx)
 set(private_headers
   vtkGeodesicPathComparisonGeometry.h
@@ -19,6 +20,7 @@ set(private_headers
   vtkSurfaceGeodesicConversion.h
   vtkSurfaceGeodesicEndpoints.h
   vtkSurfaceGeodesicGather.h
+  vtkSurfaceGeodesicOutputReuse.h
   vtkSurfaceGeodesicTopology.h)
 
 vtk_module_add_module(SurfaceGeodesics::FiltersGeodesic

@@ -1,8 +1,9 @@
 #include "vtkSurfaceGeodesicAnnotation.h"
 
+#include "vtkSurfaceGeodesicOutputReuse.h"
+
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
-#include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
@@ -41,13 +42,11 @@ std::string LengthAnnotation(vtkPolyData* path)
   return text;
 }
 
-void SetAnnotationText(vtkTable* table, const std::string& text)
+void SetAnnotationText(vtkTable* table, const std::string& text, OutputReuse& reuse)
 {
-  vtkNew<vtkStringArray> column;
-  column->SetName("Text");
-  column->SetNumberOfValues(1);
-  column->SetValue(0, text);
   table->Initialize();
+  auto column = reuse.Array<vtkStringArray>("Text", 1, 1);
+  column->SetValue(0, text);
   table->AddColumn(column);
 }
 

@@ -12,14 +12,17 @@ class vtkTable;
 namespace vtksurfacegeodesics
 {
 
+class OutputReuse;
+
 // "Geodesic length: 0.701501 (certified globally shortest)", or "(locally
 // shortest, not certified globally shortest)", ... for a path output of the
 // filter (field data GeodesicLength, LocallyShortest and, when present,
 // GloballyShortest), "" for an empty output.
 std::string LengthAnnotation(vtkPolyData* path);
 
-// Makes `table` one row of the string column "Text" holding `text`.
-void SetAnnotationText(vtkTable* table, const std::string& text);
+// Makes `table` one row of the string column "Text" holding `text`, the
+// column from `reuse` (the filter's for this output).
+void SetAnnotationText(vtkTable* table, const std::string& text, OutputReuse& reuse);
 
 } // namespace vtksurfacegeodesics
 

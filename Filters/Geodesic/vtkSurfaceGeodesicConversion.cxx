@@ -1,6 +1,7 @@
 #include "vtkSurfaceGeodesicConversion.h"
 
 
+#include "vtkSurfaceGeodesicOutputReuse.h"
 #include "vtkSurfaceGeodesicTopology.h"
 
 #include "vtkCellArray.h"
@@ -199,31 +200,17 @@ bool ConvertDataSet(vtkDataSet* input, SurfaceArrays& out, std::string& error)
 }
 
 void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopology& topology,
-  bool splitLegs, vtkPolyData* output)
+  bool splitLegs, vtkPolyData* output, OutputReuse& reuse)
 {
   const geodesic::TriangleMesh& mesh = topology.Mesh();
   // Output: double-precision points along the path, with where each lies.
   const vtkIdType n = static_cast<vtkIdType>(result.points.size());
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
-  vtkNew<vtkDoubleArray> arcLength;
-  arcLength->SetName("ArcLength");
-  arcLength->SetNumberOfTuples(n);
-  vtkNew<vtkIntArray> elementType;
-  elementType->SetName("ElementType");
-  elementType->SetNumberOfTuples(n);
-  vtkNew<vtkIdTypeArray> elementId;
-  elementId->SetName("ElementId");
-  elementId->SetNumberOfTuples(n);
-  vtkNew<vtkIdTypeArray> elementVertices;
-  elementVertices->SetName("ElementVertices");
-  elementVertices->SetNumberOfComponents(3);
-  elementVertices->SetNumberOfTuples(n);
-  vtkNew<vtkDoubleArray> parametric;
-  parametric->SetName("ParametricCoordinates");
-  parametric->SetNumberOfComponents(3);
-  parametric->SetNumberOfTuples(n);
+  vtkSmartPointer<vtkPoints> points = reuse.Points(n);
+  auto arcLength = reuse.Array<vtkDoubleArray>("ArcLength", 1, n);
+  auto elementType = reuse.Array<vtkIntArray>("ElementType", 1, n);
+  auto elementId = reuse.Array<vtkIdTypeArray>("ElementId", 1, n);
+  auto elementVertices = reuse.Array<vtkIdTypeArray>("ElementVertices", 3, n);
+  auto parametric = reuse.Array<vtkDoubleArray>("ParametricCoordinates", 3, n);
 
   const geodesic::PathElements elements = geodesic::describePath(result, mesh);
   for (vtkIdType i = 0; i < n; ++i)
@@ -255,7 +242,7 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopolo
   }
 
   // One polyline, or one per leg; consecutive legs share their waypoint.
-  vtkNew<vtkCellArray> lines;
+  vtkSmartPointer<vtkCellArray> lines = reuse.Cells();
   std::vector<vtkIdType> starts;
   if (splitLegs)
   {
@@ -289,21 +276,19 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopolo
   pd->AddArray(parametric);
   pd->SetActiveScalars("ArcLength");
 
-  auto addField = [output](vtkDataArray* array, const char* name, double value) {
-    array->SetName(name);
-    array->SetNumberOfTuples(1);
+  auto addField = [output, &reuse](auto array, double value) {
     array->SetTuple1(0, value);
     output->GetFieldData()->AddArray(array);
   };
-  addField(vtkNew<vtkDoubleArray>(), "GeodesicLength", result.length);
-  addField(vtkNew<vtkDoubleArray>(), "InitialPathLength", result.initialLength);
-  addField(vtkNew<vtkIntArray>(), "Iterations", result.iterations);
-  addField(vtkNew<vtkIntArray>(), "LocallyShortest", result.locallyShortest ? 1 : 0);
-  addField(vtkNew<vtkIntArray>(), "GloballyShortest", result.globallyShortest ? 1 : 0);
+  addField(reuse.Array<vtkDoubleArray>("GeodesicLength", 1, 1), result.length);
+  addField(reuse.Array<vtkDoubleArray>("InitialPathLength", 1, 1), result.initialLength);
+  addField(reuse.Array<vtkIntArray>("Iterations", 1, 1), result.iterations);
+  addField(reuse.Array<vtkIntArray>("LocallyShortest", 1, 1), result.locallyShortest ? 1 : 0);
+  addField(reuse.Array<vtkIntArray>("GloballyShortest", 1, 1), result.globallyShortest ? 1 : 0);
 }
 
 void BuildWaypointMarkers(
-  const geodesic::GeodesicResult& result, bool closedLoop, vtkPolyData* output)
+  const geodesic::GeodesicResult& result, bool closedLoop, vtkPolyData* output, OutputReuse& reuse)
 {
   std::vector<vtkIdType> indices;
   for (int start : result.legStarts)
@@ -319,17 +304,16 @@ void BuildWaypointMarkers(
   {
     indices.push_back(last);
   }
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> vertices;
-  vtkNew<vtkIntArray> waypointIndex;
-  waypointIndex->SetName("WaypointIndex");
-  for (std::size_t k = 0; k < indices.size(); ++k)
+  const vtkIdType n = static_cast<vtkIdType>(indices.size());
+  vtkSmartPointer<vtkPoints> points = reuse.Points(n);
+  vtkSmartPointer<vtkCellArray> vertices = reuse.Cells();
+  auto waypointIndex = reuse.Array<vtkIntArray>("WaypointIndex", 1, n);
+  for (vtkIdType k = 0; k < n; ++k)
   {
     const geodesic::Vec3& x = result.points[indices[k]].position;
-    vertices->InsertNextCell(1);
-    vertices->InsertCellPoint(points->InsertNextPoint(x.x, x.y, x.z));
-    waypointIndex->InsertNextValue(static_cast<int>(k));
+    points->SetPoint(k, x.x, x.y, x.z);
+    vertices->InsertNextCell(1, &k);
+    waypointIndex->SetValue(k, static_cast<int>(k));
   }
   output->SetPoints(points);
   output->SetVerts(vertices);

@@ -21,6 +21,7 @@ class vtkPolyData;
 namespace vtksurfacegeodesics
 {
 
+class OutputReuse;
 class SurfaceTopology;
 
 struct SurfaceArrays
@@ -58,16 +59,19 @@ vtkSmartPointer<vtkPolyData> OuterSurface(vtkDataSet* input);
 // ArcLength, ElementType, ElementId, ElementVertices, ParametricCoordinates
 // and the field data GeodesicLength, InitialPathLength, Iterations,
 // LocallyShortest (see vtkSurfaceGeodesicPath.h). Ids are the input's:
-// `topology` maps mesh faces to input cells and their corners.
+// `topology` maps mesh faces to input cells and their corners. The points,
+// cells and arrays come from `reuse`, the filter's for this output: the last
+// update's, refilled, when nobody else holds them
+// (vtkSurfaceGeodesicOutputReuse.h).
 void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopology& topology,
-  bool splitLegs, vtkPolyData* output);
+  bool splitLegs, vtkPolyData* output, OutputReuse& reuse);
 
 // Fills `output` with one vertex cell per waypoint of the path (its first
 // point, the start of every further leg and, for an open path, its last
 // point), with the point array WaypointIndex (0, 1, ...): markers for the
-// start and end in a render view.
+// start and end in a render view; with the objects of `reuse`, as above.
 void BuildWaypointMarkers(const geodesic::GeodesicResult& result, bool closedLoop,
-  vtkPolyData* output);
+  vtkPolyData* output, OutputReuse& reuse);
 
 } // namespace vtksurfacegeodesics
 

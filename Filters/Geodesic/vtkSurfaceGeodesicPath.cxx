@@ -4,6 +4,7 @@
 #include "vtkSurfaceGeodesicConversion.h"
 #include "vtkSurfaceGeodesicEndpoints.h"
 #include "vtkSurfaceGeodesicGather.h"
+#include "vtkSurfaceGeodesicOutputReuse.h"
 #include "vtkSurfaceGeodesicTopology.h"
 
 #include "vtkDataObject.h"
@@ -55,6 +56,9 @@ struct vtkSurfaceGeodesicPath::vtkInternals
   // The input the default endpoints were computed for (compared only).
   const vtkDataObject* DefaultsInput = nullptr;
   vtkMTimeType DefaultsMTime = 0;
+  // The objects of the last outputs, refilled by the next update when
+  // nobody else holds them (vtkSurfaceGeodesicOutputReuse.h).
+  vtksurfacegeodesics::OutputReuse PathObjects, AnnotationObjects, MarkerObjects;
 };
 
 //------------------------------------------------------------------------------
@@ -298,7 +302,7 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   vtkPolyData* markers = vtkPolyData::GetData(outputVector, 2);
   output->Initialize();
   markers->Initialize();
-  vtksurfacegeodesics::SetAnnotationText(annotation, "");
+  vtksurfacegeodesics::SetAnnotationText(annotation, "", this->Internals->AnnotationObjects);
   this->EndpointSource = 0;
   vtkInternals& internals = *this->Internals;
   // Every error leaves the output empty and returns 1, so that a bad
@@ -310,7 +314,8 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
     output->Initialize();
     if (this->ShowLengthAnnotation)
     {
-      vtksurfacegeodesics::SetAnnotationText(annotation, "No geodesic path: " + text);
+      vtksurfacegeodesics::SetAnnotationText(
+        annotation, "No geodesic path: " + text, internals.AnnotationObjects);
     }
     return 1;
   };
@@ -413,12 +418,14 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
     vtkWarningMacro(<< geodesic::notGloballyShortestWarning(result));
   }
 
-  vtksurfacegeodesics::BuildPathOutput(result, internals.Topology, this->SplitLegs, output);
-  vtksurfacegeodesics::BuildWaypointMarkers(result, this->ClosedLoop, markers);
+  vtksurfacegeodesics::BuildPathOutput(
+    result, internals.Topology, this->SplitLegs, output, internals.PathObjects);
+  vtksurfacegeodesics::BuildWaypointMarkers(
+    result, this->ClosedLoop, markers, internals.MarkerObjects);
   if (this->ShowLengthAnnotation)
   {
     vtksurfacegeodesics::SetAnnotationText(
-      annotation, vtksurfacegeodesics::LengthAnnotation(output));
+      annotation, vtksurfacegeodesics::LengthAnnotation(output), internals.AnnotationObjects);
   }
   this->UpdateProgress(1.0);
   return 1;

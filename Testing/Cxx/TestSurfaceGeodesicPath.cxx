@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "FilterTestUtilities.h"
 
@@ -21,8 +23,10 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSphereSource.h"
+#include "vtkStringArray.h"
 #include "vtkStripper.h"
 #include "vtkSurfaceGeodesicPath.h"
+#include "vtkTable.h"
 #include "vtkTriangleFilter.h"
 #include "vtkXMLPolyDataReader.h"
 
@@ -37,6 +41,17 @@ void OnSphere(double latitude, double longitude, double r, double x[3])
   x[0] = r * std::cos(la) * std::cos(lo);
   x[1] = r * std::cos(la) * std::sin(lo);
   x[2] = r * std::sin(la);
+}
+
+// `filter` on a 32 x 16 `sphere` from vertex 0 to 1, updated.
+void UpdateSpherePath(vtkSphereSource* sphere, vtkSurfaceGeodesicPath* filter)
+{
+  sphere->SetThetaResolution(32);
+  sphere->SetPhiResolution(16);
+  filter->SetInputConnection(sphere->GetOutputPort());
+  filter->SetStartVertex(0);
+  filter->SetEndVertex(1);
+  filter->Update();
 }
 
 vtkSmartPointer<vtkPolyData> PointsOnly(const std::vector<std::array<double, 3>>& xs)
@@ -192,13 +207,8 @@ TEST(SurfaceGeodesicPath, OutputInitialPathGivesTheEdgePath)
 TEST(SurfaceGeodesicPath, TopologyIsBuiltOnceWhileOnlyEndpointsChange)
 {
   vtkNew<vtkSphereSource> sphere;
-  sphere->SetThetaResolution(32);
-  sphere->SetPhiResolution(16);
   vtkNew<vtkSurfaceGeodesicPath> filter;
-  filter->SetInputConnection(sphere->GetOutputPort());
-  filter->SetStartVertex(0);
-  filter->SetEndVertex(1);
-  filter->Update();
+  UpdateSpherePath(sphere, filter);
   EXPECT_EQ(filter->GetTopologyBuildCount(), 1);
   const double poles = FieldValue(filter->GetOutput(), "GeodesicLength");
 
@@ -223,6 +233,68 @@ TEST(SurfaceGeodesicPath, TopologyIsBuiltOnceWhileOnlyEndpointsChange)
   EXPECT_EQ(filter->GetTopologyBuildCount(), 2);
   filter->Update();
   EXPECT_EQ(filter->GetTopologyBuildCount(), 2);
+}
+
+// An Update that only moves the end points refills the previous output's
+// arrays when nobody else holds them (their creation was most of the
+// output's cost), and never touches those someone holds: a shallow copy
+// downstream, or a reference kept to an array.
+TEST(SurfaceGeodesicPath, AnUpdateRefillsOnlyTheObjectsNobodyElseHolds)
+{
+  vtkNew<vtkSphereSource> sphere;
+  vtkNew<vtkSurfaceGeodesicPath> filter;
+  UpdateSpherePath(sphere, filter);
+  auto arrayOf = [&](const char* name) { return filter->GetOutput()->GetPointData()->GetArray(name); };
+  auto annotation = [&]() {
+    return vtkStringArray::SafeDownCast(filter->GetAnnotationOutput()->GetColumnByName("Text"))->GetValue(0);
+  };
+  vtkDataArray* firstArcLength = arrayOf("ArcLength");
+  vtkPoints* firstPoints = filter->GetOutput()->GetPoints();
+  const std::string firstText = annotation();
+
+  filter->SetEndVertex(20);
+  filter->Update();
+  EXPECT_EQ(arrayOf("ArcLength"), firstArcLength);
+  EXPECT_EQ(filter->GetOutput()->GetPoints(), firstPoints);
+  vtkDataArray* arcLength = arrayOf("ArcLength");
+  const double length = FieldValue(filter->GetOutput(), "GeodesicLength");
+  EXPECT_EQ(arcLength->GetTuple1(arcLength->GetNumberOfTuples() - 1), length);
+  EXPECT_NE(annotation(), firstText);
+  CheckPathInvariants(filter->GetOutput(), sphere->GetOutput());
+
+  // Held: a reference to ArcLength, a shallow copy of the output and of the
+  // Endpoints output (as a downstream filter keeps them).
+  vtkSmartPointer<vtkDataArray> held = arcLength;
+  std::vector<double> heldValues;
+  for (vtkIdType i = 0; i < held->GetNumberOfTuples(); ++i)
+  {
+    heldValues.push_back(held->GetTuple1(i));
+  }
+  vtkNew<vtkPolyData> copy, markersCopy;
+  copy->ShallowCopy(filter->GetOutput());
+  markersCopy->ShallowCopy(filter->GetWaypointMarkersOutput());
+  const vtkIdType copyPoints = copy->GetNumberOfPoints();
+  double lastPoint[3], lastMarker[3];
+  copy->GetPoint(copyPoints - 1, lastPoint);
+  markersCopy->GetPoint(1, lastMarker);
+
+  filter->SetEndVertex(300);
+  filter->Update();
+  EXPECT_NE(arrayOf("ArcLength"), held.Get());
+  EXPECT_NE(filter->GetOutput()->GetPoints(), copy->GetPoints());
+  EXPECT_NE(filter->GetWaypointMarkersOutput()->GetPoints(), markersCopy->GetPoints());
+  ASSERT_EQ(held->GetNumberOfTuples(), static_cast<vtkIdType>(heldValues.size()));
+  for (vtkIdType i = 0; i < held->GetNumberOfTuples(); ++i)
+  {
+    EXPECT_EQ(held->GetTuple1(i), heldValues[i]);
+  }
+  ASSERT_EQ(copy->GetNumberOfPoints(), copyPoints);
+  EXPECT_EQ(copy->GetPoint(copyPoints - 1)[0], lastPoint[0]);
+  EXPECT_EQ(copy->GetPoint(copyPoints - 1)[2], lastPoint[2]);
+  EXPECT_EQ(markersCopy->GetPoint(1)[0], lastMarker[0]);
+  EXPECT_EQ(FieldValue(copy, "GeodesicLength"), length);
+  EXPECT_NE(FieldValue(filter->GetOutput(), "GeodesicLength"), length);
+  CheckPathInvariants(filter->GetOutput(), sphere->GetOutput());
 }
 
 // Port 1 beats Waypoints, which beat WaypointIds, which beat the start/end
