@@ -3,9 +3,10 @@ port 2) outputs of the pure-Python filter, as the C++ filter makes them
 (Filters/Geodesic/vtkSurfaceGeodesicAnnotation.cxx and BuildWaypointMarkers
 in vtkSurfaceGeodesicConversion.cxx)."""
 import numpy as np
-from vtkmodules.util.numpy_support import numpy_to_vtk
-from vtkmodules.vtkCommonCore import VTK_DOUBLE, vtkIntArray, vtkPoints, vtkStringArray
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkCommonCore import vtkIntArray, vtkStringArray
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+
+from .vtk_arrays import OutputReuse
 
 
 def _field_value(path, name):
@@ -43,27 +44,22 @@ def set_annotation_text(table, text):
     table.AddColumn(column)
 
 
-def waypoint_markers(path, closed_loop):
+def waypoint_markers(path, closed_loop, markers=None, reuse=None):
     """A vertex cell at every waypoint of `path` (a GeodesicPath), with the
-    point array WaypointIndex; a closed loop does not repeat its first."""
+    point array WaypointIndex; a closed loop does not repeat its first. Made
+    in `markers` (an empty vtkPolyData, a new one by default), returned, with
+    the objects of `reuse` (vtk_arrays.OutputReuse; new ones by default)."""
+    reuse = reuse or OutputReuse()
     indices = [int(i) for i in path.leg_starts]
     if not indices or indices[0] != 0:
         indices.insert(0, 0)
     last = len(path.points) - 1
     if not closed_loop and last > indices[-1]:
         indices.append(last)
-    points = vtkPoints()
-    points.SetData(numpy_to_vtk(np.ascontiguousarray(path.points[indices], dtype=np.float64),
-                                deep=True, array_type=VTK_DOUBLE))
-    vertices = vtkCellArray()
-    waypoint_index = vtkIntArray()
-    waypoint_index.SetName("WaypointIndex")
-    for k in range(len(indices)):
-        vertices.InsertNextCell(1)
-        vertices.InsertCellPoint(k)
-        waypoint_index.InsertNextValue(k)
-    markers = vtkPolyData()
-    markers.SetPoints(points)
-    markers.SetVerts(vertices)
-    markers.GetPointData().AddArray(waypoint_index)
+    count = np.arange(len(indices))
+    if markers is None:
+        markers = vtkPolyData()
+    markers.SetPoints(reuse.points(path.points[indices]))
+    markers.SetVerts(reuse.cells(np.arange(len(indices) + 1), count))
+    markers.GetPointData().AddArray(reuse.array(vtkIntArray, count, "WaypointIndex"))
     return markers

@@ -11,13 +11,16 @@ from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
 from vtkmodules.vtkCommonCore import (VTK_DOUBLE, vtkCommand, vtkIdList, vtkObject, vtkOutputWindow,
                                       vtkPoints)
 from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkDataSet, vtkPointSet, vtkPolyData, vtkTable
-from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
+from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkDemandDrivenPipeline
 
 from . import _core
 from .mesh import GeodesicMesh
+from .vtk_arrays import OutputReuse
 from .vtk_annotation import length_annotation, set_annotation_text, waypoint_markers
 from .vtk_surface import Welding, convert_dataset, path_polydata
 from .vtk_properties import define_properties
+
+_REQUEST_DATA = vtkDemandDrivenPipeline.REQUEST_DATA()
 
 
 class _TopologyCache:
@@ -88,6 +91,8 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         self._waypoints = None
         self._observed = {}
         self._cache = _TopologyCache()
+        # The objects of the last outputs, refilled when nobody else holds them.
+        self._path_objects, self._marker_objects = OutputReuse(), OutputReuse()
         self._topology_build_count = 0
         self._endpoint_source = 0
         self._defaults_key = None
@@ -273,9 +278,20 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
                 self._report(vtkCommand.WarningEvent, "Warning", warning)
         return not self._cache.error
 
+    # The core calls back into Python (the GIL taken) a dozen times a path to
+    # report progress, a tenth of a short path's time: only when someone
+    # observes the ProgressEvent (ParaView does; it is also how a run is
+    # aborted, AbortExecuteOn() from an observer).
     def _progress(self, fraction):
         self.UpdateProgress(0.05 + 0.9 * fraction)
         return not self.GetAbortExecute()
+
+    def ProcessRequest(self, request, in_info, out_info):
+        # The filter only implements RequestData: the base class's dispatch
+        # tests each of the Update's half-dozen requests against four keys.
+        if request.Has(_REQUEST_DATA):
+            return self.RequestData(request, in_info, out_info)
+        return 1
 
     def RequestData(self, request, in_info, out_info):
         output = vtkPolyData.GetData(out_info, 0)
@@ -301,7 +317,8 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
                 waypoints, source, closed_loop=v["ClosedLoop"], global_=v["Global"],
                 max_iterations=v["MaximumIterations"],
                 convergence_tolerance=v["ConvergenceTolerance"], initial_path=v["OutputInitialPath"],
-                progress=self._progress, warn=False, threads=v["NumberOfThreads"])
+                progress=self._progress if self.HasObserver(vtkCommand.ProgressEvent) else None,
+                warn=False, threads=v["NumberOfThreads"])
         except ValueError as error:
             if getattr(error, "cancelled", False) and self.GetAbortExecute():
                 # AbortExecuteOn() during the run: an empty output, as VTK's
@@ -314,9 +331,9 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
             return 1
         for warning in path.warnings:
             self._report(vtkCommand.WarningEvent, "Warning", warning)
-        output.ShallowCopy(path_polydata(path, self._cache.triangle_cell, v["SplitLegs"],
-                                        self._cache.welding))
-        markers.ShallowCopy(waypoint_markers(path, v["ClosedLoop"]))
+        path_polydata(path, self._cache.triangle_cell, v["SplitLegs"], self._cache.welding, output,
+                      self._path_objects)
+        waypoint_markers(path, v["ClosedLoop"], markers, self._marker_objects)
         if v["ShowLengthAnnotation"]:
             set_annotation_text(self._annotation, length_annotation(output))
         self.UpdateProgress(1.0)

@@ -6,12 +6,13 @@ does not ship), in the same cell order, so both filters see the same mesh."""
 import dataclasses
 
 import numpy as np
-from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonCore import VTK_DOUBLE, VTK_ID_TYPE, vtkDoubleArray, vtkIntArray, vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPointSet, vtkPolyData
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdTypeArray, vtkIntArray
+from vtkmodules.vtkCommonDataModel import vtkPointSet, vtkPolyData
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 
 from . import _core
+from .vtk_arrays import OutputReuse
 
 
 @dataclasses.dataclass
@@ -157,68 +158,51 @@ def convert_dataset(dataset):
     return collected
 
 
-def _named(array, name):
-    array.SetName(name)
-    return array
-
-
-def _field(array, name, value):
-    array.SetName(name)
-    array.SetNumberOfTuples(1)
-    array.SetTuple1(0, value)
-    return array
-
-
-def path_polydata(path, triangle_cell, split_legs, welding=None):
+def path_polydata(path, triangle_cell, split_legs, welding=None, output=None, reuse=None):
     """The filter's output for a surfacegeodesics.GeodesicPath: the polyline,
-    its point arrays and field data (see vtkSurfaceGeodesicPath.h). With
-    `welding`, edge and face points name their cell's own corner ids."""
+    its point arrays and field data (see vtkSurfaceGeodesicPath.h), made in
+    `output` (an empty vtkPolyData, a new one by default), which it returns,
+    with the objects of `reuse` (vtk_arrays.OutputReuse, the filter's for
+    this output; new objects by default). With `welding`, edge and face
+    points name their cell's own corner ids."""
+    reuse = reuse or OutputReuse()
     n = len(path.points)
-    points = vtkPoints()
-    points.SetData(numpy_to_vtk(path.points, deep=True, array_type=VTK_DOUBLE))
-
     starts = list(path.leg_starts) if split_legs else []
     if not starts or starts[0] != 0:
         starts.insert(0, 0)
     ends = starts[1:] + [n - 1]
     # Legs share their waypoint: leg i runs from starts[i] to ends[i] inclusive.
-    connectivity = np.concatenate([np.arange(s, e + 1) for s, e in zip(starts, ends)])
-    offsets = np.concatenate([[0], np.cumsum([e - s + 1 for s, e in zip(starts, ends)])])
-    lines = vtkCellArray()
-    lines.SetData(numpy_to_vtk(offsets.astype(np.int64), deep=True, array_type=VTK_ID_TYPE),
-                  numpy_to_vtk(connectivity.astype(np.int64), deep=True, array_type=VTK_ID_TYPE))
+    if len(starts) == 1:  # one polyline (the common case, without a Python loop)
+        connectivity, offsets = np.arange(n), np.array([0, n])
+    else:
+        connectivity = np.concatenate([np.arange(s, e + 1) for s, e in zip(starts, ends)])
+        offsets = np.concatenate([[0], np.cumsum([e - s + 1 for s, e in zip(starts, ends)])])
 
     # Vertices keep their point id; edge and face points name the input cell.
     on_face = path.element_type != 0
     input_triangle = np.where(on_face, path.element_id, 0)
     element_id = np.where(on_face, triangle_cell[input_triangle], path.element_id)
-    element_vertices = np.asarray(path.element_vertices, dtype=np.int64)
+    element_vertices = path.element_vertices
     if welding is not None and welding.representative is not None and len(element_vertices):
         element_vertices = np.where(on_face[:, None],
                                     welding.input_corners(input_triangle, element_vertices),
                                     element_vertices)
-    output = vtkPolyData()
-    output.SetPoints(points)
-    output.SetLines(lines)
+    if output is None:
+        output = vtkPolyData()
+    output.SetPoints(reuse.points(path.points))
+    output.SetLines(reuse.cells(offsets, connectivity))
     pd = output.GetPointData()
-    pd.AddArray(_named(numpy_to_vtk(path.arc_length, deep=True, array_type=VTK_DOUBLE), "ArcLength"))
-    element_type = vtkIntArray()
-    element_type.SetNumberOfTuples(n)
-    vtk_to_numpy(element_type)[:] = path.element_type
-    pd.AddArray(_named(element_type, "ElementType"))
-    pd.AddArray(_named(numpy_to_vtk(element_id.astype(np.int64), deep=True, array_type=VTK_ID_TYPE),
-                       "ElementId"))
-    pd.AddArray(_named(numpy_to_vtk(element_vertices, deep=True, array_type=VTK_ID_TYPE),
-                       "ElementVertices"))
-    pd.AddArray(_named(numpy_to_vtk(path.weights, deep=True, array_type=VTK_DOUBLE),
-                       "ParametricCoordinates"))
+    pd.AddArray(reuse.array(vtkDoubleArray, path.arc_length, "ArcLength"))
+    pd.AddArray(reuse.array(vtkIntArray, path.element_type, "ElementType"))
+    pd.AddArray(reuse.array(vtkIdTypeArray, element_id, "ElementId"))
+    pd.AddArray(reuse.array(vtkIdTypeArray, element_vertices, "ElementVertices"))
+    pd.AddArray(reuse.array(vtkDoubleArray, path.weights, "ParametricCoordinates"))
     pd.SetActiveScalars("ArcLength")
 
     fd = output.GetFieldData()
-    fd.AddArray(_field(vtkDoubleArray(), "GeodesicLength", path.length))
-    fd.AddArray(_field(vtkDoubleArray(), "InitialPathLength", path.initial_length))
-    fd.AddArray(_field(vtkIntArray(), "Iterations", path.iterations))
-    fd.AddArray(_field(vtkIntArray(), "LocallyShortest", 1 if path.locally_shortest else 0))
-    fd.AddArray(_field(vtkIntArray(), "GloballyShortest", 1 if path.globally_shortest else 0))
+    fd.AddArray(reuse.value(vtkDoubleArray, path.length, "GeodesicLength"))
+    fd.AddArray(reuse.value(vtkDoubleArray, path.initial_length, "InitialPathLength"))
+    fd.AddArray(reuse.value(vtkIntArray, path.iterations, "Iterations"))
+    fd.AddArray(reuse.value(vtkIntArray, 1 if path.locally_shortest else 0, "LocallyShortest"))
+    fd.AddArray(reuse.value(vtkIntArray, 1 if path.globally_shortest else 0, "GloballyShortest"))
     return output
-

@@ -5,7 +5,9 @@ import math
 
 import numpy as np
 import pytest
+from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkFiltersSources import vtkLineSource, vtkSphereSource
 
 import surfacegeodesics
@@ -121,6 +123,59 @@ def test_topology_is_cached_until_the_input_changes():
     assert geodesic.GetTopologyBuildCount() == 2
     assert length(geodesic) == fresh_length(sphere, (0.5, 0, 0), (0, 0.5, 0))
     assert length(geodesic) > 2.5  # the sphere of radius 2
+
+
+def test_an_update_refills_only_the_objects_nobody_else_holds():
+    # As the C++ filter (TestSurfaceGeodesicPath.AnUpdateRefillsOnlyTheObjects
+    # NobodyElseHolds): the last outputs' objects are refilled when free,
+    # never when a Python variable, a numpy view or a shallow copy holds them.
+    sphere, geodesic = sphere_pipeline()
+    geodesic.SetStartVertex(0)
+    geodesic.SetEndVertex(1)
+    geodesic.Update()
+
+    def address(name):  # the array's VTK object, without keeping a reference to it
+        return geodesic.GetOutput().GetPointData().GetArray(name).__this__
+
+    first = address("ArcLength"), geodesic.GetOutput().GetPoints().__this__, \
+        geodesic.GetOutput(2).GetPoints().__this__
+    geodesic.SetEndVertex(20)
+    geodesic.Update()
+    assert (address("ArcLength"), geodesic.GetOutput().GetPoints().__this__,
+            geodesic.GetOutput(2).GetPoints().__this__) == first
+    length_to_20 = length(geodesic)
+
+    held_array = geodesic.GetOutput().GetPointData().GetArray("ElementId")
+    held_values = held_array.GetValue(held_array.GetNumberOfTuples() - 1)
+    view = vtk_to_numpy(geodesic.GetOutput().GetPointData().GetArray("ArcLength"))
+    view_copy = view.copy()
+    copy, markers_copy = vtkPolyData(), vtkPolyData()
+    copy.ShallowCopy(geodesic.GetOutput())
+    markers_copy.ShallowCopy(geodesic.GetOutput(2))
+    copy_points = vtk_to_numpy(copy.GetPoints().GetData()).copy()
+    markers_points = vtk_to_numpy(markers_copy.GetPoints().GetData()).copy()
+    geodesic.SetEndVertex(300)
+    geodesic.Update()
+    assert address("ElementId") != held_array.__this__ and address("ArcLength") != first[0]
+    assert held_array.GetValue(held_array.GetNumberOfTuples() - 1) == held_values
+    np.testing.assert_array_equal(view, view_copy)
+    np.testing.assert_array_equal(vtk_to_numpy(copy.GetPoints().GetData()), copy_points)
+    np.testing.assert_array_equal(vtk_to_numpy(markers_copy.GetPoints().GetData()), markers_points)
+    assert copy.GetFieldData().GetArray("GeodesicLength").GetValue(0) == length_to_20
+    del held_array, view, copy, markers_copy
+    # Refilled or not, the outputs are those of a new filter.
+    for end in (20, 300):
+        geodesic.SetEndVertex(end)
+        geodesic.Update()
+        fresh = vtkSurfaceGeodesicPath()
+        fresh.SetInputConnection(sphere.GetOutputPort())
+        fresh.SetStartVertex(0)
+        fresh.SetEndVertex(end)
+        fresh.Update()
+        assert_same_output(pip_cases.output_arrays(geodesic.GetOutput()),
+                           pip_cases.output_arrays(fresh.GetOutput()), "refilled")
+        assert pip_cases.extra_outputs(geodesic)["markers"].tolist() == \
+            pip_cases.extra_outputs(fresh)["markers"].tolist()
 
 
 def test_editing_a_waypoint_list_reexecutes():
