@@ -21,6 +21,13 @@
 #   batch           the pairs of the bunny, Nefertiti and bunny-1M as one batch
 #                   (geodesic::computePaths) on 1 and 2 threads: pairs/s, and
 #                   whether both give the same results to the last bit
+# and the case of issue 27:
+#   fixed-cost      spot's pairs, local mode: the numpy API's time per path, the C++
+#                   and pip filters' per Update that only moves the end points, and
+#                   the floors of their kind (vtkPassThrough; an empty
+#                   VTKPythonAlgorithmBase with the same ports) side by side
+#                   (bench_fixed_cost.py; needs the CMake build and the pip
+#                   environments of Tools/run-pip-tests.sh)
 # Meshes: spot, stanford-bunny, nefertiti (pairs and exact lengths from
 # reference/exact-vertex-pairs.csv) and the bunny midpoint-subdivided to
 # 1.1M and 4.4M triangles (random far-apart pairs between original vertices,
@@ -44,6 +51,8 @@
 #   BENCH_CORE_REV    git revision whose Filters/Core is measured (exported with git
 #                     archive into the build directory; default: the work tree's Filters/Core)
 #   BENCH_CORE_DIR    or a Filters/Core directory to build the C++ benchmark against
+#   BENCH_PIP_PYTHONS space-separated Pythons with the pip package for fixed-cost (default:
+#                     build-pip/py311-vtk-newest and py311-vtk-oldest, where they exist)
 #   BENCH_JOBS        build parallelism (default 2)
 #   BENCH_WRITE_MD    1 (default): write BENCHMARKS.md; 0: only print
 set -euo pipefail
@@ -55,7 +64,7 @@ data="${BENCH_DATA_DIR:-$root/../shared/data}"
 mesh_dir="${BENCH_MESH_DIR:-$data/meshes}"
 ref_csv="$data/reference/exact-vertex-pairs.csv"
 budget="${BENCH_BUDGET:-300}"
-methods="${BENCH_METHODS:-ours,ours-1thread,ours-global,meshlib,flipout,vtk-dijkstra,paraview-fmm,mmp,long-paths,requery,batch}"
+methods="${BENCH_METHODS:-ours,ours-1thread,ours-global,meshlib,flipout,vtk-dijkstra,paraview-fmm,mmp,long-paths,requery,batch,fixed-cost}"
 meshes="${BENCH_MESHES:-spot,stanford-bunny,nefertiti,bunny-1M,bunny-4M}"
 big_pairs="${BENCH_BIG_PAIRS:-20}"
 grid_sizes="${BENCH_GRID_SIZES:-200,400,800}"
@@ -329,6 +338,51 @@ PY
   done
 fi
 
+# 3e. The fixed cost of an Update (issue 27): spot, local mode, the numpy API
+#     and both filters with their floors; one line per pip environment.
+if want fixed-cost; then
+  module="$filter_build/lib/python3.11/site-packages"
+  pip_pythons="${BENCH_PIP_PYTHONS:-}"
+  if [ -z "$pip_pythons" ]; then
+    for name in py311-vtk-newest py311-vtk-oldest; do
+      if [ -x "$root/build-pip/$name/bin/python" ]; then
+        pip_pythons="${pip_pythons:+$pip_pythons }$root/build-pip/$name/bin/python"
+      fi
+    done
+  fi
+  if [ ! -d "$module/surfacegeodesics" ] || [ -z "$pip_pythons" ]; then
+    echo "   fixed-cost skipped: needs the C++ filter module in $module and a pip environment" \
+      "(Tools/run-pip-tests.sh, or BENCH_PIP_PYTHONS)"
+  else
+    log "fixed-cost on spot (numpy API, C++ filter, pip filter)"
+    fixed_args=(--mesh "$mesh_dir/spot.obj" --mesh-name spot.obj --pairs "$ref_csv" --cache "$cache")
+    fixed_dir="$results/fixed-cost"  # not *.json of $results: make_table.py reads those
+    rm -rf "$fixed_dir"
+    mkdir -p "$fixed_dir"
+    fixed_results=()
+    # Three alternating runs of each side; the report takes each time's best.
+    for run in 1 2 3; do
+      (cd "$bench_src" && PYTHONPATH="$module" /usr/bin/python3 bench_fixed_cost.py --side cxx \
+        "${fixed_args[@]}" --out "$fixed_dir/cxx-$run.json") | sed 's/^/   /'
+      fixed_results+=("$fixed_dir/cxx-$run.json")
+      k=0
+      for python in $pip_pythons; do
+        k=$((k + 1))
+        (cd "$bench_src" && "$python" bench_fixed_cost.py --side pip "${fixed_args[@]}" \
+          --out "$fixed_dir/pip-$k-$run.json") | sed 's/^/   /'
+        fixed_results+=("$fixed_dir/pip-$k-$run.json")
+      done
+    done
+    /usr/bin/python3 "$bench_src/bench_fixed_cost.py" --report "${fixed_results[@]}" \
+      >"$fixed_dir/report.txt"
+    sed 's/^/   /' "$fixed_dir/report.txt"
+  fi
+fi
+fixed_cost_note=()
+if [ -s "$results/fixed-cost/report.txt" ]; then
+  fixed_cost_note=(--extra-note "$(tr '\n' ' ' <"$results/fixed-cost/report.txt")")
+fi
+
 # 4. The table, with the versions measured. BENCH_METHODS=none rebuilds it from the
 #    results and run description of the last run.
 labels=""
@@ -372,4 +426,5 @@ the times are wall-clock times (ours, also on the long paths, on two threads per
 filter runs one path on 2 cores; ours, one thread per path and every other method on one \
 thread) and can be noisy." \
   --extra-note "Time budget $budget s per method and mesh; pairs left when it is spent are \
-skipped (the paths column says how many were done)."
+skipped (the paths column says how many were done)." \
+  "${fixed_cost_note[@]}"
