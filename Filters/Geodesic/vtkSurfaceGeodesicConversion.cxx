@@ -1,6 +1,5 @@
 #include "vtkSurfaceGeodesicConversion.h"
 
-
 #include "vtkSurfaceGeodesicOutputReuse.h"
 #include "vtkSurfaceGeodesicTopology.h"
 
@@ -57,7 +56,6 @@ bool ConvertSurface(vtkPolyData* input, SurfaceArrays& out, std::string& error)
   {
     points->GetPoint(i, &out.Points[3 * i]);
   }
-  out.Triangles.reserve(3 * static_cast<std::size_t>(numPolys + numStrips));
 
   // Cell ids of vtkPolyData: verts, then lines, then polys, then strips.
   // The polygons are triangulated by the core (not vtkPolygon's ear cut,
@@ -99,6 +97,7 @@ bool ConvertSurface(vtkPolyData* input, SurfaceArrays& out, std::string& error)
     out.SkippedCells = triangulated.skipped;
   }
 
+  out.Triangles.reserve(out.Triangles.size() + 3 * static_cast<std::size_t>(numStrips));
   vtkIdType cellId = firstPoly + numPolys;
   auto strips = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
   for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell(), ++cellId)

@@ -28,7 +28,8 @@ class GeodesicPath:
     element_type: 0 vertex, 1 edge, 2 face. element_id: the vertex id, or for
     an edge or face point the row of `faces` of the face (or of a face
     containing the edge; its cell when `faces` is a flat cell array).
-    element_vertices: 3 vertex ids (-1 unused), weights: their weights (point = sum of weights times vertex positions).
+    element_vertices: 3 vertex ids (-1 unused), weights: their weights
+    (point = sum of weights times vertex positions).
     leg_starts: index of the first point of each leg. globally_shortest:
     the global mode certified every leg as the shortest path between its
     ends. warnings: why the relaxation stopped early, why the global mode
@@ -109,7 +110,8 @@ class GeodesicMesh:
         if representative is not None:
             self._mesh.set_welding(np.ascontiguousarray(representative, dtype=np.int64))
         # Dropped degenerate triangles, non-manifold edges (warn=False: only kept here).
-        self.warnings = ([_core.fanned_polygons_warning(fanned)] if fanned else []) + list(self._mesh.warnings)
+        self.warnings = [_core.fanned_polygons_warning(fanned)] if fanned else []
+        self.warnings += self._mesh.warnings
         for warning in self.warnings if warn else ():
             warnings.warn(warning, stacklevel=2)
 

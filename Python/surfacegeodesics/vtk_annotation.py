@@ -34,14 +34,12 @@ def length_annotation(path):
     return "Geodesic length: %.6g (%s)" % (length, verdict)
 
 
-def set_annotation_text(table, text):
-    """The table's one string column "Text" with one row."""
-    column = vtkStringArray()
-    column.SetName("Text")
-    column.SetNumberOfValues(1)
-    column.SetValue(0, text)
+def set_annotation_text(table, text, reuse=None):
+    """The table's one string column "Text" with one row, from `reuse`
+    (vtk_arrays.OutputReuse, the filter's for this output; a new column by
+    default)."""
     table.Initialize()
-    table.AddColumn(column)
+    table.AddColumn((reuse or OutputReuse()).value(vtkStringArray, text, "Text"))
 
 
 def waypoint_markers(path, closed_loop, markers=None, reuse=None):

@@ -93,6 +93,7 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         self._cache = _TopologyCache()
         # The objects of the last outputs, refilled when nobody else holds them.
         self._path_objects, self._marker_objects = OutputReuse(), OutputReuse()
+        self._annotation_objects = OutputReuse()
         self._topology_build_count = 0
         self._endpoint_source = 0
         self._defaults_key = None
@@ -230,7 +231,8 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         self._report(vtkCommand.ErrorEvent, "ERROR", message)
         output.Initialize()
         if self._values["ShowLengthAnnotation"] and self._annotation is not None:
-            set_annotation_text(self._annotation, "No geodesic path: " + message)
+            set_annotation_text(self._annotation, "No geodesic path: " + message,
+                                self._annotation_objects)
         return 1
 
     def _waypoint_list(self, in_info):
@@ -299,7 +301,7 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         markers = vtkPolyData.GetData(out_info, 2)
         output.Initialize()
         markers.Initialize()
-        set_annotation_text(self._annotation, "")
+        set_annotation_text(self._annotation, "", self._annotation_objects)
         self._endpoint_source = 0
         self.last_error = None
         # Every error leaves the output empty and returns 1, so that a bad
@@ -335,7 +337,8 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
                       self._path_objects)
         waypoint_markers(path, v["ClosedLoop"], markers, self._marker_objects)
         if v["ShowLengthAnnotation"]:
-            set_annotation_text(self._annotation, length_annotation(output))
+            set_annotation_text(self._annotation, length_annotation(output),
+                                self._annotation_objects)
         self.UpdateProgress(1.0)
         return 1
 

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -103,6 +105,30 @@ TEST(PolygonTriangulation, CollinearCornersMakeNoFlatTriangle) {
                        4.0, 0.1);
   checkedTriangulation(planar({{0, 0}, {0.25, 0}, {0.5, 0}, {0.75, 0}, {1, 0}, {1, 1}, {0, 1}}), iota(7), kUp,
                        1.0, 0.05);
+}
+
+TEST(PolygonTriangulation, RandomStarShapedPolygons) {
+  // Simple polygons of 4 to 60 corners at random angles and radii around
+  // the origin, which they enclose (many reflex corners): every one is
+  // clipped into a valid triangulation.
+  std::mt19937 random(27);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::size_t n = 4 + trial % 57;
+    // Gaps between successive angles below pi: the origin sees every edge.
+    std::vector<std::pair<double, double>> xy;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double a = 2.0 * M_PI * (static_cast<double>(k) + 0.8 * unit(random)) / static_cast<double>(n);
+      const double r = 0.3 + 0.7 * unit(random);
+      xy.emplace_back(r * std::cos(a), r * std::sin(a));
+    }
+    double area = 0.0;  // shoelace
+    for (std::size_t k = 0; k < n; ++k) {
+      area += xy[k].first * xy[(k + 1) % n].second - xy[(k + 1) % n].first * xy[k].second;
+    }
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    checkedTriangulation(planar(xy), iota(n), kUp, 0.5 * area, 0.0);
+  }
 }
 
 TEST(PolygonTriangulation, NonPlanarQuadTakesItsBetterDiagonal) {
