@@ -360,7 +360,7 @@ if want fixed-cost; then
     rm -rf "$fixed_dir"
     mkdir -p "$fixed_dir"
     fixed_results=()
-    # Three alternating runs of each side; the report takes each time's best.
+    # Three alternating runs of each side; the report takes the quietest of each.
     for run in 1 2 3; do
       (cd "$bench_src" && PYTHONPATH="$module" /usr/bin/python3 bench_fixed_cost.py --side cxx \
         "${fixed_args[@]}" --out "$fixed_dir/cxx-$run.json") | sed 's/^/   /'

@@ -20,9 +20,14 @@ def length_annotation(path):
     length = _field_value(path, "GeodesicLength") if path is not None else -1.0
     if path is None or path.GetNumberOfPoints() == 0 or length < 0.0:
         return ""
-    global_ = _field_value(path, "GloballyShortest")
-    local = _field_value(path, "LocallyShortest")
-    # GloballyShortest is missing from outputs of older versions (files).
+    return annotation_text(length, _field_value(path, "GloballyShortest"),
+                           _field_value(path, "LocallyShortest"))
+
+
+def annotation_text(length, global_, local):
+    """The annotation of a path of `length` whose GloballyShortest and
+    LocallyShortest values are global_ and local (-1 when missing, as in
+    outputs of older versions (files), which have no GloballyShortest)."""
     if global_ == 1.0:
         verdict = "certified globally shortest"
     elif local != 1.0:

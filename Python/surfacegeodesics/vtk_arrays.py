@@ -31,10 +31,10 @@ class _Kept:
     def fill(self, values):
         """Sizes the array to `values` (n values, or (n, k) for k components)
         and copies them in, one block."""
-        array = self.obj
-        if array.GetNumberOfTuples() != len(values):
-            array.SetNumberOfTuples(len(values))
-        if len(values):
+        array, n = self.obj, len(values)
+        if array.GetNumberOfTuples() != n:
+            array.SetNumberOfTuples(n)
+        if n:
             np.frombuffer(array, dtype=self.dtype)[:] = values.ravel()
         array.Modified()
 

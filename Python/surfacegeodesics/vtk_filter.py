@@ -16,7 +16,7 @@ from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkDemandDrivenPipe
 from . import _core
 from .mesh import GeodesicMesh
 from .vtk_arrays import OutputReuse
-from .vtk_annotation import length_annotation, set_annotation_text, waypoint_markers
+from .vtk_annotation import annotation_text, set_annotation_text, waypoint_markers
 from .vtk_surface import Welding, convert_dataset, path_polydata
 from .vtk_properties import define_properties
 
@@ -337,8 +337,9 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
                       self._path_objects)
         waypoint_markers(path, v["ClosedLoop"], markers, self._marker_objects)
         if v["ShowLengthAnnotation"]:
-            set_annotation_text(self._annotation, length_annotation(output),
-                                self._annotation_objects)
+            # length_annotation(output)'s text, from the path (not read back).
+            text = annotation_text(path.length, float(path.globally_shortest), float(path.locally_shortest))
+            set_annotation_text(self._annotation, text, self._annotation_objects)
         self.UpdateProgress(1.0)
         return 1
 

@@ -11,9 +11,9 @@ at most 0.05 ms above its floor. Every method runs once per round, the rounds
 interleaved so that a busy machine slows them alike (each method run twice in
 a round, the second run timed), and each pair's time is its best round. The C++ filter runs in Debian's Python with the CMake build,
 the numpy API in the pip environment: its fixed cost compares two processes,
-so the report takes each time's best over several runs of each side
-(Tools/run-benchmarks.sh alternates them), which a load that comes and goes
-affects least.
+so the report takes the quietest of several runs of each side (the
+smallest sum of its times; Tools/run-benchmarks.sh alternates them), which a
+load that comes and goes affects least.
 
     /usr/bin/python3 bench_fixed_cost.py --side cxx --mesh M.obj --pairs P.csv --mesh-name spot.obj --out cxx.json
     VENV/bin/python  bench_fixed_cost.py --side pip --mesh M.obj --pairs P.csv --mesh-name spot.obj --out pip.json
@@ -134,17 +134,18 @@ def measure(side, polydata, points, faces, pairs, rounds):
 
 
 def _best(results):
-    """The results of one side and VTK version merged: each time's best run."""
-    merged = {}
+    """Of the runs of one side and VTK version, the quietest (the smallest
+    sum of its times), so that the times compared come from one run."""
+    best = {}
     for r in results:
         key = (r["side"], r["vtk"])
-        if key not in merged:
-            merged[key] = dict(r, times_ms=dict(r["times_ms"]), runs=0)
-        m = merged[key]
-        m["runs"] += 1
-        for name, value in r["times_ms"].items():
-            m["times_ms"][name] = min(m["times_ms"][name], value)
-    return list(merged.values())
+        total = sum(r["times_ms"].values())
+        runs = best[key][1] + 1 if key in best else 1
+        if key not in best or total < sum(best[key][0]["times_ms"].values()):
+            best[key] = (r, runs)
+        else:
+            best[key] = (best[key][0], runs)
+    return [dict(r, runs=runs) for r, runs in best.values()]
 
 
 def report(results):
@@ -171,8 +172,8 @@ def report(results):
                      % (t["pip-filter"], pip["vtk"], fixed, t["pip-floor"], margins[-1]))
         verdict = ("meets" if all(m <= TARGET_MS for m in margins) else
                    "misses by %.3f ms" % (max(margins) - TARGET_MS))
-        lines.append("Fixed cost per Update on %s, %d pairs, local mode, best of %d interleaved rounds "
-                     "and %d runs: %s; %s the target of %.2f ms above the floor" % (
+        lines.append("Fixed cost per Update on %s, %d pairs, local mode, best of %d interleaved rounds, "
+                     "quietest of %d runs: %s; %s the target of %.2f ms above the floor" % (
                          pip["mesh"], pip["pairs"], pip["rounds"], pip["runs"], " | ".join(parts),
                          verdict, TARGET_MS))
     return lines
