@@ -210,6 +210,8 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopolo
   auto elementId = reuse.Array<vtkIdTypeArray>("ElementId", 1, n);
   auto elementVertices = reuse.Array<vtkIdTypeArray>("ElementVertices", 3, n);
   auto parametric = reuse.Array<vtkDoubleArray>("ParametricCoordinates", 3, n);
+  // PyVista's name (its geodesic() adds it): scripts index the input with it.
+  auto originalIds = reuse.Array<vtkIdTypeArray>("vtkOriginalPointIds", 1, n);
 
   const geodesic::PathElements elements = geodesic::describePath(result, mesh);
   for (vtkIdType i = 0; i < n; ++i)
@@ -238,6 +240,7 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopolo
     elementId->SetValue(i, id);
     elementVertices->SetTypedTuple(i, vertices);
     parametric->SetTypedTuple(i, elements.weights[i].data());
+    originalIds->SetValue(i, type == 0 ? id : -1);
   }
 
   // One polyline, or one per leg; consecutive legs share their waypoint.
@@ -273,6 +276,7 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopolo
   pd->AddArray(elementId);
   pd->AddArray(elementVertices);
   pd->AddArray(parametric);
+  pd->AddArray(originalIds);
   pd->SetActiveScalars("ArcLength");
 
   auto addField = [output, &reuse](auto array, double value) {
@@ -284,6 +288,13 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopolo
   addField(reuse.Array<vtkIntArray>("Iterations", 1, 1), result.iterations);
   addField(reuse.Array<vtkIntArray>("LocallyShortest", 1, 1), result.locallyShortest ? 1 : 0);
   addField(reuse.Array<vtkIntArray>("GloballyShortest", 1, 1), result.globallyShortest ? 1 : 0);
+}
+
+void EmptyOutput(vtkPolyData* output, OutputReuse& reuse)
+{
+  output->Initialize();
+  output->SetPoints(reuse.Points(0));
+  output->SetLines(reuse.Cells());
 }
 
 void BuildWaypointMarkers(

@@ -56,15 +56,23 @@ vtkSmartPointer<vtkPolyData> OuterSurface(vtkDataSet* input);
 
 // Fills `output` with the path: double-precision points, one vtkPolyLine (or
 // one per leg with splitLegs; legs share their waypoint), the point arrays
-// ArcLength, ElementType, ElementId, ElementVertices, ParametricCoordinates
-// and the field data GeodesicLength, InitialPathLength, Iterations,
-// LocallyShortest (see vtkSurfaceGeodesicPath.h). Ids are the input's:
+// ArcLength, ElementType, ElementId, ElementVertices, ParametricCoordinates,
+// vtkOriginalPointIds (the point id of a vertex, -1 elsewhere) and the field
+// data GeodesicLength, InitialPathLength, Iterations, LocallyShortest,
+// GloballyShortest (see vtkSurfaceGeodesicPath.h). Ids are the input's:
 // `topology` maps mesh faces to input cells and their corners. The points,
 // cells and arrays come from `reuse`, the filter's for this output: the last
 // update's, refilled, when nobody else holds them
 // (vtkSurfaceGeodesicOutputReuse.h).
 void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopology& topology,
   bool splitLegs, vtkPolyData* output, OutputReuse& reuse);
+
+// Empties `output` as vtkDijkstraGraphGeodesicPath leaves it when there is
+// no path: an empty vtkPoints (not null: code written for VTK's filters
+// reads GetPoints()->GetNumberOfPoints()) and an empty line cell array,
+// from `reuse` (one of its own: the filter empties its outputs at the start
+// of every update, and made new ones each time).
+void EmptyOutput(vtkPolyData* output, OutputReuse& reuse);
 
 // Fills `output` with one vertex cell per waypoint of the path (its first
 // point, the start of every further leg and, for an open path, its last

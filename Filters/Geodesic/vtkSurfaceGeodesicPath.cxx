@@ -59,6 +59,8 @@ struct vtkSurfaceGeodesicPath::vtkInternals
   // The objects of the last outputs, refilled by the next update when
   // nobody else holds them (vtkSurfaceGeodesicOutputReuse.h).
   vtksurfacegeodesics::OutputReuse PathObjects, AnnotationObjects, MarkerObjects;
+  // Those of the empty outputs every update starts from (and fails with).
+  vtksurfacegeodesics::OutputReuse EmptyPathObjects, EmptyMarkerObjects;
 };
 
 //------------------------------------------------------------------------------
@@ -204,7 +206,7 @@ int vtkSurfaceGeodesicPath::FillOutputPortInformation(int port, vtkInformation* 
 bool vtkSurfaceGeodesicPath::UpdateTopology(vtkDataSet* input)
 {
   std::vector<std::string> warnings;
-  if (this->Internals->Topology.Update(input, this->MergeCoincidentPoints, warnings))
+  if (this->Internals->Topology.Update(input, this->MergeCoincidentPoints, this->MergeTolerance, warnings))
   {
     ++this->TopologyBuildCount;
     for (const std::string& warning : warnings)
@@ -243,7 +245,7 @@ void vtkSurfaceGeodesicPath::UpdateDefaultEndpoints()
   std::vector<std::string> warnings; // RequestData reports them
   if (parallel)
   {
-    topology.Update(input, this->MergeCoincidentPoints, warnings);
+    topology.Update(input, this->MergeCoincidentPoints, this->MergeTolerance, warnings);
   }
   else
   {
@@ -300,8 +302,8 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkTable* annotation = vtkTable::GetData(outputVector, 1);
   vtkPolyData* markers = vtkPolyData::GetData(outputVector, 2);
-  output->Initialize();
-  markers->Initialize();
+  vtksurfacegeodesics::EmptyOutput(output, this->Internals->EmptyPathObjects);
+  vtksurfacegeodesics::EmptyOutput(markers, this->Internals->EmptyMarkerObjects);
   vtksurfacegeodesics::SetAnnotationText(annotation, "", this->Internals->AnnotationObjects);
   this->EndpointSource = 0;
   vtkInternals& internals = *this->Internals;
@@ -311,7 +313,7 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   auto fail = [&](const std::string& message) {
     const std::string text = message + internals.Topology.SoupHint();
     vtkErrorMacro(<< text);
-    output->Initialize();
+    vtksurfacegeodesics::EmptyOutput(output, internals.EmptyPathObjects);
     if (this->ShowLengthAnnotation)
     {
       vtksurfacegeodesics::SetAnnotationText(
@@ -398,7 +400,7 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   {
     // Cancelled (AbortExecuteOn() during the run): an empty output, as VTK's
     // filters leave it; not an error.
-    output->Initialize();
+    vtksurfacegeodesics::EmptyOutput(output, internals.EmptyPathObjects);
     return 1;
   }
   if (result.status.code == geodesic::StatusCode::NotConverged)
@@ -454,6 +456,7 @@ void vtkSurfaceGeodesicPath::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SplitLegs: " << this->SplitLegs << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "MergeCoincidentPoints: " << this->MergeCoincidentPoints << "\n";
+  os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
   os << indent << "ShowLengthAnnotation: " << this->ShowLengthAnnotation << "\n";
   os << indent << "TopologyBuildCount: " << this->TopologyBuildCount << "\n";
   os << indent << "EndpointSource: " << this->EndpointSource << "\n";

@@ -46,7 +46,9 @@
  *     area), GetDefaultStartPoint() and GetDefaultEndPoint().
  * Coordinates (1, 2, 4) are projected to the closest point of the surface
  * (on a face or an edge; they are not snapped to the nearest vertex). At
- * least two waypoints are needed.
+ * least two waypoints are needed; one that is the same surface point as the
+ * one before it is skipped, and when all are one point (StartVertex ==
+ * EndVertex) the path is that point: one point, GeodesicLength 0, certified.
  *
  * Output: one vtkPolyLine (one per leg with SplitLegs), double-precision
  * points, and
@@ -56,7 +58,8 @@
  *    face or of a face containing the edge), `ElementVertices` (3 point ids
  *    of that vertex, edge or triangle, -1 when unused) and
  *    `ParametricCoordinates` (the weights of `ElementVertices`: the point is
- *    sum_i w_i x(ElementVertices_i));
+ *    sum_i w_i x(ElementVertices_i)) and `vtkOriginalPointIds` (the point id
+ *    where the path point is a vertex, -1 elsewhere; PyVista's name);
  *  - field data `GeodesicLength`, `InitialPathLength` (the initial shortest
  *    edge path), `Iterations` (relaxation passes), `LocallyShortest` (1
  *    when every interior path vertex passed the locally-shortest test) and
@@ -101,8 +104,9 @@
  *
  * On bad input (no surface, an id out of range, a non-finite coordinate,
  * waypoints on different connected components, ...) the filter reports the
- * problem with vtkErrorMacro and produces an empty but valid output; the
- * pipeline keeps running.
+ * problem with vtkErrorMacro and produces an empty but valid output (an
+ * empty vtkPoints and empty line cells, as vtkDijkstraGraphGeodesicPath
+ * leaves it, never null points); the pipeline keeps running.
  */
 #ifndef vtkSurfaceGeodesicPath_h
 #define vtkSurfaceGeodesicPath_h
@@ -261,13 +265,30 @@ public:
 
   ///@{
   /**
-   * Weld points with exactly equal coordinates before building the topology,
-   * so that triangle soups (every face corner its own point) become connected
-   * surfaces. Default on; off keeps coincident points apart (seams are cuts).
+   * Weld points with equal coordinates (within MergeTolerance) before
+   * building the topology, so that triangle soups (every face corner its own
+   * point) become connected surfaces. Default on; off keeps coincident points
+   * apart (seams are cuts).
    */
   vtkSetMacro(MergeCoincidentPoints, bool);
   vtkGetMacro(MergeCoincidentPoints, bool);
   vtkBooleanMacro(MergeCoincidentPoints, bool);
+  ///@}
+
+  ///@{
+  /**
+   * With MergeCoincidentPoints, points closer than this fraction of the
+   * diagonal of the input's bounding box are welded too (as
+   * vtkCleanPolyData's Tolerance). The default, 1e-10, welds copies of a
+   * point that differ only by rounding (the poles of UV spheres made by other
+   * tools, one copy per meridian; fans split into copies of their centre),
+   * whose triangles would otherwise be needles with no usable shape that cut
+   * the surface open; distinct points of a real mesh are far apart at this
+   * scale. 0 welds exactly equal points only. Lengths change by at most the
+   * tolerance for each welded point a path passes.
+   */
+  vtkSetClampMacro(MergeTolerance, double, 0.0, 1.0);
+  vtkGetMacro(MergeTolerance, double);
   ///@}
 
   ///@{
@@ -352,6 +373,7 @@ protected:
   bool SplitLegs = false;
   int NumberOfThreads = 0;
   bool MergeCoincidentPoints = true;
+  double MergeTolerance = 1e-10; // geodesic::kDefaultMergeTolerance
   bool ShowLengthAnnotation = true;
   double DefaultStartPoint[3] = { 0.0, 0.0, 0.0 };
   double DefaultEndPoint[3] = { 1.0, 1.0, 1.0 };

@@ -30,7 +30,8 @@ class GeodesicPath:
     containing the edge; its cell when `faces` is a flat cell array).
     element_vertices: 3 vertex ids (-1 unused), weights: their weights
     (point = sum of weights times vertex positions).
-    leg_starts: index of the first point of each leg. globally_shortest:
+    leg_starts: index of the first point of each leg (a path from a point to
+    itself is that one point, of length 0). globally_shortest:
     the global mode certified every leg as the shortest path between its
     ends. warnings: why the relaxation stopped early, why the global mode
     could not certify the path, if so (the filter's warnings).
@@ -55,8 +56,19 @@ class GeodesicPath:
     def __len__(self):
         return len(self.points)
 
+    @property
+    def original_point_ids(self):
+        """The vertex id where a path point is a vertex, -1 elsewhere (the
+        filters' vtkOriginalPointIds array, PyVista's name)."""
+        return np.where(self.element_type == 0, self.element_id, -1)
+
 
 def is_vertex_id(value):
+    """Whether value is a vertex id: an integer, Python's or numpy's of any
+    kind, a 0-d integer array (np.array(5), what indexing some arrays gives)
+    included; not a bool."""
+    if isinstance(value, np.ndarray):
+        return value.ndim == 0 and np.issubdtype(value.dtype, np.integer)
     return isinstance(value, numbers.Integral) and not isinstance(value, bool)
 
 
@@ -96,9 +108,16 @@ def triangles_from_faces(faces, points):
 class GeodesicMesh:
     """The topology and solver of one triangle mesh, reused by every query."""
 
-    def __init__(self, points, faces, warn=True, representative=None):
-        """representative (for welded meshes, see vtk_surface.weld): the
-        vertex each point id stands for in vertex-id waypoints."""
+    def __init__(self, points, faces, warn=True, representative=None,
+                 merge_tolerance=_core.DEFAULT_MERGE_TOLERANCE):
+        """merge_tolerance: points closer than this fraction of the diagonal
+        of the points' box are welded first, as the filters' MergeTolerance
+        (the default 1e-10 welds copies that differ by rounding; 0: exactly
+        equal points only; None: no welding); a welded point's id stands for
+        its representative, the smallest id welded with it, which results
+        name. representative (the filters' own welding, see
+        vtk_surface.Welding; merge_tolerance is then not applied): the vertex
+        each point id stands for in vertex-id waypoints."""
         points = np.ascontiguousarray(points, dtype=np.float64)
         if points.ndim != 2 or points.shape[1] != 3:
             raise ValueError("points must be an (N, 3) array of coordinates; got shape %s."
@@ -106,6 +125,11 @@ class GeodesicMesh:
         triangles, self._face_of_triangle, fanned = triangles_from_faces(faces, points)
         if len(triangles) == 0:
             raise ValueError(_core.no_surface_message(len(points), 0, 0))
+        if representative is None and merge_tolerance is not None:
+            welded, count = _core.weld_coincident_points(points, float(merge_tolerance))
+            if count > 0:
+                representative = welded
+                triangles = _core.apply_welding(welded, triangles)
         self._mesh = _core.Mesh(points, triangles)
         if representative is not None:
             self._mesh.set_welding(np.ascontiguousarray(representative, dtype=np.int64))
@@ -131,15 +155,17 @@ class GeodesicMesh:
         return None if start < 0 else (start, end)
 
     def path(self, start, end, **options):
-        """The geodesic from start to end, each a vertex id or a point (x, y, z)."""
+        """The geodesic from start to end, each a vertex id or a point (x, y, z);
+        start == end gives that one point (length 0)."""
         start_label = "StartVertex" if is_vertex_id(start) else "StartPoint"
         end_label = "EndVertex" if is_vertex_id(end) else "EndPoint"
         return self.compute([(start_label, start), (end_label, end)],
                             start_label + "/" + end_label, **options)
 
     def path_through(self, waypoints, closed_loop=False, **options):
-        """The geodesic through waypoints in order: vertex ids, points, or a mix;
-        closed_loop returns to the first."""
+        """The geodesic through waypoints in order: vertex ids, points, or a mix
+        (a waypoint equal to the one before it is skipped); closed_loop
+        returns to the first."""
         items = list(waypoints)
         if items and all(is_vertex_id(w) for w in items):
             labelled, source = [("WaypointIds[%d]" % i, w) for i, w in enumerate(items)], "WaypointIds"

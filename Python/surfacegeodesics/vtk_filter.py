@@ -2,8 +2,9 @@
 headers, so the C++ module cannot be built against it). It has the C++
 class's properties, defaults, ports, output and error behaviour (see
 Filters/Geodesic/vtkSurfaceGeodesicPath.h): errors go to the ErrorEvent (or
-VTK's output window) and leave an empty output; the topology is built once
-per input and reused while only endpoints or options change.
+VTK's output window) and leave an empty output (an empty vtkPoints and
+empty line cells, as vtkDijkstraGraphGeodesicPath leaves it); the topology
+is built once per input and reused while only endpoints or options change.
 
 Not mirrored: the MPI gather of the C++ filter (pip VTK has no MPI
 controller), PrintSelf."""
@@ -17,7 +18,7 @@ from . import _core
 from .mesh import GeodesicMesh
 from .vtk_arrays import OutputReuse
 from .vtk_annotation import annotation_text, set_annotation_text, waypoint_markers
-from .vtk_surface import Welding, convert_dataset, path_polydata
+from .vtk_surface import Welding, convert_dataset, empty_output, path_polydata
 from .vtk_properties import define_properties
 
 _REQUEST_DATA = vtkDemandDrivenPipeline.REQUEST_DATA()
@@ -34,9 +35,9 @@ class _TopologyCache:
         self.welding = None
         self.error = None
 
-    def update(self, polydata, merge, warnings):
+    def update(self, polydata, merge, tolerance, warnings):
         """Rebuilds for a new or modified input; returns True if it did."""
-        key = (polydata.__this__, polydata.GetMTime(), bool(merge))
+        key = (polydata.__this__, polydata.GetMTime(), bool(merge), float(tolerance))
         if key == self.key:
             return False
         self.key, self.mesh, self.triangle_cell, self.welding, self.error = key, None, None, None, None
@@ -53,8 +54,8 @@ class _TopologyCache:
                 warnings.append(_core.fanned_polygons_warning(surface.fan_triangulated))
             # Computed either way: with welding off, the coincident count is
             # what tells a soup apart from a surface that is really slit.
-            self.welding = Welding(surface, merge)
-            self.mesh = GeodesicMesh(surface.points, self.welding.triangles, warn=False,
+            self.welding = Welding(surface, merge, tolerance)
+            self.mesh = GeodesicMesh(surface.points, self.welding.triangles, warn=False, merge_tolerance=None,
                                      representative=self.welding.representative)
             warnings.extend(self.mesh.warnings)
             self.triangle_cell = surface.triangle_cell
@@ -94,6 +95,8 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         # The objects of the last outputs, refilled when nobody else holds them.
         self._path_objects, self._marker_objects = OutputReuse(), OutputReuse()
         self._annotation_objects = OutputReuse()
+        # Those of the empty outputs every update starts from (and fails with).
+        self._empty_path_objects, self._empty_marker_objects = OutputReuse(), OutputReuse()
         self._topology_build_count = 0
         self._endpoint_source = 0
         self._defaults_key = None
@@ -118,6 +121,9 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
 
     def GetAnnotationOutput(self):
         return self.GetOutputDataObject(1)
+
+    def GetWaypointMarkersOutput(self):
+        return self.GetOutputDataObject(2)
 
     def SetInputData(self, *args):
         port, data = (0, args[0]) if len(args) == 1 else args
@@ -229,7 +235,7 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         message += self._cache.soup_hint()
         self.last_error = message
         self._report(vtkCommand.ErrorEvent, "ERROR", message)
-        output.Initialize()
+        empty_output(output, self._empty_path_objects)
         if self._values["ShowLengthAnnotation"] and self._annotation is not None:
             set_annotation_text(self._annotation, "No geodesic path: " + message,
                                 self._annotation_objects)
@@ -274,7 +280,8 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         """Rebuilds the topology if needed (reporting the build's warnings);
         False when the input has no usable topology."""
         warnings = []
-        if self._cache.update(surface, self._values["MergeCoincidentPoints"], warnings):
+        if self._cache.update(surface, self._values["MergeCoincidentPoints"],
+                              self._values["MergeTolerance"], warnings):
             self._topology_build_count += 1
             for warning in warnings:
                 self._report(vtkCommand.WarningEvent, "Warning", warning)
@@ -299,8 +306,8 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         output = vtkPolyData.GetData(out_info, 0)
         self._annotation = vtkTable.GetData(out_info, 1)
         markers = vtkPolyData.GetData(out_info, 2)
-        output.Initialize()
-        markers.Initialize()
+        empty_output(output, self._empty_path_objects)
+        empty_output(markers, self._empty_marker_objects)
         set_annotation_text(self._annotation, "", self._annotation_objects)
         self._endpoint_source = 0
         self.last_error = None
@@ -325,11 +332,11 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
             if getattr(error, "cancelled", False) and self.GetAbortExecute():
                 # AbortExecuteOn() during the run: an empty output, as VTK's
                 # filters leave it; not an error (as in the C++ filter).
-                output.Initialize()
+                empty_output(output, self._empty_path_objects)
                 return 1
             return self._fail(output, str(error))
         if self.GetAbortExecute():
-            output.Initialize()
+            empty_output(output, self._empty_path_objects)
             return 1
         for warning in path.warnings:
             self._report(vtkCommand.WarningEvent, "Warning", warning)

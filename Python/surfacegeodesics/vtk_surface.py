@@ -86,12 +86,15 @@ def convert_surface(polydata):
 
 
 class Welding:
-    """Exact-coincidence welding of a surface's points (geodesic/point_welding.h,
-    as vtkSurfaceGeodesicTopology.cxx applies it): `triangles` for the mesh
-    (welded when `merged`), the input's own corners kept to name them."""
+    """Welding of a surface's points (geodesic/point_welding.h, as
+    vtkSurfaceGeodesicTopology.cxx applies it): within `tolerance` (relative
+    to the box's diagonal) when `merge`, else exact coincidence only, to count
+    it; `triangles` for the mesh (welded when `merged`), the input's own
+    corners kept to name them."""
 
-    def __init__(self, surface, merge):
-        representative, self.coincident = _core.weld_coincident_points(surface.points)
+    def __init__(self, surface, merge, tolerance=0.0):
+        representative, self.coincident = _core.weld_coincident_points(
+            surface.points, float(tolerance) if merge else 0.0)
         self.merged = bool(merge)
         self.input_triangles = surface.triangles
         self.triangles = surface.triangles
@@ -158,13 +161,26 @@ def convert_dataset(dataset):
     return collected
 
 
+def empty_output(output, reuse=None):
+    """Empties a vtkPolyData output as vtkDijkstraGraphGeodesicPath leaves it
+    when there is no path (EmptyOutput in the C++ filter): an empty
+    vtkPoints, not None, and an empty line cell array, from `reuse` (the
+    filter's own for empty outputs: it empties them at the start of every
+    update; new objects by default)."""
+    reuse = reuse or OutputReuse()
+    output.Initialize()
+    output.SetPoints(reuse.points(np.zeros((0, 3))))
+    output.SetLines(reuse.cells(np.zeros(1, dtype=np.int64), np.zeros(0, dtype=np.int64)))
+
+
 def path_polydata(path, triangle_cell, split_legs, welding=None, output=None, reuse=None):
     """The filter's output for a surfacegeodesics.GeodesicPath: the polyline,
-    its point arrays and field data (see vtkSurfaceGeodesicPath.h), made in
-    `output` (an empty vtkPolyData, a new one by default), which it returns,
-    with the objects of `reuse` (vtk_arrays.OutputReuse, the filter's for
-    this output; new objects by default). With `welding`, edge and face
-    points name their cell's own corner ids."""
+    its point arrays (vtkOriginalPointIds included) and field data (see
+    vtkSurfaceGeodesicPath.h), made in `output` (an empty vtkPolyData, a new
+    one by default), which it returns, with the objects of `reuse`
+    (vtk_arrays.OutputReuse, the filter's for this output; new objects by
+    default). With `welding`, edge and face points name their cell's own
+    corner ids."""
     reuse = reuse or OutputReuse()
     n = len(path.points)
     starts = list(path.leg_starts) if split_legs else []
@@ -197,6 +213,7 @@ def path_polydata(path, triangle_cell, split_legs, welding=None, output=None, re
     pd.AddArray(reuse.array(vtkIdTypeArray, element_id, "ElementId"))
     pd.AddArray(reuse.array(vtkIdTypeArray, element_vertices, "ElementVertices"))
     pd.AddArray(reuse.array(vtkDoubleArray, path.weights, "ParametricCoordinates"))
+    pd.AddArray(reuse.array(vtkIdTypeArray, path.original_point_ids, "vtkOriginalPointIds"))
     pd.SetActiveScalars("ArcLength")
 
     fd = output.GetFieldData()

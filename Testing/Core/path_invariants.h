@@ -61,9 +61,30 @@ inline std::string checkResult(const TriangleMesh& mesh, const std::vector<Surfa
     if (r.status.message.empty()) return "failed status without a message";
     return "";
   }
+  // A waypoint at the same surface point as the one before it adds no leg
+  // (GeodesicSolver::pathStops); all one point: the path is that point.
+  std::vector<SurfacePoint> distinct;
+  for (const SurfacePoint& w : waypoints) {
+    if (distinct.empty() || distance(positionOf(mesh, distinct.back()), positionOf(mesh, w)) > 0 ||
+        !shareFace(mesh, distinct.back(), w)) {
+      distinct.push_back(w);
+    }
+  }
+  if (closedLoop && distinct.size() > 1 &&
+      distance(positionOf(mesh, distinct.back()), positionOf(mesh, distinct.front())) <= 0 &&
+      shareFace(mesh, distinct.back(), distinct.front())) {
+    distinct.pop_back();
+  }
+  if (distinct.size() == 1) {
+    if (closedLoop) return "a closed loop through one point did not fail";
+    if (r.points.size() != 1 || r.legStarts != std::vector<int>{0} || r.length != 0) {
+      return "a path from a point to itself is not that one point";
+    }
+    return "";
+  }
   if (r.points.size() < 2) return "fewer than two path points";
   std::vector<Vec3> stops;
-  for (const SurfacePoint& w : waypoints) stops.push_back(positionOf(mesh, w));
+  for (const SurfacePoint& w : distinct) stops.push_back(positionOf(mesh, w));
   if (closedLoop) stops.push_back(stops.front());
   const std::size_t numLegs = stops.size() - 1;
   if (r.legStarts.size() != numLegs) {
@@ -284,6 +305,18 @@ inline bool passesThrough(const GeodesicResult& r, int v) {
     if (p.where.kind == SurfacePoint::Kind::Vertex && p.where.id == v) return true;
   }
   return false;
+}
+
+// True when `r` is refused the global certificate for a piece of the
+// input's surface that the mesh leaves out (a non-manifold edge it cuts, a
+// flat triangle it could not keep: lost_surface.h), and the mesh really has
+// such pieces. The certificate would then hold for the mesh only.
+inline bool leftOutSurfaceExplains(const TriangleMesh& mesh, const GeodesicResult& r) {
+  const std::string& why = r.notGloballyShortestReason;
+  return (why.find("non-manifold edge between") != std::string::npos &&
+          mesh.nonManifoldEdges() > 0) ||
+         (why.find("could not be kept as a connection") != std::string::npos &&
+          !mesh.lostFaces().empty());
 }
 
 }  // namespace testing

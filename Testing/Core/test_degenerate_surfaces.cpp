@@ -1,0 +1,248 @@
+// The stress family of issue 27 (degenerate_meshes.h) through the front
+// ends' steps (welding with the default MergeTolerance, buildFrontEndMesh,
+// vertex ids by their representative), checked against bounds computed on
+// the input's own triangles (input_surface_bounds.h): on thousands of
+// random vertex pairs, no path is longer than the input's edge-graph path,
+// no certified path is longer than the Steiner-graph bound, and no vertex
+// whose triangles exist is refused as unused. A UV sphere whose pole
+// triangles were dropped (cut open at the poles) gave paths up to 4.7 times
+// PyVista's edge path, all certified.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <string>
+
+#include "degenerate_meshes.h"
+#include "geodesic/front_end.h"
+#include "geodesic/geodesic_solver.h"
+#include "geodesic/point_welding.h"
+#include "input_surface_bounds.h"
+#include "path_invariants.h"
+
+namespace geodesic {
+namespace {
+
+using testing::MeshArrays;
+
+struct FamilyMember {
+  std::string name;
+  MeshArrays arrays;
+};
+
+std::vector<FamilyMember> stressFamily() {
+  std::vector<FamilyMember> family;
+  struct Scale {
+    double scale, offset;
+    const char* name;
+  };
+  const Scale scales[] = {{1, 0, "unit"}, {1e-6, 0, "1e-6"}, {1e6, 3e6, "1e6 offset 3e6"}};
+  for (const Scale& s : scales) {
+    auto add = [&](const std::string& name, MeshArrays m) {
+      testing::transform(m, s.scale, s.offset);
+      family.push_back({name + " at " + s.name, std::move(m)});
+    };
+    add("uv sphere 24x12", testing::uvSphereWithCopiedPoles(24, 12, 4, false, 1));
+    add("uv sphere 32x16 with seam", testing::uvSphereWithCopiedPoles(32, 16, 16, true, 2));
+    add("capped cylinder", testing::cappedCylinderWithSplitFans(20, 5, 8, 3));
+    add("plane with defects", testing::planeWithDefects(12, 40, 4));
+  }
+  return family;
+}
+
+struct Built {
+  TriangleMesh mesh;
+  PointWelding welding;
+  std::vector<std::string> warnings;
+  Status status;
+};
+
+// What the filters do with a surface: weld within the tolerance, build.
+void buildAsTheFrontEndsDo(const MeshArrays& m, double relativeTolerance, Built& out) {
+  out.welding = weldCoincidentPoints(m.points, absoluteMergeTolerance(m.points, relativeTolerance));
+  std::vector<std::int64_t> triangles = m.triangles;
+  applyWelding(out.welding, triangles);
+  out.status = buildFrontEndMesh(m.points, triangles, out.mesh, out.warnings);
+}
+
+struct Counts {
+  int pairs = 0, certified = 0, longerThanEdges = 0, certifiedLongerThanSteiner = 0, refused = 0;
+};
+
+// Random vertex pairs of one member: the checks, counted.
+void checkPairs(const FamilyMember& member, double relativeTolerance, bool edgeBound,
+                Counts& counts) {
+  Built b;
+  buildAsTheFrontEndsDo(member.arrays, relativeTolerance, b);
+  ASSERT_TRUE(b.status.ok()) << member.name << ": " << b.status.message;
+  const MeshArrays& m = member.arrays;
+  const double slack =
+      10 * absoluteMergeTolerance(m.points, std::max(relativeTolerance, 1e-12));
+  GeodesicSolver solver(b.mesh);
+  GeodesicOptions global;
+  global.global = true;
+  testing::Random random(17);
+  const int n = m.numVertices();
+  for (int s = 0; s < 6; ++s) {
+    const std::int64_t source = static_cast<std::int64_t>(random.uniform() * n);
+    const std::vector<double> edges = testing::edgeGraphDistances(m.points, m.triangles, source);
+    const std::vector<double> steiner =
+        testing::steinerGraphDistances(m.points, m.triangles, source, 2);
+    for (int t = 0; t < 20; ++t) {
+      const std::int64_t target = static_cast<std::int64_t>(random.uniform() * n);
+      // Apart, or one point (welded copies: a path of length 0).
+      if (!std::isfinite(edges[target]) || edges[target] <= slack ||
+          b.welding.representative[source] == b.welding.representative[target]) {
+        continue;
+      }
+      SCOPED_TRACE(::testing::Message() << member.name << ": " << source << " -> " << target);
+      std::vector<SurfacePoint> stops;
+      const Status a = addVertexWaypoint(b.mesh, source, "StartVertex", stops,
+                                         b.welding.representative[source]);
+      const Status c = addVertexWaypoint(b.mesh, target, "EndVertex", stops,
+                                         b.welding.representative[target]);
+      ++counts.pairs;
+      if (!a.ok() || !c.ok()) {
+        const std::string& why = a.ok() ? c.message : a.message;
+        // Unwelded copies whose every triangle is a needle the mesh cannot
+        // keep: refused, and the sentence says why.
+        if (relativeTolerance == 0 && why.find("all degenerate") != std::string::npos) continue;
+        ++counts.refused;
+        ADD_FAILURE() << why;
+        continue;
+      }
+      const GeodesicResult r = solver.computePath(stops, global);
+      if (!r.status.ok()) {
+        ++counts.refused;
+        ADD_FAILURE() << r.status.message;
+        continue;
+      }
+      EXPECT_EQ(testing::checkResult(b.mesh, stops, false, r), "");
+      if (edgeBound && r.length > edges[target] * (1 + 1e-9) + slack) {
+        ++counts.longerThanEdges;
+        ADD_FAILURE() << "length " << r.length << " > the input's edge path " << edges[target];
+      }
+      if (r.globallyShortest) {
+        ++counts.certified;
+        if (r.length > steiner[target] * (1 + 1e-9) + slack) {
+          ++counts.certifiedLongerThanSteiner;
+          ADD_FAILURE() << "certified " << r.length << " > the Steiner bound " << steiner[target];
+        }
+      } else {
+        EXPECT_TRUE(testing::leftOutSurfaceExplains(b.mesh, r)) << r.notGloballyShortestReason;
+      }
+    }
+  }
+}
+
+TEST(DegenerateSurfaces, StressFamilyKeepsTheInputsBounds) {
+  Counts counts;
+  for (const FamilyMember& member : stressFamily()) {
+    checkPairs(member, kDefaultMergeTolerance, true, counts);
+  }
+  std::printf("[stress] %d pairs: %d certified, %d longer than the input's edge path, %d certified "
+              "and longer than the Steiner bound, %d refused\n",
+              counts.pairs, counts.certified, counts.longerThanEdges,
+              counts.certifiedLongerThanSteiner, counts.refused);
+  EXPECT_GT(counts.pairs, 1000);
+  EXPECT_EQ(counts.longerThanEdges + counts.certifiedLongerThanSteiner + counts.refused, 0);
+  // The welded poles and the joined flat triangles leave nothing out.
+  EXPECT_EQ(counts.certified, counts.pairs);
+}
+
+// Without welding (MergeTolerance 0) the poles stay apart and their needles
+// cannot all be kept: paths may be longer than the input's edges there, but
+// every certificate is still true (or withheld, naming the triangle).
+TEST(DegenerateSurfaces, WithoutWeldingNoCertificateIsFalse) {
+  Counts counts;
+  for (const FamilyMember& member : stressFamily()) checkPairs(member, 0, false, counts);
+  std::printf("[stress, tolerance 0] %d pairs: %d certified, %d certified and longer than the "
+              "Steiner bound\n", counts.pairs, counts.certified, counts.certifiedLongerThanSteiner);
+  EXPECT_EQ(counts.certifiedLongerThanSteiner + counts.refused, 0);
+  EXPECT_LT(counts.certified, counts.pairs);
+}
+
+TEST(DegenerateSurfaces, CopiedPolesAreWeldedAndTheirTrianglesKept) {
+  const MeshArrays m = testing::uvSphereWithCopiedPoles(24, 12, 4, true, 5);
+  Built b;
+  buildAsTheFrontEndsDo(m, kDefaultMergeTolerance, b);
+  ASSERT_TRUE(b.status.ok());
+  // Each pole: 25 copies, one of them kept; the seam column: 11 more.
+  EXPECT_EQ(b.welding.weldedPoints, 2 * 24 + 11);
+  EXPECT_EQ(b.mesh.boundaryEdges(), 0);
+  EXPECT_EQ(b.mesh.numComponents() - (m.numVertices() - 24 * 11 - 2), 1) << "one surface";
+  EXPECT_EQ(b.mesh.droppedFaces(), 2 * 24) << "the pole triangles that join two copies";
+  EXPECT_TRUE(b.mesh.lostFaces().empty());
+  // Exact welding leaves the poles and the seam open.
+  Built exact;
+  buildAsTheFrontEndsDo(m, 0, exact);
+  ASSERT_TRUE(exact.status.ok());
+  EXPECT_GT(exact.mesh.boundaryEdges(), 0);
+}
+
+TEST(DegenerateSurfaces, WeldingWithinATolerance) {
+  const double u = std::numeric_limits<double>::epsilon();
+  const std::vector<double> points = {
+      1, 2, 3,                      // 0
+      1 + 2 * u, 2, 3 - 4 * u,      // 1: a few ulps from 0
+      1, 2 + 1e-6, 3,               // 2: 1e-6 away: apart
+      5, 5, 5,                      // 3
+      5 + 4e-13, 5, 5,              // 4: welded to 3 ...
+      5 + 8e-13, 5, 5,              // 5: ... and, through 4, this one (a chain)
+      NAN, 0, 0,                    // 6: never welded
+  };
+  const PointWelding w = weldCoincidentPoints(points, 5e-13);
+  EXPECT_EQ(w.representative, (std::vector<std::int64_t>{0, 0, 2, 3, 3, 3, 6}));
+  EXPECT_EQ(w.weldedPoints, 3);
+  EXPECT_EQ(weldCoincidentPoints(points, 0).weldedPoints, 0);
+  // Relative to the box's diagonal, over the finite points only.
+  // sides 4, 3 and 2 (and some 1e-12): the diagonal sqrt(29).
+  EXPECT_NEAR(absoluteMergeTolerance(points, 1e-10), 1e-10 * std::sqrt(29.0), 1e-20);
+  EXPECT_EQ(absoluteMergeTolerance(points, 0), 0);
+}
+
+// Against all pairs: points with copies up to 1.5 tolerances away, many of
+// them next to the borders of the grid's columns (multiples of 64
+// tolerances), where a pair lies in two columns.
+TEST(DegenerateSurfaces, WeldingWithinAToleranceFindsEveryPair) {
+  const double tolerance = 1e-3;
+  testing::Random random(8);
+  std::vector<double> points;
+  for (int base = 0; base < 400; ++base) {
+    double x[3];
+    for (double& c : x) {
+      c = random.uniform(-2, 2);
+      // Half the points on a column border in x or y (z has none).
+      if (&c != &x[2] && random.uniform() < 0.5) c = std::round(c / (64 * tolerance)) * 64 * tolerance;
+    }
+    const int copies = static_cast<int>(random.uniform() * 4);
+    for (int k = 0; k <= copies; ++k) {
+      for (double c : x) points.push_back(c + (k ? random.uniform(-0.87, 0.87) * tolerance : 0));
+    }
+  }
+  const std::size_t n = points.size() / 3;
+  std::vector<std::int64_t> parent(n);
+  for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<std::int64_t>(i);
+  std::function<std::int64_t(std::int64_t)> root = [&](std::int64_t v) {
+    return parent[v] == v ? v : parent[v] = root(parent[v]);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      const Vec3 a(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
+      const Vec3 b(points[3 * j], points[3 * j + 1], points[3 * j + 2]);
+      if (norm2(a - b) > tolerance * tolerance) continue;
+      const std::int64_t ra = root(i), rb = root(j);
+      if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+    }
+  }
+  std::int64_t welded = 0;
+  for (std::size_t i = 0; i < n; ++i) welded += root(i) != static_cast<std::int64_t>(i);
+  const PointWelding w = weldCoincidentPoints(points, tolerance);
+  EXPECT_GT(welded, 300);
+  EXPECT_EQ(w.weldedPoints, welded);
+  for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(w.representative[i], root(i)) << i;
+}
+
+}  // namespace
+}  // namespace geodesic
