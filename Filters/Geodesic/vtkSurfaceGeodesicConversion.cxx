@@ -1,7 +1,6 @@
 #include "vtkSurfaceGeodesicConversion.h"
 
-#include <algorithm>
-
+#include "vtkSurfaceGeodesicOutputReuse.h"
 #include "vtkSurfaceGeodesicTopology.h"
 
 #include "vtkCellArray.h"
@@ -11,18 +10,17 @@
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
-#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkPolygon.h"
 #include "vtkCellData.h"
 #include "vtkSmartPointer.h"
 
 #include "geodesic/front_end.h"
+#include "geodesic/polygon_triangulation.h"
 
 namespace vtksurfacegeodesics
 {
@@ -58,67 +56,49 @@ bool ConvertSurface(vtkPolyData* input, SurfaceArrays& out, std::string& error)
   {
     points->GetPoint(i, &out.Points[3 * i]);
   }
-  out.Triangles.reserve(3 * static_cast<std::size_t>(numPolys + numStrips));
 
   // Cell ids of vtkPolyData: verts, then lines, then polys, then strips.
-  vtkIdType cellId = out.NumberOfVerts + out.NumberOfLines;
-  vtkNew<vtkPolygon> polygon;
-  vtkNew<vtkIdList> localTriangles;
-  auto polys = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
-  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell(), ++cellId)
+  // The polygons are triangulated by the core (not vtkPolygon's ear cut,
+  // whose triangles differ between VTK versions), as in the pip package.
+  const vtkIdType firstPoly = out.NumberOfVerts + out.NumberOfLines;
+  if (numPolys > 0)
   {
-    vtkIdType n;
-    const vtkIdType* ids;
-    polys->GetCurrentCell(n, ids);
-    if (n < 3)
+    std::vector<std::int64_t> offsets, connectivity;
+    const std::int64_t* offsetData;
+    const std::int64_t* connectivityData;
+    vtkCellArray* polys = input->GetPolys();
+    // 64-bit storage is read in place (its long long and std::int64_t are
+    // the same integers under two names); 32-bit storage is widened.
+    static_assert(sizeof(vtkTypeInt64) == sizeof(std::int64_t), "64-bit cell array storage");
+    if (polys->IsStorage64Bit())
     {
-      ++out.SkippedCells;
-      continue;
+      offsetData = reinterpret_cast<const std::int64_t*>(polys->GetOffsetsArray64()->GetPointer(0));
+      connectivityData =
+        reinterpret_cast<const std::int64_t*>(polys->GetConnectivityArray64()->GetPointer(0));
     }
-    if (n == 3)
+    else
     {
-      AddTriangle(out, ids[0], ids[1], ids[2], cellId);
-      continue;
+      const auto* o = polys->GetOffsetsArray32()->GetPointer(0);
+      const auto* c = polys->GetConnectivityArray32()->GetPointer(0);
+      offsets.assign(o, o + numPolys + 1);
+      connectivity.assign(c, c + polys->GetNumberOfConnectivityIds());
+      offsetData = offsets.data();
+      connectivityData = connectivity.data();
     }
-    // Ear cut handles non-convex polygons; a fan is the fallback for polygons
-    // it rejects (e.g. self-intersecting or degenerate ones) and for those
-    // naming a point that does not exist, whose coordinates cannot be read:
-    // fanned, they get the core's sentence for a triangle with such a corner.
-    const bool pointsExist =
-      std::all_of(ids, ids + n, [&](vtkIdType id) { return id >= 0 && id < numPoints; });
-    bool earCut = false;
-    if (pointsExist)
+    geodesic::PolygonTriangles triangulated = geodesic::triangulatePolygons(out.Points.data(),
+      numPoints, offsetData, static_cast<std::size_t>(numPolys), connectivityData);
+    out.Triangles = std::move(triangulated.triangles);
+    out.TriangleCell.reserve(triangulated.polygon.size());
+    for (const std::int64_t polygon : triangulated.polygon)
     {
-      polygon->GetPointIds()->SetNumberOfIds(n);
-      polygon->GetPoints()->SetNumberOfPoints(n);
-      for (vtkIdType k = 0; k < n; ++k)
-      {
-        polygon->GetPointIds()->SetId(k, ids[k]);
-        polygon->GetPoints()->SetPoint(k, points->GetPoint(ids[k]));
-      }
-      localTriangles->Reset();
-      earCut =
-        polygon->Triangulate(localTriangles) && localTriangles->GetNumberOfIds() == 3 * (n - 2);
+      out.TriangleCell.push_back(firstPoly + polygon);
     }
-    if (earCut)
-    {
-      for (vtkIdType t = 0; t < localTriangles->GetNumberOfIds(); t += 3)
-      {
-        AddTriangle(out, ids[localTriangles->GetId(t)], ids[localTriangles->GetId(t + 1)],
-          ids[localTriangles->GetId(t + 2)], cellId);
-      }
-      continue;
-    }
-    if (pointsExist)
-    {
-      ++out.FanTriangulated;
-    }
-    for (vtkIdType k = 1; k + 1 < n; ++k)
-    {
-      AddTriangle(out, ids[0], ids[k], ids[k + 1], cellId);
-    }
+    out.FanTriangulated = triangulated.fanned;
+    out.SkippedCells = triangulated.skipped;
   }
 
+  out.Triangles.reserve(out.Triangles.size() + 3 * static_cast<std::size_t>(numStrips));
+  vtkIdType cellId = firstPoly + numPolys;
   auto strips = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
   for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell(), ++cellId)
   {
@@ -219,35 +199,19 @@ bool ConvertDataSet(vtkDataSet* input, SurfaceArrays& out, std::string& error)
 }
 
 void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopology& topology,
-  bool splitLegs, vtkPolyData* output)
+  bool splitLegs, vtkPolyData* output, OutputReuse& reuse)
 {
   const geodesic::TriangleMesh& mesh = topology.Mesh();
   // Output: double-precision points along the path, with where each lies.
   const vtkIdType n = static_cast<vtkIdType>(result.points.size());
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
-  vtkNew<vtkDoubleArray> arcLength;
-  arcLength->SetName("ArcLength");
-  arcLength->SetNumberOfTuples(n);
-  vtkNew<vtkIntArray> elementType;
-  elementType->SetName("ElementType");
-  elementType->SetNumberOfTuples(n);
-  vtkNew<vtkIdTypeArray> elementId;
-  elementId->SetName("ElementId");
-  elementId->SetNumberOfTuples(n);
-  vtkNew<vtkIdTypeArray> elementVertices;
-  elementVertices->SetName("ElementVertices");
-  elementVertices->SetNumberOfComponents(3);
-  elementVertices->SetNumberOfTuples(n);
-  vtkNew<vtkDoubleArray> parametric;
-  parametric->SetName("ParametricCoordinates");
-  parametric->SetNumberOfComponents(3);
-  parametric->SetNumberOfTuples(n);
+  vtkSmartPointer<vtkPoints> points = reuse.Points(n);
+  auto arcLength = reuse.Array<vtkDoubleArray>("ArcLength", 1, n);
+  auto elementType = reuse.Array<vtkIntArray>("ElementType", 1, n);
+  auto elementId = reuse.Array<vtkIdTypeArray>("ElementId", 1, n);
+  auto elementVertices = reuse.Array<vtkIdTypeArray>("ElementVertices", 3, n);
+  auto parametric = reuse.Array<vtkDoubleArray>("ParametricCoordinates", 3, n);
   // PyVista's name (its geodesic() adds it): scripts index the input with it.
-  vtkNew<vtkIdTypeArray> originalIds;
-  originalIds->SetName("vtkOriginalPointIds");
-  originalIds->SetNumberOfTuples(n);
+  auto originalIds = reuse.Array<vtkIdTypeArray>("vtkOriginalPointIds", 1, n);
 
   const geodesic::PathElements elements = geodesic::describePath(result, mesh);
   for (vtkIdType i = 0; i < n; ++i)
@@ -280,7 +244,7 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopolo
   }
 
   // One polyline, or one per leg; consecutive legs share their waypoint.
-  vtkNew<vtkCellArray> lines;
+  vtkSmartPointer<vtkCellArray> lines = reuse.Cells();
   std::vector<vtkIdType> starts;
   if (splitLegs)
   {
@@ -315,31 +279,26 @@ void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopolo
   pd->AddArray(originalIds);
   pd->SetActiveScalars("ArcLength");
 
-  auto addField = [output](vtkDataArray* array, const char* name, double value) {
-    array->SetName(name);
-    array->SetNumberOfTuples(1);
+  auto addField = [output, &reuse](auto array, double value) {
     array->SetTuple1(0, value);
     output->GetFieldData()->AddArray(array);
   };
-  addField(vtkNew<vtkDoubleArray>(), "GeodesicLength", result.length);
-  addField(vtkNew<vtkDoubleArray>(), "InitialPathLength", result.initialLength);
-  addField(vtkNew<vtkIntArray>(), "Iterations", result.iterations);
-  addField(vtkNew<vtkIntArray>(), "LocallyShortest", result.locallyShortest ? 1 : 0);
-  addField(vtkNew<vtkIntArray>(), "GloballyShortest", result.globallyShortest ? 1 : 0);
+  addField(reuse.Array<vtkDoubleArray>("GeodesicLength", 1, 1), result.length);
+  addField(reuse.Array<vtkDoubleArray>("InitialPathLength", 1, 1), result.initialLength);
+  addField(reuse.Array<vtkIntArray>("Iterations", 1, 1), result.iterations);
+  addField(reuse.Array<vtkIntArray>("LocallyShortest", 1, 1), result.locallyShortest ? 1 : 0);
+  addField(reuse.Array<vtkIntArray>("GloballyShortest", 1, 1), result.globallyShortest ? 1 : 0);
 }
 
-void EmptyOutput(vtkPolyData* output)
+void EmptyOutput(vtkPolyData* output, OutputReuse& reuse)
 {
   output->Initialize();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  output->SetPoints(points);
-  vtkNew<vtkCellArray> lines;
-  output->SetLines(lines);
+  output->SetPoints(reuse.Points(0));
+  output->SetLines(reuse.Cells());
 }
 
 void BuildWaypointMarkers(
-  const geodesic::GeodesicResult& result, bool closedLoop, vtkPolyData* output)
+  const geodesic::GeodesicResult& result, bool closedLoop, vtkPolyData* output, OutputReuse& reuse)
 {
   std::vector<vtkIdType> indices;
   for (int start : result.legStarts)
@@ -355,17 +314,16 @@ void BuildWaypointMarkers(
   {
     indices.push_back(last);
   }
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> vertices;
-  vtkNew<vtkIntArray> waypointIndex;
-  waypointIndex->SetName("WaypointIndex");
-  for (std::size_t k = 0; k < indices.size(); ++k)
+  const vtkIdType n = static_cast<vtkIdType>(indices.size());
+  vtkSmartPointer<vtkPoints> points = reuse.Points(n);
+  vtkSmartPointer<vtkCellArray> vertices = reuse.Cells();
+  auto waypointIndex = reuse.Array<vtkIntArray>("WaypointIndex", 1, n);
+  for (vtkIdType k = 0; k < n; ++k)
   {
     const geodesic::Vec3& x = result.points[indices[k]].position;
-    vertices->InsertNextCell(1);
-    vertices->InsertCellPoint(points->InsertNextPoint(x.x, x.y, x.z));
-    waypointIndex->InsertNextValue(static_cast<int>(k));
+    points->SetPoint(k, x.x, x.y, x.z);
+    vertices->InsertNextCell(1, &k);
+    waypointIndex->SetValue(k, static_cast<int>(k));
   }
   output->SetPoints(points);
   output->SetVerts(vertices);

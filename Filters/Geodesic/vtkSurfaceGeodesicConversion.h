@@ -21,6 +21,7 @@ class vtkPolyData;
 namespace vtksurfacegeodesics
 {
 
+class OutputReuse;
 class SurfaceTopology;
 
 struct SurfaceArrays
@@ -30,11 +31,12 @@ struct SurfaceArrays
   std::vector<vtkIdType> TriangleCell; // input cell id of each triangle
   vtkIdType NumberOfVerts = 0;         // ignored vertex cells
   vtkIdType NumberOfLines = 0;         // ignored line cells
-  vtkIdType FanTriangulated = 0;       // polygons the ear cut rejected (fan used)
+  vtkIdType FanTriangulated = 0;       // polygons ear clipping refused (fan used)
   vtkIdType SkippedCells = 0;          // polygons / strips with fewer than 3 points
 };
 
-// Triangulates the polygons (ear cut via vtkPolygon, fan as fallback) and
+// Triangulates the polygons (geodesic/polygon_triangulation.h: ear clipping,
+// fan as fallback, the same triangles with every VTK) and
 // triangle strips of `input`. Cell ids follow vtkPolyData's numbering
 // (verts, lines, polys, strips). Returns false with `error` set when the
 // input has no polygon or strip to build a surface from.
@@ -58,21 +60,26 @@ vtkSmartPointer<vtkPolyData> OuterSurface(vtkDataSet* input);
 // vtkOriginalPointIds (the point id of a vertex, -1 elsewhere) and the field
 // data GeodesicLength, InitialPathLength, Iterations, LocallyShortest,
 // GloballyShortest (see vtkSurfaceGeodesicPath.h). Ids are the input's:
-// `topology` maps mesh faces to input cells and their corners.
+// `topology` maps mesh faces to input cells and their corners. The points,
+// cells and arrays come from `reuse`, the filter's for this output: the last
+// update's, refilled, when nobody else holds them
+// (vtkSurfaceGeodesicOutputReuse.h).
 void BuildPathOutput(const geodesic::GeodesicResult& result, const SurfaceTopology& topology,
-  bool splitLegs, vtkPolyData* output);
+  bool splitLegs, vtkPolyData* output, OutputReuse& reuse);
 
 // Empties `output` as vtkDijkstraGraphGeodesicPath leaves it when there is
 // no path: an empty vtkPoints (not null: code written for VTK's filters
-// reads GetPoints()->GetNumberOfPoints()) and an empty line cell array.
-void EmptyOutput(vtkPolyData* output);
+// reads GetPoints()->GetNumberOfPoints()) and an empty line cell array,
+// from `reuse` (one of its own: the filter empties its outputs at the start
+// of every update, and made new ones each time).
+void EmptyOutput(vtkPolyData* output, OutputReuse& reuse);
 
 // Fills `output` with one vertex cell per waypoint of the path (its first
 // point, the start of every further leg and, for an open path, its last
 // point), with the point array WaypointIndex (0, 1, ...): markers for the
-// start and end in a render view.
+// start and end in a render view; with the objects of `reuse`, as above.
 void BuildWaypointMarkers(const geodesic::GeodesicResult& result, bool closedLoop,
-  vtkPolyData* output);
+  vtkPolyData* output, OutputReuse& reuse);
 
 } // namespace vtksurfacegeodesics
 

@@ -4,6 +4,7 @@
 #include "vtkSurfaceGeodesicConversion.h"
 #include "vtkSurfaceGeodesicEndpoints.h"
 #include "vtkSurfaceGeodesicGather.h"
+#include "vtkSurfaceGeodesicOutputReuse.h"
 #include "vtkSurfaceGeodesicTopology.h"
 
 #include "vtkDataObject.h"
@@ -55,6 +56,11 @@ struct vtkSurfaceGeodesicPath::vtkInternals
   // The input the default endpoints were computed for (compared only).
   const vtkDataObject* DefaultsInput = nullptr;
   vtkMTimeType DefaultsMTime = 0;
+  // The objects of the last outputs, refilled by the next update when
+  // nobody else holds them (vtkSurfaceGeodesicOutputReuse.h).
+  vtksurfacegeodesics::OutputReuse PathObjects, AnnotationObjects, MarkerObjects;
+  // Those of the empty outputs every update starts from (and fails with).
+  vtksurfacegeodesics::OutputReuse EmptyPathObjects, EmptyMarkerObjects;
 };
 
 //------------------------------------------------------------------------------
@@ -296,9 +302,9 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkTable* annotation = vtkTable::GetData(outputVector, 1);
   vtkPolyData* markers = vtkPolyData::GetData(outputVector, 2);
-  vtksurfacegeodesics::EmptyOutput(output);
-  vtksurfacegeodesics::EmptyOutput(markers);
-  vtksurfacegeodesics::SetAnnotationText(annotation, "");
+  vtksurfacegeodesics::EmptyOutput(output, this->Internals->EmptyPathObjects);
+  vtksurfacegeodesics::EmptyOutput(markers, this->Internals->EmptyMarkerObjects);
+  vtksurfacegeodesics::SetAnnotationText(annotation, "", this->Internals->AnnotationObjects);
   this->EndpointSource = 0;
   vtkInternals& internals = *this->Internals;
   // Every error leaves the output empty and returns 1, so that a bad
@@ -307,10 +313,11 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   auto fail = [&](const std::string& message) {
     const std::string text = message + internals.Topology.SoupHint();
     vtkErrorMacro(<< text);
-    vtksurfacegeodesics::EmptyOutput(output);
+    vtksurfacegeodesics::EmptyOutput(output, internals.EmptyPathObjects);
     if (this->ShowLengthAnnotation)
     {
-      vtksurfacegeodesics::SetAnnotationText(annotation, "No geodesic path: " + text);
+      vtksurfacegeodesics::SetAnnotationText(
+        annotation, "No geodesic path: " + text, internals.AnnotationObjects);
     }
     return 1;
   };
@@ -393,7 +400,7 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
   {
     // Cancelled (AbortExecuteOn() during the run): an empty output, as VTK's
     // filters leave it; not an error.
-    vtksurfacegeodesics::EmptyOutput(output);
+    vtksurfacegeodesics::EmptyOutput(output, internals.EmptyPathObjects);
     return 1;
   }
   if (result.status.code == geodesic::StatusCode::NotConverged)
@@ -413,12 +420,14 @@ int vtkSurfaceGeodesicPath::RequestData(vtkInformation* vtkNotUsed(request),
     vtkWarningMacro(<< geodesic::notGloballyShortestWarning(result));
   }
 
-  vtksurfacegeodesics::BuildPathOutput(result, internals.Topology, this->SplitLegs, output);
-  vtksurfacegeodesics::BuildWaypointMarkers(result, this->ClosedLoop, markers);
+  vtksurfacegeodesics::BuildPathOutput(
+    result, internals.Topology, this->SplitLegs, output, internals.PathObjects);
+  vtksurfacegeodesics::BuildWaypointMarkers(
+    result, this->ClosedLoop, markers, internals.MarkerObjects);
   if (this->ShowLengthAnnotation)
   {
     vtksurfacegeodesics::SetAnnotationText(
-      annotation, vtksurfacegeodesics::LengthAnnotation(output));
+      annotation, vtksurfacegeodesics::LengthAnnotation(output), internals.AnnotationObjects);
   }
   this->UpdateProgress(1.0);
   return 1;

@@ -12,12 +12,16 @@ from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
 from vtkmodules.vtkCommonCore import (VTK_DOUBLE, vtkCommand, vtkIdList, vtkObject, vtkOutputWindow,
                                       vtkPoints)
 from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkDataSet, vtkPointSet, vtkPolyData, vtkTable
-from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
+from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkDemandDrivenPipeline
 
+from . import _core
 from .mesh import GeodesicMesh
-from .vtk_annotation import length_annotation, set_annotation_text, waypoint_markers
+from .vtk_arrays import OutputReuse
+from .vtk_annotation import annotation_text, set_annotation_text, waypoint_markers
 from .vtk_surface import Welding, convert_dataset, empty_output, path_polydata
 from .vtk_properties import define_properties
+
+_REQUEST_DATA = vtkDemandDrivenPipeline.REQUEST_DATA()
 
 
 class _TopologyCache:
@@ -47,9 +51,7 @@ class _TopologyCache:
                 warnings.append("%d polygons or strips with fewer than 3 points are ignored."
                                 % surface.skipped_cells)
             if surface.fan_triangulated > 0:
-                warnings.append("%d polygons could not be ear-cut (self-intersecting or degenerate) and "
-                                "were split into fans; apply Triangulate upstream for control over the "
-                                "triangulation." % surface.fan_triangulated)
+                warnings.append(_core.fanned_polygons_warning(surface.fan_triangulated))
             # Computed either way: with welding off, the coincident count is
             # what tells a soup apart from a surface that is really slit.
             self.welding = Welding(surface, merge, tolerance)
@@ -90,6 +92,11 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         self._waypoints = None
         self._observed = {}
         self._cache = _TopologyCache()
+        # The objects of the last outputs, refilled when nobody else holds them.
+        self._path_objects, self._marker_objects = OutputReuse(), OutputReuse()
+        self._annotation_objects = OutputReuse()
+        # Those of the empty outputs every update starts from (and fails with).
+        self._empty_path_objects, self._empty_marker_objects = OutputReuse(), OutputReuse()
         self._topology_build_count = 0
         self._endpoint_source = 0
         self._defaults_key = None
@@ -228,9 +235,10 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
         message += self._cache.soup_hint()
         self.last_error = message
         self._report(vtkCommand.ErrorEvent, "ERROR", message)
-        empty_output(output)
+        empty_output(output, self._empty_path_objects)
         if self._values["ShowLengthAnnotation"] and self._annotation is not None:
-            set_annotation_text(self._annotation, "No geodesic path: " + message)
+            set_annotation_text(self._annotation, "No geodesic path: " + message,
+                                self._annotation_objects)
         return 1
 
     def _waypoint_list(self, in_info):
@@ -279,17 +287,28 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
                 self._report(vtkCommand.WarningEvent, "Warning", warning)
         return not self._cache.error
 
+    # The core calls back into Python (the GIL taken) a dozen times a path to
+    # report progress, a tenth of a short path's time: only when someone
+    # observes the ProgressEvent (ParaView does; it is also how a run is
+    # aborted, AbortExecuteOn() from an observer).
     def _progress(self, fraction):
         self.UpdateProgress(0.05 + 0.9 * fraction)
         return not self.GetAbortExecute()
+
+    def ProcessRequest(self, request, in_info, out_info):
+        # The filter only implements RequestData: the base class's dispatch
+        # tests each of the Update's half-dozen requests against four keys.
+        if request.Has(_REQUEST_DATA):
+            return self.RequestData(request, in_info, out_info)
+        return 1
 
     def RequestData(self, request, in_info, out_info):
         output = vtkPolyData.GetData(out_info, 0)
         self._annotation = vtkTable.GetData(out_info, 1)
         markers = vtkPolyData.GetData(out_info, 2)
-        empty_output(output)
-        empty_output(markers)
-        set_annotation_text(self._annotation, "")
+        empty_output(output, self._empty_path_objects)
+        empty_output(markers, self._empty_marker_objects)
+        set_annotation_text(self._annotation, "", self._annotation_objects)
         self._endpoint_source = 0
         self.last_error = None
         # Every error leaves the output empty and returns 1, so that a bad
@@ -307,24 +326,27 @@ class vtkSurfaceGeodesicPath(VTKPythonAlgorithmBase):
                 waypoints, source, closed_loop=v["ClosedLoop"], global_=v["Global"],
                 max_iterations=v["MaximumIterations"],
                 convergence_tolerance=v["ConvergenceTolerance"], initial_path=v["OutputInitialPath"],
-                progress=self._progress, warn=False, threads=v["NumberOfThreads"])
+                progress=self._progress if self.HasObserver(vtkCommand.ProgressEvent) else None,
+                warn=False, threads=v["NumberOfThreads"])
         except ValueError as error:
             if getattr(error, "cancelled", False) and self.GetAbortExecute():
                 # AbortExecuteOn() during the run: an empty output, as VTK's
                 # filters leave it; not an error (as in the C++ filter).
-                empty_output(output)
+                empty_output(output, self._empty_path_objects)
                 return 1
             return self._fail(output, str(error))
         if self.GetAbortExecute():
-            empty_output(output)
+            empty_output(output, self._empty_path_objects)
             return 1
         for warning in path.warnings:
             self._report(vtkCommand.WarningEvent, "Warning", warning)
-        output.ShallowCopy(path_polydata(path, self._cache.triangle_cell, v["SplitLegs"],
-                                        self._cache.welding))
-        markers.ShallowCopy(waypoint_markers(path, v["ClosedLoop"]))
+        path_polydata(path, self._cache.triangle_cell, v["SplitLegs"], self._cache.welding, output,
+                      self._path_objects)
+        waypoint_markers(path, v["ClosedLoop"], markers, self._marker_objects)
         if v["ShowLengthAnnotation"]:
-            set_annotation_text(self._annotation, length_annotation(output))
+            # length_annotation(output)'s text, from the path (not read back).
+            text = annotation_text(path.length, float(path.globally_shortest), float(path.locally_shortest))
+            set_annotation_text(self._annotation, text, self._annotation_objects)
         self.UpdateProgress(1.0)
         return 1
 

@@ -6,13 +6,13 @@ does not ship), in the same cell order, so both filters see the same mesh."""
 import dataclasses
 
 import numpy as np
-from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonCore import (VTK_DOUBLE, VTK_ID_TYPE, vtkDoubleArray, vtkIdList,
-                                      vtkIntArray, vtkPoints)
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPointSet, vtkPolyData, vtkPolygon
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdTypeArray, vtkIntArray
+from vtkmodules.vtkCommonDataModel import vtkPointSet, vtkPolyData
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 
 from . import _core
+from .vtk_arrays import OutputReuse
 
 
 @dataclasses.dataclass
@@ -22,7 +22,7 @@ class SurfaceArrays:
     triangle_cell: np.ndarray   # (M,) input cell id of each triangle
     n_verts: int = 0            # ignored vertex cells
     n_lines: int = 0            # ignored line cells
-    fan_triangulated: int = 0   # polygons the ear cut rejected (fan used)
+    fan_triangulated: int = 0   # polygons ear clipping refused (fan used)
     skipped_cells: int = 0      # polygons / strips with fewer than 3 points
 
 
@@ -33,57 +33,16 @@ def _cells(cell_array):
     return offsets, connectivity
 
 
-def _ear_cut_local_ids(polygon, local):
-    """vtkPolygon's ear cut into local ids: Triangulate(vtkIdList) up to VTK
-    9.3, which the C++ filter calls; TriangulateLocalIds(0, vtkIdList) in
-    later versions, whose wrapping no longer has that overload."""
-    if hasattr(polygon, "TriangulateLocalIds"):
-        return polygon.TriangulateLocalIds(0, local)
-    return polygon.Triangulate(local)
-
-
-def _ear_cut(ids, points, polygon, local):
-    """Triangles of one polygon by vtkPolygon's ear cut, or None if it refuses."""
-    n = len(ids)
-    polygon.GetPointIds().SetNumberOfIds(n)
-    polygon.GetPoints().SetNumberOfPoints(n)
-    for k, point_id in enumerate(ids):
-        polygon.GetPointIds().SetId(k, int(point_id))
-        polygon.GetPoints().SetPoint(k, tuple(points[point_id]))
-    local.Reset()
-    if _ear_cut_local_ids(polygon, local) and local.GetNumberOfIds() == 3 * (n - 2):
-        return ids[[local.GetId(t) for t in range(local.GetNumberOfIds())]].reshape(-1, 3)
-    return None
-
-
 def _polygon_triangles(offsets, connectivity, first_cell, points, out):
-    sizes = np.diff(offsets)
-    triangles, cells = [], []
-    if np.all(sizes == 3):  # the common case, without a Python loop
-        out.triangles.append(connectivity.reshape(-1, 3))
-        out.triangle_cell.append(first_cell + np.arange(len(sizes), dtype=np.int64))
-        return
-    polygon, local = vtkPolygon(), vtkIdList()
-    for c, n in enumerate(sizes):
-        ids = connectivity[offsets[c]:offsets[c + 1]]
-        if n < 3:
-            out.skipped_cells += 1
-            continue
-        if n == 3:
-            cell_triangles = ids.reshape(1, 3)
-        else:
-            # A polygon naming a point that does not exist has no coordinates to ear
-            # cut: fanned, the core rejects it as it does a triangle with that corner.
-            points_exist = bool(np.all((ids >= 0) & (ids < len(points))))
-            cell_triangles = _ear_cut(ids, points, polygon, local) if points_exist else None
-            if cell_triangles is None:
-                if points_exist:
-                    out.fan_triangulated += 1
-                cell_triangles = np.stack([np.full(n - 2, ids[0]), ids[1:-1], ids[2:]], axis=1)
-        triangles.append(cell_triangles)
-        cells.append(np.full(len(cell_triangles), first_cell + c, dtype=np.int64))
-    out.triangles.extend(triangles)
-    out.triangle_cell.extend(cells)
+    # The core's triangulation (geodesic/polygon_triangulation.h), the C++
+    # filter's: vtkPolygon's ear cut gives other triangles in VTK 9.4+ than in 9.2.
+    triangles, polygon, fanned, skipped = _core.triangulate_polygons(
+        points, np.ascontiguousarray(offsets), np.ascontiguousarray(connectivity))
+    out.fan_triangulated += fanned
+    out.skipped_cells += skipped
+    if len(triangles):
+        out.triangles.append(triangles)
+        out.triangle_cell.append(first_cell + polygon)
 
 
 def _strip_triangles(offsets, connectivity, first_cell, out):
@@ -202,82 +161,65 @@ def convert_dataset(dataset):
     return collected
 
 
-def _named(array, name):
-    array.SetName(name)
-    return array
-
-
-def _field(array, name, value):
-    array.SetName(name)
-    array.SetNumberOfTuples(1)
-    array.SetTuple1(0, value)
-    return array
-
-
-def empty_output(output):
+def empty_output(output, reuse=None):
     """Empties a vtkPolyData output as vtkDijkstraGraphGeodesicPath leaves it
     when there is no path (EmptyOutput in the C++ filter): an empty
-    vtkPoints, not None, and an empty line cell array."""
+    vtkPoints, not None, and an empty line cell array, from `reuse` (the
+    filter's own for empty outputs: it empties them at the start of every
+    update; new objects by default)."""
+    reuse = reuse or OutputReuse()
     output.Initialize()
-    points = vtkPoints()
-    points.SetDataTypeToDouble()
-    output.SetPoints(points)
-    output.SetLines(vtkCellArray())
+    output.SetPoints(reuse.points(np.zeros((0, 3))))
+    output.SetLines(reuse.cells(np.zeros(1, dtype=np.int64), np.zeros(0, dtype=np.int64)))
 
 
-def path_polydata(path, triangle_cell, split_legs, welding=None):
+def path_polydata(path, triangle_cell, split_legs, welding=None, output=None, reuse=None):
     """The filter's output for a surfacegeodesics.GeodesicPath: the polyline,
     its point arrays (vtkOriginalPointIds included) and field data (see
-    vtkSurfaceGeodesicPath.h). With
-    `welding`, edge and face points name their cell's own corner ids."""
+    vtkSurfaceGeodesicPath.h), made in `output` (an empty vtkPolyData, a new
+    one by default), which it returns, with the objects of `reuse`
+    (vtk_arrays.OutputReuse, the filter's for this output; new objects by
+    default). With `welding`, edge and face points name their cell's own
+    corner ids."""
+    reuse = reuse or OutputReuse()
     n = len(path.points)
-    points = vtkPoints()
-    points.SetData(numpy_to_vtk(path.points, deep=True, array_type=VTK_DOUBLE))
-
     starts = list(path.leg_starts) if split_legs else []
     if not starts or starts[0] != 0:
         starts.insert(0, 0)
     ends = starts[1:] + [n - 1]
     # Legs share their waypoint: leg i runs from starts[i] to ends[i] inclusive.
-    connectivity = np.concatenate([np.arange(s, e + 1) for s, e in zip(starts, ends)])
-    offsets = np.concatenate([[0], np.cumsum([e - s + 1 for s, e in zip(starts, ends)])])
-    lines = vtkCellArray()
-    lines.SetData(numpy_to_vtk(offsets.astype(np.int64), deep=True, array_type=VTK_ID_TYPE),
-                  numpy_to_vtk(connectivity.astype(np.int64), deep=True, array_type=VTK_ID_TYPE))
+    if len(starts) == 1:  # one polyline (the common case, without a Python loop)
+        connectivity, offsets = np.arange(n), np.array([0, n])
+    else:
+        connectivity = np.concatenate([np.arange(s, e + 1) for s, e in zip(starts, ends)])
+        offsets = np.concatenate([[0], np.cumsum([e - s + 1 for s, e in zip(starts, ends)])])
 
     # Vertices keep their point id; edge and face points name the input cell.
     on_face = path.element_type != 0
     input_triangle = np.where(on_face, path.element_id, 0)
     element_id = np.where(on_face, triangle_cell[input_triangle], path.element_id)
-    element_vertices = np.asarray(path.element_vertices, dtype=np.int64)
+    element_vertices = path.element_vertices
     if welding is not None and welding.representative is not None and len(element_vertices):
         element_vertices = np.where(on_face[:, None],
                                     welding.input_corners(input_triangle, element_vertices),
                                     element_vertices)
-    output = vtkPolyData()
-    output.SetPoints(points)
-    output.SetLines(lines)
+    if output is None:
+        output = vtkPolyData()
+    output.SetPoints(reuse.points(path.points))
+    output.SetLines(reuse.cells(offsets, connectivity))
     pd = output.GetPointData()
-    pd.AddArray(_named(numpy_to_vtk(path.arc_length, deep=True, array_type=VTK_DOUBLE), "ArcLength"))
-    element_type = vtkIntArray()
-    element_type.SetNumberOfTuples(n)
-    vtk_to_numpy(element_type)[:] = path.element_type
-    pd.AddArray(_named(element_type, "ElementType"))
-    pd.AddArray(_named(numpy_to_vtk(element_id.astype(np.int64), deep=True, array_type=VTK_ID_TYPE),
-                       "ElementId"))
-    pd.AddArray(_named(numpy_to_vtk(element_vertices, deep=True, array_type=VTK_ID_TYPE),
-                       "ElementVertices"))
-    pd.AddArray(_named(numpy_to_vtk(path.weights, deep=True, array_type=VTK_DOUBLE),
-                       "ParametricCoordinates"))
-    pd.AddArray(_named(numpy_to_vtk(path.original_point_ids.astype(np.int64), deep=True,
-                                    array_type=VTK_ID_TYPE), "vtkOriginalPointIds"))
+    pd.AddArray(reuse.array(vtkDoubleArray, path.arc_length, "ArcLength"))
+    pd.AddArray(reuse.array(vtkIntArray, path.element_type, "ElementType"))
+    pd.AddArray(reuse.array(vtkIdTypeArray, element_id, "ElementId"))
+    pd.AddArray(reuse.array(vtkIdTypeArray, element_vertices, "ElementVertices"))
+    pd.AddArray(reuse.array(vtkDoubleArray, path.weights, "ParametricCoordinates"))
+    pd.AddArray(reuse.array(vtkIdTypeArray, path.original_point_ids, "vtkOriginalPointIds"))
     pd.SetActiveScalars("ArcLength")
 
     fd = output.GetFieldData()
-    fd.AddArray(_field(vtkDoubleArray(), "GeodesicLength", path.length))
-    fd.AddArray(_field(vtkDoubleArray(), "InitialPathLength", path.initial_length))
-    fd.AddArray(_field(vtkIntArray(), "Iterations", path.iterations))
-    fd.AddArray(_field(vtkIntArray(), "LocallyShortest", 1 if path.locally_shortest else 0))
-    fd.AddArray(_field(vtkIntArray(), "GloballyShortest", 1 if path.globally_shortest else 0))
+    fd.AddArray(reuse.value(vtkDoubleArray, path.length, "GeodesicLength"))
+    fd.AddArray(reuse.value(vtkDoubleArray, path.initial_length, "InitialPathLength"))
+    fd.AddArray(reuse.value(vtkIntArray, path.iterations, "Iterations"))
+    fd.AddArray(reuse.value(vtkIntArray, 1 if path.locally_shortest else 0, "LocallyShortest"))
+    fd.AddArray(reuse.value(vtkIntArray, 1 if path.globally_shortest else 0, "GloballyShortest"))
     return output
-
