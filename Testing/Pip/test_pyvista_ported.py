@@ -5,7 +5,7 @@ surfacegeodesics.geodesic_path / geodesic_distance with PyVista's fixtures.
 Each check is kept where our helpers follow PyVista; where exactness
 legitimately differs (PyVista's path runs along edges, so every point is a
 vertex and lengths are edge-only), the check is replaced by the exact one
-and a comment says why (README, "pip / PyVista")."""
+and a comment says why (docs/pyvista.md)."""
 import numpy as np
 import pytest
 import pyvista as pv
