@@ -22,7 +22,11 @@ vtkSmartPointer<vtkPoints> OutputReuse::Points(vtkIdType n)
 
 vtkSmartPointer<vtkCellArray> OutputReuse::Cells()
 {
-  if (!this->KeptCells || this->KeptCells->GetReferenceCount() != 1)
+  // Held by this alone, its offsets and connectivity too: Reset() empties
+  // those arrays in place, under anyone who kept one.
+  vtkCellArray* kept = this->KeptCells;
+  if (!kept || kept->GetReferenceCount() != 1 || kept->GetOffsetsArray()->GetReferenceCount() != 1 ||
+    kept->GetConnectivityArray()->GetReferenceCount() != 1)
   {
     this->KeptCells = vtkSmartPointer<vtkCellArray>::New();
     return this->KeptCells;

@@ -299,6 +299,34 @@ TEST(SurfaceGeodesicPath, AnUpdateRefillsOnlyTheObjectsNobodyElseHolds)
   CheckPathInvariants(filter->GetOutput(), sphere->GetOutput());
 }
 
+// The cell array is refilled in place only when its offsets and
+// connectivity are free too: one kept alone (as a numpy view of it keeps it,
+// without its cell array) keeps its values.
+TEST(SurfaceGeodesicPath, AnUpdateLeavesAHeldConnectivityArrayAlone)
+{
+  vtkNew<vtkSphereSource> sphere;
+  vtkNew<vtkSurfaceGeodesicPath> filter;
+  UpdateSpherePath(sphere, filter);
+  filter->SetEndVertex(20);
+  filter->Update();
+  vtkSmartPointer<vtkDataArray> held = filter->GetOutput()->GetLines()->GetConnectivityArray();
+  std::vector<double> heldValues;
+  for (vtkIdType i = 0; i < held->GetNumberOfTuples(); ++i)
+  {
+    heldValues.push_back(held->GetTuple1(i));
+  }
+
+  filter->SetEndVertex(300);
+  filter->Update();
+  EXPECT_NE(filter->GetOutput()->GetLines()->GetConnectivityArray(), held.Get());
+  ASSERT_EQ(held->GetNumberOfTuples(), static_cast<vtkIdType>(heldValues.size()));
+  for (vtkIdType i = 0; i < held->GetNumberOfTuples(); ++i)
+  {
+    EXPECT_EQ(held->GetTuple1(i), heldValues[i]);
+  }
+  CheckPathInvariants(filter->GetOutput(), sphere->GetOutput());
+}
+
 // Port 1 beats Waypoints, which beat WaypointIds, which beat the start/end
 // settings; legs share their waypoints.
 TEST(SurfaceGeodesicPath, EndpointPrecedenceAndWaypointLegs)
