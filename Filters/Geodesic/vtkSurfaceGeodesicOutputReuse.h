@@ -39,7 +39,9 @@ public:
     vtkSmartPointer<vtkAbstractArray>* slot = nullptr;
     for (auto& kept : this->KeptArrays)
     {
-      if (std::strcmp(kept->GetName(), name) == 0)
+      // Its name as kept, unless whoever else holds it renamed it (to null too).
+      const char* keptName = kept->GetName();
+      if (keptName && std::strcmp(keptName, name) == 0)
       {
         slot = &kept;
         break;

@@ -327,6 +327,27 @@ TEST(SurfaceGeodesicPath, AnUpdateLeavesAHeldConnectivityArrayAlone)
   CheckPathInvariants(filter->GetOutput(), sphere->GetOutput());
 }
 
+// An output array its holder renames (to null too) is neither looked up by
+// its old name nor reused: the next Update makes a new one.
+TEST(SurfaceGeodesicPath, AnArrayRenamedByItsHolderIsLeftAlone)
+{
+  vtkNew<vtkSphereSource> sphere;
+  vtkNew<vtkSurfaceGeodesicPath> filter;
+  UpdateSpherePath(sphere, filter);
+  vtkSmartPointer<vtkDataArray> held = filter->GetOutput()->GetPointData()->GetArray("ArcLength");
+  held->SetName(nullptr);
+  const vtkIdType heldTuples = held->GetNumberOfTuples();
+
+  filter->SetEndVertex(300);
+  filter->Update();
+  vtkDataArray* arcLength = filter->GetOutput()->GetPointData()->GetArray("ArcLength");
+  ASSERT_NE(arcLength, nullptr);
+  EXPECT_NE(arcLength, held.Get());
+  EXPECT_EQ(held->GetName(), nullptr);
+  EXPECT_EQ(held->GetNumberOfTuples(), heldTuples);
+  CheckPathInvariants(filter->GetOutput(), sphere->GetOutput());
+}
+
 // Port 1 beats Waypoints, which beat WaypointIds, which beat the start/end
 // settings; legs share their waypoints.
 TEST(SurfaceGeodesicPath, EndpointPrecedenceAndWaypointLegs)
