@@ -222,6 +222,33 @@ TEST(BadMeshes, ZeroAreaFacesAreDroppedNeedlesKept) {
   }
 }
 
+// A segment (a triangle with a repeated corner) along the diagonal that the
+// flat face (0, 4, 2) lies on: the repair splits the diagonal at 4, and the
+// pieces 0-4 and 4-2 join the segment's ends as the diagonal did, so nothing
+// is left out and the path across is certified. (Split too, the segment had
+// given a flat piece, and its edge 0-2 was gone: both were counted as lost,
+// and the certificate withheld.)
+TEST(BadMeshes, ASegmentAlongAFlatFacesEdgeIsJoinedByItsPieces) {
+  const std::vector<double> points = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0.5, 0.5, 0};
+  TriangleMesh mesh;
+  ASSERT_TRUE(
+      TriangleMesh::build(points, {0, 1, 4, 1, 2, 4, 0, 4, 2, 0, 2, 3, 0, 0, 2}, mesh).ok());
+  EXPECT_EQ(mesh.droppedFaces(), 2);
+  EXPECT_EQ(mesh.flatFacesJoined(), 1);
+  EXPECT_TRUE(mesh.lostFaces().empty());
+  EXPECT_EQ(mesh.numFaces(), 4);
+  GeodesicSolver solver(mesh);
+  SurfacePoint a, b;
+  ASSERT_TRUE(solver.projectToSurface({0.9, 0.1, 0}, a).ok());
+  ASSERT_TRUE(solver.projectToSurface({0.1, 0.9, 0}, b).ok());
+  GeodesicOptions global;
+  global.global = true;
+  const GeodesicResult r = solver.computePath({a, b}, global);
+  expectValid(mesh, {a, b}, r);
+  EXPECT_TRUE(r.globallyShortest) << r.notGloballyShortestReason;
+  EXPECT_NEAR(r.length, std::hypot(0.8, 0.8), 1e-14);
+}
+
 // Unwelded copies of points split the mesh there: a whole column of copies
 // cuts it in two; copies along part of a column make a slit to go around.
 TEST(BadMeshes, DuplicatedPointsSplitTheMesh) {

@@ -12,10 +12,7 @@
 namespace geodesic {
 namespace {
 
-std::uint64_t edgeKey(std::int64_t a, std::int64_t b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(a) << 32) ^ static_cast<std::uint64_t>(b);
-}
+constexpr auto edgeKey = FlatTriangleRepair::edgeKey;
 
 int findRoot(std::vector<int>& parent, int v) {
   while (parent[v] != v) {
@@ -52,9 +49,9 @@ FlatTriangleRepair replaceFlatTriangles(const std::vector<Vec3>& positions,
 
   // The corners inside each edge of a resolved cluster, in order from the
   // edge's smaller id to its larger.
-  std::unordered_map<std::uint64_t, std::vector<std::int64_t>> inside;
-  std::vector<std::uint8_t> resolved(numFlat, 0);
   FlatTriangleRepair out;
+  std::unordered_map<std::uint64_t, std::vector<std::int64_t>>& inside = out.cornersInside;
+  std::vector<std::uint8_t> resolved(numFlat, 0);
   for (const auto& cluster : members) {
     std::vector<std::int64_t> corners;
     std::vector<std::pair<std::int64_t, std::int64_t>> edges;
@@ -133,7 +130,13 @@ FlatTriangleRepair replaceFlatTriangles(const std::vector<Vec3>& positions,
   std::vector<std::array<std::int64_t, 3>> work;
   for (std::size_t t = 0; t < triangles.size() / 3; ++t) {
     if (isResolvedFlat[t]) continue;
-    work.assign(1, {triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]});
+    const std::int64_t* corners = &triangles[3 * t];
+    if (corners[0] == corners[1] || corners[1] == corners[2] || corners[2] == corners[0]) {
+      out.triangles.insert(out.triangles.end(), corners, corners + 3);
+      out.origin.push_back(static_cast<int>(t));
+      continue;
+    }
+    work.assign(1, {corners[0], corners[1], corners[2]});
     bool split = false;
     int splits = 0;  // a bound that no real input reaches, against loops
     while (!work.empty()) {

@@ -19,6 +19,8 @@
 #pragma once
 
 #include <cstdint>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "geodesic/vec3.h"
@@ -32,12 +34,27 @@ struct FlatTriangleRepair {
   std::vector<int> origin;              // the input triangle each comes from
   int resolved = 0;                     // flat triangles replaced by their edges
   int splitFaces = 0;                   // faces split at flat triangles' corners
+  // The corners inside each split edge, from its smaller id to its larger
+  // (key: edgeKey below); the faces along it are split at them.
+  std::unordered_map<std::uint64_t, std::vector<std::int64_t>> cornersInside;
+
+  static std::uint64_t edgeKey(std::int64_t a, std::int64_t b) {
+    if (a > b) std::swap(a, b);
+    return (static_cast<std::uint64_t>(a) << 32) ^ static_cast<std::uint64_t>(b);
+  }
+  // The corners inside edge a-b where it was split, null where it was not.
+  const std::vector<std::int64_t>* cornersInsideEdge(std::int64_t a, std::int64_t b) const {
+    auto found = cornersInside.find(edgeKey(a, b));
+    return found == cornersInside.end() ? nullptr : &found->second;
+  }
 };
 
 // `flat`: the indices of the flat triangles (three distinct corners) of
 // `triangles`, whose ids index `positions` and are valid. The repaired list
 // holds every other triangle, split where it shares an edge of a resolved
-// flat triangle, and the unresolved flat triangles as they are.
+// flat triangle, and the unresolved flat triangles as they are. Triangles
+// with a repeated corner pass as they are (split, their pieces would be flat
+// triangles on the line, which the builder would count as lost).
 FlatTriangleRepair replaceFlatTriangles(const std::vector<Vec3>& positions,
                                         const std::vector<std::int64_t>& triangles,
                                         const std::vector<std::int64_t>& flat);

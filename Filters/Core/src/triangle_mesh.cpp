@@ -151,7 +151,8 @@ Status TriangleMesh::build(const std::vector<double>& points,
     if (verdict[t] != kKept) ++mesh.droppedFaces_;
     if (verdict[t] == kFlat) flat.push_back(t);
     // A repeated corner with a second, distinct one: a segment, which joins
-    // its ends only if a kept face has that edge (checked once built).
+    // its ends only if kept faces have that edge or, where a flat triangle's
+    // repair split it, its pieces (checked once built).
     if (verdict[t] == kCollapsed && (f[0] != f[1] || f[1] != f[2])) collapsed.push_back(t);
   }
   if (mesh.droppedFaces_ == numTriangles) {
@@ -345,10 +346,24 @@ Status TriangleMesh::build(const std::vector<double>& points,
       for (int v : mesh.faces_[f]) mesh.incidentFaces_[fill[v]++] = f;
     }
   }
+  // A segment is joined where a kept face has its edge, or, along a flat
+  // triangle's edge that the repair split, the pieces between the corners
+  // inside it.
+  auto joined = [&](std::int64_t a, std::int64_t b) {
+    const std::vector<std::int64_t>* inside = repair.cornersInsideEdge(a, b);
+    if (!inside) return mesh.findEdge(mesh.meshVertex(a), mesh.meshVertex(b)) != kNone;
+    std::int64_t from = std::min(a, b);
+    for (std::size_t k = 0; k <= inside->size(); ++k) {
+      const std::int64_t to = k < inside->size() ? (*inside)[k] : std::max(a, b);
+      if (mesh.findEdge(mesh.meshVertex(from), mesh.meshVertex(to)) == kNone) return false;
+      from = to;
+    }
+    return true;
+  };
   for (std::int64_t t : collapsed) {
     const std::int64_t* c = &triangles[3 * t];
     const std::int64_t a = c[0], b = c[0] != c[1] ? c[1] : c[2];
-    if (mesh.findEdge(mesh.meshVertex(a), mesh.meshVertex(b)) == kNone) {
+    if (!joined(a, b)) {
       mesh.lostFaces_.push_back({t, {mesh.positions_[mesh.meshVertex(a)],
                                      mesh.positions_[mesh.meshVertex(a)],
                                      mesh.positions_[mesh.meshVertex(b)]}});
