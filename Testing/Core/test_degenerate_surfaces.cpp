@@ -9,6 +9,7 @@
 // PyVista's edge path, all certified.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -242,6 +243,27 @@ TEST(DegenerateSurfaces, WeldingWithinAToleranceFindsEveryPair) {
   EXPECT_GT(welded, 300);
   EXPECT_EQ(w.weldedPoints, welded);
   for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(w.representative[i], root(i)) << i;
+}
+
+// Many exact copies of one point (unused points all left at the origin, a
+// region collapsed by a decimation): each copy has the same partners, so
+// welding them is linear, as exact welding is, not a scan of all the
+// copies from each (50,000 copies took 7 s).
+TEST(DegenerateSurfaces, WeldingManyCopiesOfAPointIsLinear) {
+  const int copies = 50000;
+  std::vector<double> points;
+  for (int i = 0; i < copies; ++i) points.insert(points.end(), {0.0, 0.0, 0.0});
+  points.insert(points.end(), {1e-13, 0.0, 0.0});  // within the tolerance: welded
+  points.insert(points.end(), {1.0, 1.0, 1.0});    // apart
+  const auto t0 = std::chrono::steady_clock::now();
+  const PointWelding w = weldCoincidentPoints(points, absoluteMergeTolerance(points, 1e-10));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(w.weldedPoints, copies);
+  EXPECT_EQ(w.representative[copies - 1], 0);
+  EXPECT_EQ(w.representative[copies], 0);
+  EXPECT_EQ(w.representative[copies + 1], copies + 1);
+  EXPECT_LT(seconds, 1.0);
 }
 
 }  // namespace

@@ -102,8 +102,15 @@ void weldWithin(const std::vector<double>& points, double tolerance, PointWeldin
   };
   for (std::size_t k = 0; k < sorted.size(); ++k) {
     const Entry& e = sorted[k];
-    scan(e, k + 1, e.column);
     const double* x = &points[3 * e.index];
+    // A copy of the point just before it in the order (same column and z)
+    // has the same partners, all found by that point's scans, which reach
+    // this one too: scanning again would make n copies of one point cost n^2.
+    if (k > 0) {
+      const double* previous = &points[3 * sorted[k - 1].index];
+      if (previous[0] == x[0] && previous[1] == x[1] && previous[2] == x[2]) continue;
+    }
+    scan(e, k + 1, e.column);
     const bool nearX = x[0] >= (static_cast<double>(e.column[0]) + 1) * side - tolerance;
     const bool nearLowY = x[1] < static_cast<double>(e.column[1]) * side + tolerance;
     const bool nearHighY = x[1] >= (static_cast<double>(e.column[1]) + 1) * side - tolerance;
