@@ -25,8 +25,8 @@
         piece, so Apply shows a path at once.
         Polygons and triangle strips form the surface (polygons are
         triangulated on the fly; other datasets give their outer surface),
-        exactly coincident points are welded (Merge Coincident Points), vertex
-        and line cells are ignored. The
+        coincident points (within Merge Tolerance) are welded (Merge
+        Coincident Points), vertex and line cells are ignored. The
         first output (Path) is one polyline with the point arrays ArcLength, ElementType (0
         vertex, 1 edge, 2 face), ElementId, ElementVertices,
         ParametricCoordinates and vtkOriginalPointIds (the point id where the
@@ -213,8 +213,8 @@
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>
-          Weld points with exactly equal coordinates before the path is
-          computed. Meshes from OBJ files with texture coordinates or normals
+          Weld points with equal coordinates (within Merge Tolerance) before
+          the path is computed. Meshes from OBJ files with texture coordinates or normals
           (and many glTF and STL files) give every face corner its own point,
           so that no two faces are connected; welding joins them again. Turn
           it off only for a surface that is really cut along coincident

@@ -25,8 +25,9 @@
  * Coincident points. Meshes read from OBJ files with texture coordinates or
  * normals, glTF and many STL pipelines are triangle soups: every face corner
  * is its own point and no two faces share a vertex. MergeCoincidentPoints (on
- * by default) welds points with exactly equal coordinates before the
- * topology is built, so the faces connect again. Ids in the output still
+ * by default) welds points with equal coordinates (within MergeTolerance,
+ * so copies that differ by rounding too) before the topology is built, so
+ * the faces connect again. Ids in the output still
  * refer to the input's points and cells: on a face or an edge,
  * ElementVertices are the corners of the input cell ElementId as that cell
  * names them; a path point on a vertex gives the smallest id of its welded

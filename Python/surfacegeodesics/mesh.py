@@ -145,7 +145,8 @@ class GeodesicMesh:
 
     @property
     def n_faces(self):
-        """Faces used (degenerate ones are dropped)."""
+        """Faces of the mesh: degenerate triangles left out, and those next
+        to a flat one split at its corners (docs/input-surfaces.md)."""
         return self._mesh.num_faces
 
     def default_endpoints(self):

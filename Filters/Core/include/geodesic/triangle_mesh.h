@@ -36,7 +36,9 @@ class TriangleMesh {
   // a flat one (three distinct vertices on a line) is replaced by its edges,
   // the faces across them split at its vertices so that the surface stays
   // joined there (flatFacesJoined(); flat_triangles.h), and what could not
-  // be kept so is listed in lostFaces(). The call fails with a message
+  // be kept so is listed in lostFaces(); a face with the same three vertices
+  // as another is dropped and counted there too (duplicateFaces()). The
+  // call fails with a message
   // naming the element on out-of-range indices or non-finite coordinates of a
   // referenced point, and on a mesh outside the scales above.
   //
@@ -73,8 +75,9 @@ class TriangleMesh {
   // Flat input triangles replaced by their edges.
   int flatFacesJoined() const { return flatFacesJoined_; }
   // Flat triangles of the input (or flat pieces of its faces split at them)
-  // that the mesh could not keep: the surface may be cut open there, so a
-  // path near one cannot be certified globally shortest.
+  // that the mesh could not keep, and triangles with a repeated corner whose
+  // segment no kept face has as an edge: the surface may be cut open there,
+  // so a path near one cannot be certified globally shortest.
   struct LostFace {
     std::int64_t inputTriangle;
     std::array<Vec3, 3> corners;
