@@ -63,7 +63,9 @@
  *    where the path point is a vertex, -1 elsewhere; PyVista's name);
  *  - field data `GeodesicLength`, `InitialPathLength` (the initial shortest
  *    edge path), `Iterations` (relaxation passes), `LocallyShortest` (1
- *    when every interior path vertex passed the locally-shortest test) and
+ *    when every interior path vertex passed the locally-shortest test and
+ *    the path passes no non-manifold edge, where the input's surface might
+ *    let it slide across: docs/input-surfaces.md) and
  *    `GloballyShortest` (1 when the global mode certified every leg as the
  *    shortest path between its ends; see SetGlobal()).
  *

@@ -110,7 +110,9 @@ struct GeodesicResult {
   double initialLength = 0;       // length of the initial edge path
   int iterations = 0;             // relaxation passes used (summed over legs)
   // True when every interior path vertex passed the locally-shortest test
-  // (no fan on either side shortens the path). Waypoints are not tested.
+  // (no fan on either side shortens the path) and the path passes no
+  // non-manifold edge (the mesh cuts it; over the input's surface the path
+  // might slide across: lost_surface.h). Waypoints are not tested.
   bool locallyShortest = false;
   std::string notShortestReason;  // why locallyShortest is false, if it is
   // Global mode: true when the search proved, for every leg, that no surface
@@ -136,7 +138,7 @@ struct PathLeg {
   std::vector<SurfacePoint> points;  // from the leg's start to its end
   double initialLength = 0;          // length of its initial edge path
   int iterations = 0;                // relaxation passes of the leg
-  bool converged = true;             // every interior vertex passed the test
+  bool converged = true;             // as GeodesicResult::locallyShortest, for the leg
   std::string notShortestReason;     // why not converged, if it is not
   bool certified = false;            // global mode: proven globally shortest
   std::string notGloballyShortestReason;  // why not certified (global mode)
