@@ -5,6 +5,7 @@ add_executable(geodesic_filter_tests
   TestSurfaceGeodesicPathErrors.cxx
   TestSurfaceGeodesicPathGlobal.cxx
   TestSurfaceGeodesicPathThreads.cxx
+  TestSurfaceGeodesicPathUpdates.cxx
   FilterTestUtilities.cxx
   FilterTestUtilities.h)
 target_link_libraries(geodesic_filter_tests PRIVATE
