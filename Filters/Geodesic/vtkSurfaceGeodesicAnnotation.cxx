@@ -2,6 +2,8 @@
 
 #include "vtkSurfaceGeodesicOutputReuse.h"
 
+#include "geodesic/front_end.h"
+
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkPolyData.h"
@@ -30,16 +32,9 @@ std::string LengthAnnotation(vtkPolyData* path)
   {
     return "";
   }
-  const double global = FieldValue(path, "GloballyShortest");
-  const double local = FieldValue(path, "LocallyShortest");
   // GloballyShortest is missing from outputs of older versions (files).
-  const char* verdict = global == 1.0 ? "certified globally shortest"
-    : local != 1.0                    ? "not fully relaxed"
-    : global == 0.0                   ? "locally shortest, not certified globally shortest"
-                                      : "locally shortest";
-  char text[160];
-  std::snprintf(text, sizeof(text), "Geodesic length: %.6g (%s)", length, verdict);
-  return text;
+  return geodesic::lengthAnnotationText(
+    length, FieldValue(path, "GloballyShortest"), FieldValue(path, "LocallyShortest"));
 }
 
 void SetAnnotationText(vtkTable* table, const std::string& text, OutputReuse& reuse)

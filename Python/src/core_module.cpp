@@ -257,6 +257,9 @@ NB_MODULE(_core, m) {
   nb::set_leak_warnings(false);
   m.def("no_surface_message", &geodesic::noSurfaceMessage,
         "The filter's error for an input without polygons or strips.");
+  m.def("length_annotation_text", &geodesic::lengthAnnotationText, nb::arg("length"),
+        nb::arg("globally_shortest"), nb::arg("locally_shortest"),
+        "The filter's length annotation: 'Geodesic length: L (verdict)'.");
   m.def("fanned_polygons_warning", &geodesic::fannedPolygonsWarning,
         "The filter's warning for polygons ear clipping refused (fanned).");
   m.def("weld_coincident_points", &weldPoints, nb::arg("points"), nb::arg("tolerance") = 0.0,

@@ -6,6 +6,7 @@ import numpy as np
 from vtkmodules.vtkCommonCore import vtkIntArray, vtkStringArray
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 
+from . import _core
 from .vtk_arrays import OutputReuse
 
 
@@ -27,16 +28,9 @@ def length_annotation(path):
 def annotation_text(length, global_, local):
     """The annotation of a path of `length` whose GloballyShortest and
     LocallyShortest values are global_ and local (-1 when missing, as in
-    outputs of older versions (files), which have no GloballyShortest)."""
-    if global_ == 1.0:
-        verdict = "certified globally shortest"
-    elif local != 1.0:
-        verdict = "not fully relaxed"
-    elif global_ == 0.0:
-        verdict = "locally shortest, not certified globally shortest"
-    else:
-        verdict = "locally shortest"
-    return "Geodesic length: %.6g (%s)" % (length, verdict)
+    outputs of older versions (files), which have no GloballyShortest): the
+    core's sentence (geodesic::lengthAnnotationText), as the C++ filter's."""
+    return _core.length_annotation_text(float(length), float(global_), float(local))
 
 
 def set_annotation_text(table, text, reuse=None):

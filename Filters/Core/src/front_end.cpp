@@ -3,6 +3,7 @@
 #include "edge_faces.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -138,6 +139,18 @@ std::string notConvergedWarning(const GeodesicResult& result) {
 
 std::string notGloballyShortestWarning(const GeodesicResult& result) {
   return "The path is not certified globally shortest: " + result.notGloballyShortestReason + ".";
+}
+
+std::string lengthAnnotationText(double length, double globallyShortest, double locallyShortest) {
+  // Not locally shortest: stopped by a cap, or passing an edge the mesh cuts
+  // (GeodesicResult::notShortestReason says which).
+  const char* verdict = globallyShortest == 1.0   ? "certified globally shortest"
+                        : locallyShortest != 1.0  ? "not proven locally shortest"
+                        : globallyShortest == 0.0 ? "locally shortest, not certified globally shortest"
+                                                  : "locally shortest";
+  char text[160];
+  std::snprintf(text, sizeof(text), "Geodesic length: %.6g (%s)", length, verdict);
+  return text;
 }
 
 int describedFace(const TriangleMesh& mesh, const SurfacePoint& where) {

@@ -60,6 +60,11 @@ std::string notConvergedWarning(const GeodesicResult& result);
 // The warning when the global mode could not certify the path.
 std::string notGloballyShortestWarning(const GeodesicResult& result);
 
+// The length annotation of a path, "Geodesic length: L (verdict)", from its
+// GeodesicLength and its GloballyShortest and LocallyShortest field values
+// (1 or 0; -1 when missing, as GloballyShortest in files of older versions).
+std::string lengthAnnotationText(double length, double globallyShortest, double locallyShortest);
+
 // Where each point of a path lies, as the filter outputs it: `type` 0 vertex,
 // 1 edge, 2 face; `element` the vertex's input point id, or for an edge or face point the
 // input triangle index (TriangleMesh::inputTriangle) of the face or of a face
