@@ -320,10 +320,14 @@ inline bool leftOutSurfaceExplains(const TriangleMesh& mesh, const GeodesicResul
 }
 
 // True when `r` is not called locally shortest because it passes a
-// non-manifold edge (lost_surface.h), and the mesh has some.
+// non-manifold edge or a flat triangle the mesh could not keep
+// (lost_surface.h), and the mesh has such pieces.
 inline bool passesCutEdgeExplains(const TriangleMesh& mesh, const GeodesicResult& r) {
-  return mesh.nonManifoldEdges() > 0 &&
-         r.notShortestReason.find("which the mesh treats as a cut") != std::string::npos;
+  return (mesh.nonManifoldEdges() > 0 &&
+          r.notShortestReason.find("which the mesh treats as a cut") != std::string::npos) ||
+         (!mesh.lostFaces().empty() &&
+          r.notShortestReason.find("could not be kept as a connection: over the input's") !=
+              std::string::npos);
 }
 
 }  // namespace testing

@@ -182,6 +182,37 @@ TEST(DegenerateSurfaces, CopiedPolesAreWeldedAndTheirTrianglesKept) {
   EXPECT_GT(exact.mesh.boundaryEdges(), 0);
 }
 
+// Unwelded, the pole is a hole fringed by needles the mesh cannot keep: a
+// path across it bends around them, which over the input's surface (where the
+// needles join the copies) it need not; it is then not called locally
+// shortest either. Welded, it crosses the pole, locally shortest.
+TEST(DegenerateSurfaces, APathAroundTrianglesTheMeshCouldNotKeepIsNotCalledLocallyShortest) {
+  const MeshArrays m = testing::uvSphereWithCopiedPoles(24, 12, 4, true, 5);
+  const std::int64_t a = 25 + 3, b = 25 + 15;  // ring 1, on either side of the north pole
+  for (double tolerance : {0.0, kDefaultMergeTolerance}) {
+    Built built;
+    buildAsTheFrontEndsDo(m, tolerance, built);
+    ASSERT_TRUE(built.status.ok());
+    std::vector<SurfacePoint> stops;
+    ASSERT_TRUE(addVertexWaypoint(built.mesh, a, "StartVertex", stops).ok());
+    ASSERT_TRUE(addVertexWaypoint(built.mesh, b, "EndVertex", stops).ok());
+    GeodesicSolver solver(built.mesh);
+    const GeodesicResult r = solver.computePath(stops);
+    ASSERT_TRUE(r.status.ok());
+    if (tolerance == 0) {
+      EXPECT_FALSE(built.mesh.lostFaces().empty());
+      EXPECT_FALSE(r.locallyShortest);
+      EXPECT_NE(r.notShortestReason.find("could not be kept as a connection"), std::string::npos)
+          << r.notShortestReason;
+    } else {
+      EXPECT_TRUE(r.locallyShortest) << r.notShortestReason;
+      // Over the pole: two arcs of the 24-gon's circumscribed band, at most
+      // the great-circle arc through the pole's copies.
+      EXPECT_LT(r.length, 2 * M_PI / 12 * 2 + 1e-9);
+    }
+  }
+}
+
 TEST(DegenerateSurfaces, WeldingWithinATolerance) {
   const double u = std::numeric_limits<double>::epsilon();
   const std::vector<double> points = {

@@ -39,8 +39,20 @@ std::string cutEdgeNamed(const TriangleMesh& mesh, int e) {
 }  // namespace
 
 std::string legPassesCutEdge(const TriangleMesh& mesh, const std::vector<SurfacePoint>& leg) {
-  if (mesh.nonManifoldEdges() == 0) return "";
+  if (mesh.nonManifoldEdges() == 0 && mesh.lostFaces().empty()) return "";
+  // Touching a left-out flat triangle: within rounding of the mesh's edges.
+  const double touching = 1e-9 * mesh.longestEdge();
   for (std::size_t i = 1; i + 1 < leg.size(); ++i) {
+    if (!mesh.lostFaces().empty()) {
+      const Vec3 p = positionOf(mesh, leg[i]);
+      for (const TriangleMesh::LostFace& lost : mesh.lostFaces()) {
+        if (distanceToFlatTriangle(p, lost.corners) <= touching) {
+          return "it passes input triangle " + std::to_string(lost.inputTriangle) +
+                 ", which is flat and could not be kept as a connection: over the input's "
+                 "surface it might be shortened across that triangle";
+        }
+      }
+    }
     int cut = TriangleMesh::kNone;
     if (leg[i].kind == SurfacePoint::Kind::Edge && isNonManifold(mesh, leg[i].id)) {
       cut = leg[i].id;

@@ -25,10 +25,10 @@ std::string leftOutSurfaceWithinReach(const TriangleMesh& mesh, const Vec3& from
                                       double length);
 
 // Why a leg that passes a non-manifold edge (an interior point on one, or
-// at one of its ends) cannot be called locally shortest for the input's
-// surface ("" when it passes none): the mesh cuts the edge, so the leg may
-// bend there from one sheet to another where, over the input's surface, it
-// could slide across the edge and be shortened.
+// at one of its ends) or touches a flat triangle the mesh could not keep
+// cannot be called locally shortest for the input's surface ("" when it
+// passes none): the mesh cuts the surface there, so the leg may bend where,
+// over the input's surface, it could slide across and be shortened.
 std::string legPassesCutEdge(const TriangleMesh& mesh, const std::vector<SurfacePoint>& leg);
 
 }  // namespace geodesic
