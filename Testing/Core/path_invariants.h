@@ -63,8 +63,11 @@ inline std::string checkResult(const TriangleMesh& mesh, const std::vector<Surfa
   }
   // A waypoint at the same surface point as the one before it adds no leg
   // (GeodesicSolver::pathStops); all one point: the path is that point.
+  // Compared simplified, as pathStops does: two edge points at a shared end
+  // vertex are that vertex, in a common face although their edges share none.
   std::vector<SurfacePoint> distinct;
-  for (const SurfacePoint& w : waypoints) {
+  for (const SurfacePoint& given : waypoints) {
+    const SurfacePoint w = simplify(mesh, given);
     if (distinct.empty() || distance(positionOf(mesh, distinct.back()), positionOf(mesh, w)) > 0 ||
         !shareFace(mesh, distinct.back(), w)) {
       distinct.push_back(w);
