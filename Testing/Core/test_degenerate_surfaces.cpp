@@ -297,5 +297,99 @@ TEST(DegenerateSurfaces, WeldingManyCopiesOfAPointIsLinear) {
   EXPECT_LT(seconds, 1.0);
 }
 
+// A flat triangle whose long edge is, on the face side, a chain of collinear
+// edges (a face fanned at a point of the segment) is dropped as "replaced by
+// its edges" although no face holds its edges: the faces on the two sides of
+// the segment stay apart, nothing is listed in lostFaces(), and a path that
+// detours around the cut is certified globally shortest. Found by the stress
+// harness (a T-junction chain on a grid diagonal, seed 200603), minimized.
+// The unit square ABCD, its diagonal AC; the lower triangle ABC fanned from
+// B at P (0.5) and R (0.7) on AC, the upper ACD fanned from D at Q (0.85);
+// the flat triangle (C, Q, P) joins the two sides along P..C. Over the
+// input's surface P -> Q is the segment along the diagonal (0.35 sqrt 2).
+TEST(DegenerateSurfaces, FlatTriangleOverAChainOfEdgesIsNotDroppedSilently) {
+  const std::vector<double> points = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0,
+                                      0.5, 0.5, 0, 0.7, 0.7, 0, 0.85, 0.85, 0};
+  enum : std::int64_t { A, B, C, D, P, R, Q };
+  const std::vector<std::int64_t> triangles = {A, B, P, P, B, R, R, B, C,  // lower, fanned
+                                               A, Q, D, Q, C, D,           // upper, fanned
+                                               C, Q, P};                   // flat
+  TriangleMesh mesh;
+  std::vector<std::string> warnings;
+  ASSERT_TRUE(buildFrontEndMesh(points, triangles, mesh, warnings).ok());
+  GeodesicSolver solver(mesh);
+  std::vector<SurfacePoint> stops;
+  ASSERT_TRUE(addVertexWaypoint(mesh, P, "StartVertex", stops).ok());
+  ASSERT_TRUE(addVertexWaypoint(mesh, Q, "EndVertex", stops).ok());
+  GeodesicOptions global;
+  global.global = true;
+  const GeodesicResult r = solver.computePath(stops, global);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  const double alongTheFlatTriangle = 0.35 * std::sqrt(2.0);
+  // Either the path is the input's shortest, or the certificate is withheld
+  // (and the flat triangle is reported as not kept).
+  if (r.globallyShortest) {
+    EXPECT_LE(r.length, alongTheFlatTriangle * (1 + 1e-9))
+        << "certified globally shortest, but the input's surface has a shorter path";
+  } else {
+    EXPECT_FALSE(mesh.lostFaces().empty());
+  }
+}
+
+// The same defect the other way round: the face edge on the flat triangles'
+// line holds the cluster's corners (it is longer than any edge of the
+// cluster), so it is not split, and the flat triangles' edge E-C, on no face,
+// is lost without a word. Minimized from the stress harness (a corner moved
+// onto a cap's line, seed 301367: certified 0.69, the input's edge path 0.45).
+// On the line y = 0: S (0), Q (0.35), C (0.66), E (1); below it the face
+// (Z, C, S), above it (S, E, W); flat triangles (E, Q, C) and (Q, S, C).
+TEST(DegenerateSurfaces, FlatTrianglesInsideALongerFaceEdgeAreNotDroppedSilently) {
+  const std::vector<double> points = {0, 0, 0, 0.35, 0, 0, 0.66, 0, 0, 1, 0, 0, 0.2, -1, 0, 0.5, 1, 0};
+  enum : std::int64_t { S, Q, C, E, Z, W };
+  const std::vector<std::int64_t> triangles = {Z, C, S, S, E, W, E, Q, C, Q, S, C};
+  TriangleMesh mesh;
+  std::vector<std::string> warnings;
+  ASSERT_TRUE(buildFrontEndMesh(points, triangles, mesh, warnings).ok());
+  GeodesicSolver solver(mesh);
+  std::vector<SurfacePoint> stops;
+  ASSERT_TRUE(addVertexWaypoint(mesh, E, "StartVertex", stops).ok());
+  ASSERT_TRUE(addVertexWaypoint(mesh, C, "EndVertex", stops).ok());
+  GeodesicOptions global;
+  global.global = true;
+  const GeodesicResult r = solver.computePath(stops, global);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  const double alongTheFlatTriangle = 0.34;  // E to C on the segment
+  if (r.globallyShortest) {
+    EXPECT_LE(r.length, alongTheFlatTriangle * (1 + 1e-9))
+        << "certified globally shortest, but the input's surface has a shorter path";
+  } else {
+    EXPECT_FALSE(mesh.lostFaces().empty());
+  }
+}
+
+// The stress family's own generator, one of its members at unit scale
+// with the default MergeTolerance: a path from a face point to point 3 is
+// certified at 1.12669, while a path in the Steiner graph on the input's
+// triangles (perEdge 4, the face point joined to its input triangle's
+// nodes) has 1.10554 (no lost face, no non-manifold edge; 12 flat
+// triangles replaced by their edges). Found by the stress harness.
+TEST(DegenerateSurfaces, PlaneWithDefectsMemberKeepsTheSteinerBound) {
+  const MeshArrays m = testing::planeWithDefects(3, 20, 407077);
+  Built b;
+  buildAsTheFrontEndsDo(m, kDefaultMergeTolerance, b);
+  ASSERT_TRUE(b.status.ok()) << b.status.message;
+  GeodesicSolver solver(b.mesh);
+  std::vector<SurfacePoint> stops;
+  const double start[3] = {0.0033405462313798795, 0.17012818912335106, 0};
+  ASSERT_TRUE(addCoordinateWaypoint(solver, start, "StartPoint", stops).ok());
+  ASSERT_TRUE(addVertexWaypoint(b.mesh, 3, "EndVertex", stops, b.welding.representative[3]).ok());
+  GeodesicOptions global;
+  global.global = true;
+  const GeodesicResult r = solver.computePath(stops, global);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  const double steinerBound = 1.1055448227680811;
+  if (r.globallyShortest) EXPECT_LE(r.length, steinerBound * (1 + 1e-9));
+}
+
 }  // namespace
 }  // namespace geodesic

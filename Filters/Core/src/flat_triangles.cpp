@@ -7,6 +7,7 @@
 #include <array>
 #include <numeric>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
 namespace geodesic {
@@ -171,6 +172,47 @@ FlatTriangleRepair replaceFlatTriangles(const std::vector<Vec3>& positions,
       for (std::size_t i = 0; i + 1 < chain.size(); ++i) work.push_back({chain[i], chain[i + 1], apex});
     }
     out.splitFaces += split;
+  }
+
+  // A flat triangle joins what its three edges touch, its corners' faces
+  // included (a face may meet the segment at a corner only, or along edges
+  // of its own that no flat triangle shares). So it counts as replaced only
+  // if every edge of it, cut at the corners inside, is now a chain of edges
+  // of faces; otherwise it goes back into the list, for the builder to drop
+  // as degenerate and list as lost (the global mode then takes its
+  // certificates away near it).
+  std::unordered_set<std::int64_t> cornersOfResolved;
+  for (int i = 0; i < numFlat; ++i) {
+    if (resolved[i]) cornersOfResolved.insert(&triangles[3 * flat[i]], &triangles[3 * flat[i]] + 3);
+  }
+  std::unordered_set<std::uint64_t> faceEdges;  // those between two such corners
+  for (std::size_t t = 0; t < out.triangles.size(); t += 3) {
+    for (int k = 0; k < 3; ++k) {
+      const std::int64_t a = out.triangles[t + k], b = out.triangles[t + (k + 1) % 3];
+      if (a != b && cornersOfResolved.count(a) && cornersOfResolved.count(b)) {
+        faceEdges.insert(edgeKey(a, b));
+      }
+    }
+  }
+  for (int i = 0; i < numFlat; ++i) {
+    if (!resolved[i]) continue;
+    const std::int64_t* t = &triangles[3 * flat[i]];
+    bool chained = true;
+    for (int k = 0; k < 3 && chained; ++k) {
+      const std::int64_t a = std::min(t[k], t[(k + 1) % 3]), b = std::max(t[k], t[(k + 1) % 3]);
+      std::vector<std::int64_t> chain = {a};
+      if (const std::vector<std::int64_t>* inner = out.cornersInsideEdge(a, b)) {
+        chain.insert(chain.end(), inner->begin(), inner->end());
+      }
+      chain.push_back(b);
+      for (std::size_t j = 0; j + 1 < chain.size() && chained; ++j) {
+        chained = faceEdges.count(edgeKey(chain[j], chain[j + 1])) > 0;
+      }
+    }
+    if (chained) continue;
+    out.triangles.insert(out.triangles.end(), t, t + 3);
+    out.origin.push_back(static_cast<int>(flat[i]));
+    --out.resolved;
   }
   return out;
 }
