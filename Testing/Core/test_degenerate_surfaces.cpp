@@ -2,9 +2,9 @@
 // ends' steps (welding with the default MergeTolerance, buildFrontEndMesh,
 // vertex ids by their representative), checked against bounds computed on
 // the input's own triangles (input_surface_bounds.h): on 2,769 random
-// vertex pairs (678 of them longer than the input's edge path before), no path is longer than the input's edge-graph path,
-// no certified path is longer than the Steiner-graph bound, and no vertex
-// whose triangles exist is refused as unused. A UV sphere whose pole
+// vertex pairs, no path is longer than the input's edge-graph path (678
+// were before), no certified path is longer than the Steiner-graph bound,
+// and no vertex whose triangles exist is refused as unused. A UV sphere whose pole
 // triangles were dropped (cut open at the poles) gave paths up to 4.7 times
 // PyVista's edge path, all certified.
 #include <gtest/gtest.h>
