@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 #include <numeric>
 #include <unordered_map>
 #include <unordered_set>
@@ -74,6 +76,16 @@ FlatTriangleRepair replaceFlatTriangles(const std::vector<Vec3>& positions,
     double longest = 0;
     for (const auto& e : edges) longest = std::max(longest, distance(positions[e.first], positions[e.second]));
     const double offLine = 1e-10 * longest;
+    // Where the coordinates' rounding step is not far below that, which
+    // corner lies on which edge is rounding noise (a mesh 1e4 times its size
+    // from the origin, with caps at 1e-14): not resolved, the cluster is
+    // left out, and certificates near it are withheld.
+    double magnitude = 0;
+    for (std::int64_t c : corners) {
+      magnitude = std::max({magnitude, std::fabs(positions[c].x), std::fabs(positions[c].y),
+                            std::fabs(positions[c].z)});
+    }
+    if (!(offLine > 64 * std::numeric_limits<double>::epsilon() * magnitude)) continue;
     std::vector<std::pair<std::uint64_t, std::vector<std::int64_t>>> onEdges;
     for (const auto& e : edges) {
       const Vec3 &a = positions[e.first], &b = positions[e.second];
