@@ -12,18 +12,12 @@
 #include <unordered_set>
 #include <utility>
 
+#include "union_find.h"
+
 namespace geodesic {
 namespace {
 
 constexpr auto edgeKey = FlatTriangleRepair::edgeKey;
-
-int findRoot(std::vector<int>& parent, int v) {
-  while (parent[v] != v) {
-    parent[v] = parent[parent[v]];
-    v = parent[v];
-  }
-  return v;
-}
 
 }  // namespace
 
@@ -40,10 +34,7 @@ FlatTriangleRepair replaceFlatTriangles(const std::vector<Vec3>& positions,
       const std::int64_t* t = &triangles[3 * flat[i]];
       for (int k = 0; k < 3; ++k) {
         auto inserted = firstFlatOfEdge.emplace(edgeKey(t[k], t[(k + 1) % 3]), i);
-        if (!inserted.second) {
-          const int a = findRoot(parent, i), b = findRoot(parent, inserted.first->second);
-          if (a != b) parent[std::max(a, b)] = std::min(a, b);
-        }
+        if (!inserted.second) joinSets(parent, i, inserted.first->second);
       }
     }
   }

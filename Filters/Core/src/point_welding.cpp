@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "union_find.h"
+
 namespace geodesic {
 namespace {
 
@@ -36,14 +38,6 @@ void weldExactly(const std::vector<double>& points, PointWelding& welding) {
     const std::int64_t current = order[k];
     if (!less(previous, current)) welding.representative[current] = welding.representative[previous];
   }
-}
-
-std::int64_t findRoot(std::vector<std::int64_t>& parent, std::int64_t v) {
-  while (parent[v] != v) {
-    parent[v] = parent[parent[v]];
-    v = parent[v];
-  }
-  return v;
 }
 
 // Within a tolerance: the points sorted by the column of a grid in x and y
@@ -88,8 +82,7 @@ void weldWithin(const std::vector<double>& points, double tolerance, PointWeldin
     const double* y = &points[3 * b.index];
     const double dx = x[0] - y[0], dy = x[1] - y[1], dz = x[2] - y[2];
     if (dx * dx + dy * dy + dz * dz > tolerance2) return;
-    const std::int64_t ra = findRoot(parent, a.index), rb = findRoot(parent, b.index);
-    if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+    joinSets(parent, a.index, b.index);
   };
   // Scans the run of `column` from z - tolerance to z + tolerance, starting
   // at `from`.

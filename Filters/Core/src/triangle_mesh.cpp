@@ -9,18 +9,10 @@
 
 #include "flat_triangles.h"
 #include "spatial_order.h"
+#include "union_find.h"
 
 namespace geodesic {
 namespace {
-
-// Union-find over vertices for connected components.
-int findRoot(std::vector<int>& parent, int v) {
-  while (parent[v] != v) {
-    parent[v] = parent[parent[v]];
-    v = parent[v];
-  }
-  return v;
-}
 
 bool isDegenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
   // Scaled by the longest edge first, so that tiny or huge coordinates
@@ -319,8 +311,7 @@ Status TriangleMesh::build(const std::vector<double>& points,
       mesh.adjacency_[fill[b]] = a;
       mesh.adjacencyEdges_[fill[b]++] = e;
       longest2 = std::max(longest2, norm2(mesh.positions_[a] - mesh.positions_[b]));
-      const int ra = findRoot(parent, a), rb = findRoot(parent, b);
-      if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+      joinSets(parent, a, b);
     }
   }
   mesh.longestEdge_ = std::sqrt(longest2);
