@@ -68,6 +68,27 @@ void buildAsTheFrontEndsDo(const MeshArrays& m, double relativeTolerance, Built&
   out.status = buildFrontEndMesh(m.points, triangles, out.mesh, out.warnings);
 }
 
+// The global-mode path between input points `from` and `to` of `b`. It must
+// not be certified longer than `shorter`, the length of a path the input's
+// surface has; if it is not certified, the mesh must list what it left out.
+void expectNoFalseCertificate(const Built& b, std::int64_t from, std::int64_t to, double shorter) {
+  GeodesicSolver solver(b.mesh);
+  std::vector<SurfacePoint> stops;
+  ASSERT_TRUE(
+      addVertexWaypoint(b.mesh, from, "StartVertex", stops, b.welding.representative[from]).ok());
+  ASSERT_TRUE(addVertexWaypoint(b.mesh, to, "EndVertex", stops, b.welding.representative[to]).ok());
+  GeodesicOptions global;
+  global.global = true;
+  const GeodesicResult r = solver.computePath(stops, global);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  if (r.globallyShortest) {
+    EXPECT_LE(r.length, shorter * (1 + 1e-9))
+        << "certified globally shortest, but the input's surface has a shorter path";
+  } else {
+    EXPECT_FALSE(b.mesh.lostFaces().empty());
+  }
+}
+
 struct Counts {
   int pairs = 0, certified = 0, longerThanEdges = 0, certifiedLongerThanSteiner = 0, refused = 0;
 };
@@ -315,26 +336,12 @@ TEST(DegenerateSurfaces, FlatTriangleOverAChainOfEdgesIsNotDroppedSilently) {
   const std::vector<std::int64_t> triangles = {A, B, P, P, B, R, R, B, C,  // lower, fanned
                                                A, Q, D, Q, C, D,           // upper, fanned
                                                C, Q, P};                   // flat
-  TriangleMesh mesh;
-  std::vector<std::string> warnings;
-  ASSERT_TRUE(buildFrontEndMesh(points, triangles, mesh, warnings).ok());
-  GeodesicSolver solver(mesh);
-  std::vector<SurfacePoint> stops;
-  ASSERT_TRUE(addVertexWaypoint(mesh, P, "StartVertex", stops).ok());
-  ASSERT_TRUE(addVertexWaypoint(mesh, Q, "EndVertex", stops).ok());
-  GeodesicOptions global;
-  global.global = true;
-  const GeodesicResult r = solver.computePath(stops, global);
-  ASSERT_TRUE(r.status.ok()) << r.status.message;
-  const double alongTheFlatTriangle = 0.35 * std::sqrt(2.0);
+  Built b;
+  buildAsTheFrontEndsDo({points, triangles}, 0, b);
+  ASSERT_TRUE(b.status.ok()) << b.status.message;
   // Either the path is the input's shortest, or the certificate is withheld
   // (and the flat triangle is reported as not kept).
-  if (r.globallyShortest) {
-    EXPECT_LE(r.length, alongTheFlatTriangle * (1 + 1e-9))
-        << "certified globally shortest, but the input's surface has a shorter path";
-  } else {
-    EXPECT_FALSE(mesh.lostFaces().empty());
-  }
+  expectNoFalseCertificate(b, P, Q, 0.35 * std::sqrt(2.0));  // along the flat triangle
 }
 
 // The same defect the other way round: the face edge on the flat triangles'
@@ -348,24 +355,10 @@ TEST(DegenerateSurfaces, FlatTrianglesInsideALongerFaceEdgeAreNotDroppedSilently
   const std::vector<double> points = {0, 0, 0, 0.35, 0, 0, 0.66, 0, 0, 1, 0, 0, 0.2, -1, 0, 0.5, 1, 0};
   enum : std::int64_t { S, Q, C, E, Z, W };
   const std::vector<std::int64_t> triangles = {Z, C, S, S, E, W, E, Q, C, Q, S, C};
-  TriangleMesh mesh;
-  std::vector<std::string> warnings;
-  ASSERT_TRUE(buildFrontEndMesh(points, triangles, mesh, warnings).ok());
-  GeodesicSolver solver(mesh);
-  std::vector<SurfacePoint> stops;
-  ASSERT_TRUE(addVertexWaypoint(mesh, E, "StartVertex", stops).ok());
-  ASSERT_TRUE(addVertexWaypoint(mesh, C, "EndVertex", stops).ok());
-  GeodesicOptions global;
-  global.global = true;
-  const GeodesicResult r = solver.computePath(stops, global);
-  ASSERT_TRUE(r.status.ok()) << r.status.message;
-  const double alongTheFlatTriangle = 0.34;  // E to C on the segment
-  if (r.globallyShortest) {
-    EXPECT_LE(r.length, alongTheFlatTriangle * (1 + 1e-9))
-        << "certified globally shortest, but the input's surface has a shorter path";
-  } else {
-    EXPECT_FALSE(mesh.lostFaces().empty());
-  }
+  Built b;
+  buildAsTheFrontEndsDo({points, triangles}, 0, b);
+  ASSERT_TRUE(b.status.ok()) << b.status.message;
+  expectNoFalseCertificate(b, E, C, 0.34);  // E to C on the segment
 }
 
 // The stress family's own generator, one of its members at unit scale
